@@ -1,0 +1,47 @@
+// The single judge of a plan: rates, secrecy rate, and the worst violation of every constraint.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/scenario.h"
+
+namespace uav_relay_planner {
+
+// A plan is feasible when every scaled violation below is at most this.
+constexpr double kFeasibilityTolerance = 1e-6;
+
+// Each violation is scaled by its constraint's natural size so one tolerance fits all:
+// mobility/start/end by V, budgets by N*P, nonnegativity by P, causality by max(1, total
+// relay reception in bits/Hz).
+struct Violations {
+  double mobility = 0.0;       // max (|q[n+1]-q[n]| - V)+ / V
+  double start = 0.0;          // (|q[0]-q0| - V)+ / V, 0 when free
+  double end = 0.0;            // (|qF-q[N-1]| - V)+ / V, 0 when free
+  double source_budget = 0.0;  // (sum ps - N Ps)+ / (N Ps)
+  double relay_budget = 0.0;   // (sum pr - N Pr)+ / (N Pr)
+  double nonnegativity = 0.0;  // max(-p)+ / P, also counts ps[N-1] != 0 and pr[0] != 0
+  double causality_bob = 0.0;  // max_n (sum Rb - sum Rr)+ / scale
+  double causality_eve = 0.0;  // max_k,n (sum Re_k - sum Rr)+ / scale
+  double max() const;
+  std::string worst() const;   // name of the largest family, e.g. "causality_eve"
+};
+
+struct Evaluation {
+  std::vector<double> rate_relay;      // R_r[n] [bits/s/Hz]
+  std::vector<double> rate_bob;        // R_b[n]
+  std::vector<double> rate_eve;        // max_k R_e,k[n]
+  std::vector<std::vector<double>> rate_eve_each;  // [k][n]
+  double secrecy_rate_bits_per_hz = 0.0;  // Rs = sum_n (R_b - max_k R_e,k)
+  double avg_secrecy_rate_bps_hz = 0.0;   // Rs / N
+  double secrecy_bits = 0.0;               // avg * bandwidth * T, 0 without bandwidth
+  Violations violations;
+  double max_violation = 0.0;
+  bool feasible = false;
+};
+
+// Throws InputError if the plan's shape does not match the scenario or holds non-finite values.
+Evaluation evaluate(const Scenario& scenario, const Plan& plan);
+
+}  // namespace uav_relay_planner

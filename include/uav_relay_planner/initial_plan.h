@@ -1,0 +1,22 @@
+// Starting points: the paper's straight line with equal power, and making a plan feasible.
+#pragma once
+
+#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/scenario.h"
+
+namespace uav_relay_planner {
+
+// Straight line at constant speed from start to end (paper Sec. V-A). A free start or end is
+// replaced by Alice's or Bob's ground point, shrunk about its middle if out of reach.
+Plan straight_line_trajectory(const Scenario& scenario);
+
+// Each budget spread evenly over its active slots (ps over 1..N-1, pr over 2..N).
+void set_equal_power(const Scenario& scenario, Plan& plan);
+
+Plan initial_plan(const Scenario& scenario);
+
+// Largest scaling of the relay power (in [0, 1], by bisection) that makes causality hold; the
+// plan must otherwise be feasible. Returns the factor used.
+double scale_relay_power_to_feasible(const Scenario& scenario, Plan& plan);
+
+}  // namespace uav_relay_planner

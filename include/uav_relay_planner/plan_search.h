@@ -1,0 +1,56 @@
+// The state of one planning run: the current (best feasible) plan, its history, the limits.
+// Each step solves one convex subproblem around the current plan and keeps the candidate only if
+// the evaluator finds it feasible and its true secrecy rate is not lower (monotone by design).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "uav_relay_planner/nlp/ipopt_solver.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+
+enum class Stage { kPower, kTrajectory };
+
+enum class StepOutcome {
+  kImproved,   // candidate accepted, rate rose by at least the relative tolerance
+  kStalled,    // accepted with a tiny gain, or rejected as not better: the stage has converged
+  kFailed,     // subproblem failed and gave no usable feasible candidate
+  kStopped,    // time limit or cancellation
+};
+
+class PlanSearch {
+ public:
+  PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress);
+
+  // Records the starting plan as history row 0.
+  void start(const Plan& initial);
+  StepOutcome step(Stage stage, int outer, int inner);
+  // Runs up to `max_steps` steps of one stage; returns the last outcome.
+  StepOutcome run_stage(Stage stage, int outer, int max_steps);
+  bool current_feasible() const { return evaluation_.feasible; }
+  double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
+  bool out_of_time() const;       // time limit reached or cancelled
+  bool cancelled() const { return cancelled_; }
+  SolveResult finish(SolveStatus status, const std::string& message);
+
+ private:
+  void record(const std::string& stage, int outer, int inner, int ipopt_iterations);
+  bool accept(const Plan& candidate, Evaluation& candidate_eval) const;
+  bool restore_feasibility(int outer);
+  nlp::IpoptOptions ipopt_options() const;
+  double elapsed_s() const;
+
+  const Scenario& scenario_;
+  PlannerOptions options_;
+  ProgressCallback progress_;
+  std::chrono::steady_clock::time_point started_;
+  Plan plan_;
+  Evaluation evaluation_;
+  SolveResult result_;
+  bool cancelled_ = false;
+};
+
+}  // namespace uav_relay_planner

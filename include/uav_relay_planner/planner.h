@@ -1,0 +1,40 @@
+// The one entry point the CLI and the ROS nodes call: scenario + options + mode -> SolveResult.
+#pragma once
+
+#include <string>
+
+#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+
+enum class PlanMode {
+  kAlternating,  // "ao": power DC and trajectory SCP in turn (paper Algorithm 1)
+  kTrajectory,   // "trajectory": SCP with the equal initial power kept (paper Sec. V-A)
+  kPower,        // "power": DC power allocation on the initial trajectory
+};
+
+std::string to_string(PlanMode mode);
+PlanMode parse_plan_mode(const std::string& name);  // throws InputError naming "mode"
+
+struct PlannerOptions {
+  int max_outer_iterations = 30;        // AO iterations cap
+  int max_inner_iterations = 30;        // SCP / DC iterations per stage cap
+  int inner_iterations_per_outer = 1;   // steps of each stage per AO iteration
+  double relative_tolerance = 1e-4;     // stop when (Rs_new - Rs_old)/|Rs_old| below this
+  int ipopt_max_iterations = 500;       // cap for one convex subproblem
+  double ipopt_tolerance = 1e-8;        // Ipopt tol for one subproblem
+  int ipopt_print_level = 0;            // 0 = silent .. 12
+  double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
+  bool verbose = false;                 // progress line per iterate on stderr
+};
+
+// Throws InputError naming the option and the rule.
+void validate(const PlannerOptions& options);
+
+// Validates the scenario and options (InputError), then plans. Never returns an infeasible plan
+// as success(): on solver trouble the best feasible iterate is returned with its status.
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress = {});
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,42 @@
+// The paper's convex trajectory subproblem (convex_approx) around the current trajectory, powers
+// fixed: variables q[n] (km), slacks eps[n] (Bob) and tau_k[n] (each Eve) in km^2, the epigraph
+// t[n] of max_k R_e,k when K > 1, and one causality buffer per receiver. Bounds (lb_a), (lb_b),
+// (lb2_a), (lb2_b) are global, so every solution is feasible for the true problem and its true
+// secrecy rate is at least the subproblem optimum, which is at least the current rate.
+#pragma once
+
+#include <vector>
+
+#include "uav_relay_planner/nlp/problem.h"
+#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/scenario.h"
+
+namespace uav_relay_planner {
+
+constexpr double kMetresPerUnit = 1000.0;  // positions enter the NLP in km
+
+class TrajectoryProblem {
+ public:
+  TrajectoryProblem(const Scenario& scenario, const Plan& current);
+  const nlp::Problem& problem() const { return problem_; }
+  // Current plan with the positions replaced by those in x.
+  Plan to_plan(const std::vector<double>& x) const;
+
+ private:
+  void add_positions();
+  void add_mobility();
+  void add_slacks();
+  void add_objective();
+  void add_causality();
+
+  const Scenario& scenario_;
+  const Plan& current_;
+  int slots_;
+  nlp::Problem problem_;
+  int x_ = 0, y_ = 0;               // first x and y variable
+  std::vector<int> bob_slack_;      // eps[n] variable or -1 where the relay is silent
+  std::vector<std::vector<int>> eve_slack_;  // [k][n]
+  std::vector<int> eve_max_;        // t[n] or -1
+};
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,53 @@
+// The problem instance: ground nodes, UAV limits, power budgets, channel. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace uav_relay_planner {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+// Largest number of slots we accept: T = 2000 s at 0.1 s.
+constexpr int kMaxSlots = 20000;
+// Largest number of eavesdroppers we accept.
+constexpr int kMaxEves = 16;
+
+// Thrown for any invalid input; the message names the field and the rule broken.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Scenario {
+  Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
+  Vec3 bob{2000.0, 0.0, 0.0};            // legitimate receiver position [m]
+  std::vector<Vec3> eves{{1000.0, 100.0, 0.0}};  // eavesdropper positions [m], at least one
+  double altitude_m = 100.0;             // fixed UAV flight altitude H [m]
+  double horizon_s = 100.0;              // mission length T [s]
+  double slot_s = 0.5;                   // slot length dt [s]; N = round(T/dt)
+  double max_speed_mps = 50.0;           // Vmax [m/s]
+  std::optional<Vec2> start = Vec2(200.0, -100.0);  // initial point (x0,y0); empty = free
+  std::optional<Vec2> end = Vec2(1800.0, -100.0);   // final point (xF,yF); empty = free
+  double source_power_dbm = 10.0;        // average source power budget Ps [dBm]
+  double relay_power_dbm = 10.0;         // average relay power budget Pr [dBm]
+  double ref_snr_db = 80.0;              // beta0/sigma^2 at 1 m, power in W [dB]
+  std::optional<double> bandwidth_hz;    // optional, only to report bits
+
+  int slots() const;                     // N
+  double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
+  double ref_snr() const;                // g0 (linear)
+  double source_budget_w() const;        // Ps [W]
+  double relay_budget_w() const;         // Pr [W]
+};
+
+// Throws InputError naming the first broken rule (finite, positive, slot cap, reachability, ...).
+void validate(const Scenario& scenario);
+
+double dbm_to_w(double dbm);
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,30 @@
+#include "uav_relay_planner/problems/causality_block.h"
+
+#include <algorithm>
+
+namespace uav_relay_planner {
+
+CausalityChain add_causality_chain(nlp::Problem& problem, const std::string& name, int slots,
+                                   const ChainTerms& terms, const std::vector<double>& start_buffer) {
+  CausalityChain chain;
+  chain.buffer_offset = problem.add_variables(name + ".buffer", slots - 1, 0.0, nlp::kInf, 0.0);
+  for (int n = 1; n < slots; ++n)
+    problem.set_variable(chain.buffer_offset + n - 1, 0.0, nlp::kInf, start_buffer[n]);
+  problem.begin_constraints(name + ".causality");
+  for (int n = 1; n < slots; ++n) {
+    nlp::Row row;
+    row.terms.push_back(nlp::linear(chain.buffer_offset + n - 1, 1.0));
+    if (n > 1) row.terms.push_back(nlp::linear(chain.buffer_offset + n - 2, -1.0));
+    row.upper = terms(n - 1, row);
+    problem.add_row(std::move(row));
+  }
+  return chain;
+}
+
+std::vector<double> running_buffer(const std::vector<double>& inflow, const std::vector<double>& outflow) {
+  std::vector<double> buffer(inflow.size(), 0.0);
+  for (size_t n = 1; n < inflow.size(); ++n) buffer[n] = std::max(0.0, buffer[n - 1] + inflow[n - 1] - outflow[n]);
+  return buffer;
+}
+
+}  // namespace uav_relay_planner

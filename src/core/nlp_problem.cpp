@@ -1,0 +1,270 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "uav_relay_planner/nlp/problem.h"
+
+namespace uav_relay_planner {
+namespace nlp {
+
+namespace {
+
+const double kInvLn2 = 1.0 / std::log(2.0);
+
+// Index of the lower-triangle pair (i >= j) of a local Hessian.
+int pair_index(int i, int j) { return i * (i + 1) / 2 + j; }
+
+}  // namespace
+
+int Term::arity() const {
+  switch (kind) {
+    case TermKind::kLinear:
+    case TermKind::kSlackRate:
+    case TermKind::kPowerRate: return 1;
+    case TermKind::kSqDist: return 2;
+    case TermKind::kJointRate: return 3;
+    case TermKind::kSqDiff: return 4;
+  }
+  return 0;
+}
+
+double Term::eval(const double* x, double* grad, double* hess) const {
+  const int k = arity();
+  if (hess) std::fill(hess, hess + k * k, 0.0);
+  switch (kind) {
+    case TermKind::kLinear:
+      if (grad) grad[0] = a;
+      return a * x[0];
+    case TermKind::kSlackRate: {
+      const double low = c + x[0], high = c + x[0] + b;
+      if (grad) grad[0] = a * kInvLn2 * (1.0 / high - 1.0 / low);
+      if (hess) hess[0] = a * kInvLn2 * (1.0 / (low * low) - 1.0 / (high * high));
+      return a * kInvLn2 * std::log(high / low);
+    }
+    case TermKind::kPowerRate: {
+      const double u = 1.0 + b * x[0];
+      if (grad) grad[0] = a * kInvLn2 * b / u;
+      if (hess) hess[0] = -a * kInvLn2 * b * b / (u * u);
+      return a * kInvLn2 * std::log(u);
+    }
+    case TermKind::kSqDist: {
+      const double dx = x[0] - b, dy = x[1] - c;
+      if (grad) { grad[0] = 2 * a * dx; grad[1] = 2 * a * dy; }
+      if (hess) { hess[0] = 2 * a; hess[3] = 2 * a; }
+      return a * (dx * dx + dy * dy);
+    }
+    case TermKind::kSqDiff: {
+      const double dx = x[0] - x[1], dy = x[2] - x[3];
+      if (grad) { grad[0] = 2 * a * dx; grad[1] = -2 * a * dx; grad[2] = 2 * a * dy; grad[3] = -2 * a * dy; }
+      if (hess) {
+        hess[0 * 4 + 0] = hess[1 * 4 + 1] = hess[2 * 4 + 2] = hess[3 * 4 + 3] = 2 * a;
+        hess[0 * 4 + 1] = hess[1 * 4 + 0] = hess[2 * 4 + 3] = hess[3 * 4 + 2] = -2 * a;
+      }
+      return a * (dx * dx + dy * dy);
+    }
+    case TermKind::kJointRate: {
+      const double dx = x[0] - d, dy = x[1] - e, p = x[2];
+      const double den = c + dx * dx + dy * dy, u = den + b * p;
+      const double s = a * kInvLn2;
+      const double diff1 = 1.0 / u - 1.0 / den;                      // d/dr of log(u/den)
+      const double diff2 = 1.0 / (den * den) - 1.0 / (u * u);        // -d2/dr2
+      if (grad) { grad[0] = s * 2 * dx * diff1; grad[1] = s * 2 * dy * diff1; grad[2] = s * b / u; }
+      if (hess) {
+        hess[0] = s * (2 * diff1 + 4 * dx * dx * diff2);
+        hess[4] = s * (2 * diff1 + 4 * dy * dy * diff2);
+        hess[1] = hess[3] = s * 4 * dx * dy * diff2;
+        hess[2] = hess[6] = s * (-2 * dx * b / (u * u));
+        hess[5] = hess[7] = s * (-2 * dy * b / (u * u));
+        hess[8] = -s * b * b / (u * u);
+      }
+      return s * std::log(u / den);
+    }
+  }
+  return 0.0;
+}
+
+Term linear(int v, double a) { Term t; t.kind = TermKind::kLinear; t.var[0] = v; t.a = a; return t; }
+Term slack_rate(int v, double a, double b, double c) {
+  Term t; t.kind = TermKind::kSlackRate; t.var[0] = v; t.a = a; t.b = b; t.c = c; return t;
+}
+Term power_rate(int v, double a, double b) {
+  Term t; t.kind = TermKind::kPowerRate; t.var[0] = v; t.a = a; t.b = b; return t;
+}
+Term sq_dist(int vx, int vy, double a, double px, double py) {
+  Term t; t.kind = TermKind::kSqDist; t.var = {vx, vy, -1, -1}; t.a = a; t.b = px; t.c = py; return t;
+}
+Term sq_diff(int x0, int x1, int y0, int y1, double a) {
+  Term t; t.kind = TermKind::kSqDiff; t.var = {x0, x1, y0, y1}; t.a = a; return t;
+}
+Term joint_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py) {
+  Term t; t.kind = TermKind::kJointRate; t.var = {vx, vy, vp, -1};
+  t.a = a; t.b = b; t.c = c; t.d = px; t.e = py;
+  return t;
+}
+
+int Problem::add_variables(const std::string& name, int count, double lower, double upper, double start) {
+  const int offset = num_variables();
+  variable_blocks_.push_back({name, offset, count});
+  lower_.insert(lower_.end(), count, lower);
+  upper_.insert(upper_.end(), count, upper);
+  start_.insert(start_.end(), count, start);
+  return offset;
+}
+
+void Problem::set_variable(int index, double lower, double upper, double start) {
+  lower_.at(index) = lower;
+  upper_.at(index) = upper;
+  start_.at(index) = start;
+}
+
+void Problem::begin_constraints(const std::string& name) {
+  constraint_blocks_.push_back({name, num_rows(), 0});
+}
+
+int Problem::add_row(Row row) {
+  if (constraint_blocks_.empty()) begin_constraints("constraints");
+  for (const Term& t : row.terms)
+    for (int i = 0; i < t.arity(); ++i)
+      if (t.var[i] < 0 || t.var[i] >= num_variables()) throw std::logic_error("nlp: term uses unknown variable");
+  rows_.push_back(std::move(row));
+  ++constraint_blocks_.back().count;
+  return num_rows() - 1;
+}
+
+namespace {
+double term_value(const Term& t, const std::vector<double>& x) {
+  double local[4];
+  for (int i = 0; i < t.arity(); ++i) local[i] = x[t.var[i]];
+  return t.eval(local, nullptr, nullptr);
+}
+}  // namespace
+
+double Problem::objective_value(const std::vector<double>& x) const {
+  double f = 0.0;
+  for (const Term& t : objective_) f += term_value(t, x);
+  return f;
+}
+
+std::vector<double> Problem::row_values(const std::vector<double>& x) const {
+  std::vector<double> g(rows_.size(), 0.0);
+  for (size_t r = 0; r < rows_.size(); ++r)
+    for (const Term& t : rows_[r].terms) g[r] += term_value(t, x);
+  return g;
+}
+
+double Problem::max_violation(const std::vector<double>& x) const {
+  double worst = 0.0;
+  const std::vector<double> g = row_values(x);
+  for (size_t r = 0; r < rows_.size(); ++r)
+    worst = std::max({worst, rows_[r].lower - g[r], g[r] - rows_[r].upper});
+  for (size_t i = 0; i < x.size(); ++i) worst = std::max({worst, lower_[i] - x[i], x[i] - upper_[i]});
+  return worst;
+}
+
+CompiledProblem::CompiledProblem(const Problem& problem) : problem_(problem) {
+  std::unordered_map<long long, int> hess_pos;
+  const long long n = problem.num_variables();
+  auto hess_slot = [&](int i, int j) {
+    if (i < j) std::swap(i, j);
+    const long long key = i * n + j;
+    auto it = hess_pos.find(key);
+    if (it != hess_pos.end()) return it->second;
+    const int pos = static_cast<int>(hess_row_.size());
+    hess_pos.emplace(key, pos);
+    hess_row_.push_back(i);
+    hess_col_.push_back(j);
+    return pos;
+  };
+  auto place = [&](const Term& t, int row, std::map<int, int>* row_cols) {
+    Placed p{&t, row, {}, {}};
+    p.hess.fill(-1);
+    const int k = t.arity();
+    for (int i = 0; i < k; ++i) {
+      if (row_cols) {
+        auto it = row_cols->find(t.var[i]);
+        if (it == row_cols->end()) {
+          it = row_cols->emplace(t.var[i], static_cast<int>(jac_row_.size())).first;
+          jac_row_.push_back(row);
+          jac_col_.push_back(t.var[i]);
+        }
+        p.jac[i] = it->second;
+      }
+      if (t.kind == TermKind::kLinear) continue;  // no curvature
+      for (int j = 0; j <= i; ++j) {
+        if (i != j && t.var[i] == t.var[j]) throw std::logic_error("nlp: a term repeats a variable");
+        p.hess[pair_index(i, j)] = hess_slot(t.var[i], t.var[j]);
+      }
+    }
+    placed_.push_back(p);
+  };
+  for (const Term& t : problem.objective()) place(t, -1, nullptr);
+  for (int r = 0; r < problem.num_rows(); ++r) {
+    std::map<int, int> row_cols;
+    for (const Term& t : problem.rows()[r].terms) place(t, r, &row_cols);
+  }
+}
+
+double CompiledProblem::objective(const double* x) const {
+  double f = 0.0, local[4];
+  for (const Placed& p : placed_) {
+    if (p.row >= 0) break;  // objective terms come first
+    for (int i = 0; i < p.term->arity(); ++i) local[i] = x[p.term->var[i]];
+    f += p.term->eval(local, nullptr, nullptr);
+  }
+  return f;
+}
+
+void CompiledProblem::objective_gradient(const double* x, double* grad) const {
+  std::fill(grad, grad + problem_.num_variables(), 0.0);
+  double local[4], g[4];
+  for (const Placed& p : placed_) {
+    if (p.row >= 0) break;
+    const int k = p.term->arity();
+    for (int i = 0; i < k; ++i) local[i] = x[p.term->var[i]];
+    p.term->eval(local, g, nullptr);
+    for (int i = 0; i < k; ++i) grad[p.term->var[i]] += g[i];
+  }
+}
+
+void CompiledProblem::constraints(const double* x, double* values) const {
+  std::fill(values, values + problem_.num_rows(), 0.0);
+  double local[4];
+  for (const Placed& p : placed_) {
+    if (p.row < 0) continue;
+    for (int i = 0; i < p.term->arity(); ++i) local[i] = x[p.term->var[i]];
+    values[p.row] += p.term->eval(local, nullptr, nullptr);
+  }
+}
+
+void CompiledProblem::jacobian(const double* x, double* values) const {
+  std::fill(values, values + jacobian_nonzeros(), 0.0);
+  double local[4], g[4];
+  for (const Placed& p : placed_) {
+    if (p.row < 0) continue;
+    const int k = p.term->arity();
+    for (int i = 0; i < k; ++i) local[i] = x[p.term->var[i]];
+    p.term->eval(local, g, nullptr);
+    for (int i = 0; i < k; ++i) values[p.jac[i]] += g[i];
+  }
+}
+
+void CompiledProblem::hessian(const double* x, double objective_factor, const double* lambda,
+                              double* values) const {
+  std::fill(values, values + hessian_nonzeros(), 0.0);
+  double local[4], h[16];
+  for (const Placed& p : placed_) {
+    if (p.term->kind == TermKind::kLinear) continue;
+    const double weight = p.row < 0 ? objective_factor : lambda[p.row];
+    if (weight == 0.0) continue;
+    const int k = p.term->arity();
+    for (int i = 0; i < k; ++i) local[i] = x[p.term->var[i]];
+    p.term->eval(local, nullptr, h);
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j <= i; ++j) values[p.hess[pair_index(i, j)]] += weight * h[i * k + j];
+  }
+}
+
+}  // namespace nlp
+}  // namespace uav_relay_planner

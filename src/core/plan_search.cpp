@@ -1,0 +1,138 @@
+#include "uav_relay_planner/plan_search.h"
+
+#include <cmath>
+
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/problems/power_problem.h"
+#include "uav_relay_planner/problems/trajectory_problem.h"
+
+namespace uav_relay_planner {
+
+namespace {
+
+const char* stage_name(Stage stage) { return stage == Stage::kPower ? "power" : "trajectory"; }
+
+struct Candidate {
+  Plan plan;
+  nlp::NlpResult nlp;
+};
+
+template <typename Subproblem>
+Candidate solve_subproblem(const Scenario& scenario, const Plan& current, const nlp::IpoptOptions& options) {
+  const Subproblem sub(scenario, current);
+  Candidate c;
+  c.nlp = nlp::solve(sub.problem(), options);
+  c.plan = sub.to_plan(c.nlp.solution.x);
+  return c;
+}
+
+}  // namespace
+
+PlanSearch::PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress)
+    : scenario_(scenario), options_(options), progress_(progress), started_(std::chrono::steady_clock::now()) {}
+
+double PlanSearch::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+bool PlanSearch::out_of_time() const {
+  return cancelled_ || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
+}
+
+nlp::IpoptOptions PlanSearch::ipopt_options() const {
+  nlp::IpoptOptions o;
+  o.max_iterations = options_.ipopt_max_iterations;
+  o.tolerance = options_.ipopt_tolerance;
+  o.print_level = options_.ipopt_print_level;
+  if (options_.time_limit_s > 0.0) {
+    o.should_stop = [this] { return out_of_time(); };
+  }
+  return o;
+}
+
+void PlanSearch::record(const std::string& stage, int outer, int inner, int ipopt_iterations) {
+  IterateRecord r;
+  r.outer = outer;
+  r.inner = inner;
+  r.stage = stage;
+  r.secrecy_rate_bits_per_hz = evaluation_.secrecy_rate_bits_per_hz;
+  r.avg_secrecy_rate_bps_hz = evaluation_.avg_secrecy_rate_bps_hz;
+  r.max_violation = evaluation_.max_violation;
+  r.feasible = evaluation_.feasible;
+  r.ipopt_iterations = ipopt_iterations;
+  r.elapsed_s = elapsed_s();
+  result_.history.push_back(r);
+  result_.ipopt_iterations += ipopt_iterations;
+  if (progress_ && !progress_(r)) cancelled_ = true;
+}
+
+void PlanSearch::start(const Plan& initial) {
+  plan_ = initial;
+  evaluation_ = evaluate(scenario_, plan_);
+  record("initial", 0, 0, 0);
+}
+
+bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const {
+  try {
+    candidate_eval = evaluate(scenario_, candidate);
+  } catch (const InputError&) {  // NaN from a failed solve
+    return false;
+  }
+  if (!candidate_eval.feasible) return false;
+  return !evaluation_.feasible || candidate_eval.secrecy_rate_bits_per_hz >= evaluation_.secrecy_rate_bits_per_hz;
+}
+
+bool PlanSearch::restore_feasibility(int outer) {
+  scale_relay_power_to_feasible(scenario_, plan_);
+  evaluation_ = evaluate(scenario_, plan_);
+  record("restore", outer, 0, 0);
+  return evaluation_.feasible;
+}
+
+StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
+  if (out_of_time()) return StepOutcome::kStopped;
+  const nlp::IpoptOptions options = ipopt_options();
+  Candidate c = stage == Stage::kPower ? solve_subproblem<PowerProblem>(scenario_, plan_, options)
+                                       : solve_subproblem<TrajectoryProblem>(scenario_, plan_, options);
+  Evaluation candidate_eval;
+  if (!accept(c.plan, candidate_eval)) {
+    result_.ipopt_iterations += c.nlp.iterations;
+    if (c.nlp.status == nlp::NlpStatus::kStopped) return StepOutcome::kStopped;
+    // From an infeasible start a subproblem may be unsolvable: make the start feasible and go on.
+    if (!evaluation_.feasible) return restore_feasibility(outer) ? StepOutcome::kImproved : StepOutcome::kFailed;
+    return c.nlp.usable() ? StepOutcome::kStalled : StepOutcome::kFailed;
+  }
+  const bool was_feasible = evaluation_.feasible;
+  const double before = evaluation_.secrecy_rate_bits_per_hz;
+  plan_ = std::move(c.plan);
+  evaluation_ = std::move(candidate_eval);
+  record(stage_name(stage), outer, inner, c.nlp.iterations);
+  if (cancelled_) return StepOutcome::kStopped;
+  const double gain = evaluation_.secrecy_rate_bits_per_hz - before;
+  if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
+    return StepOutcome::kImproved;
+  return StepOutcome::kStalled;
+}
+
+StepOutcome PlanSearch::run_stage(Stage stage, int outer, int max_steps) {
+  StepOutcome outcome = StepOutcome::kStalled;
+  for (int inner = 1; inner <= max_steps; ++inner) {
+    outcome = step(stage, outer, inner);
+    if (outcome != StepOutcome::kImproved) break;
+  }
+  return outcome;
+}
+
+SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
+  if (!evaluation_.feasible) {
+    status = SolveStatus::kInfeasible;
+  }
+  result_.plan = plan_;
+  result_.evaluation = evaluation_;
+  result_.status = status;
+  result_.message = message;
+  result_.solve_time_s = elapsed_s();
+  return result_;
+}
+
+}  // namespace uav_relay_planner

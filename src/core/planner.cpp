@@ -1,0 +1,78 @@
+#include "uav_relay_planner/planner.h"
+
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/plan_search.h"
+
+namespace uav_relay_planner {
+
+std::string to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kMaxIterations: return "max_iterations";
+    case SolveStatus::kTimeLimit: return "time_limit";
+    case SolveStatus::kSolverFailure: return "solver_failure";
+    case SolveStatus::kCancelled: return "cancelled";
+    case SolveStatus::kInfeasible: return "infeasible";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Maps the last stage outcome to the run's status and message.
+SolveResult finish(PlanSearch& search, StepOutcome outcome, bool hit_cap) {
+  switch (outcome) {
+    case StepOutcome::kStopped:
+      return search.cancelled() ? search.finish(SolveStatus::kCancelled, "cancelled; best feasible plan returned")
+                                : search.finish(SolveStatus::kTimeLimit, "time limit reached; best feasible plan returned");
+    case StepOutcome::kFailed:
+      return search.finish(SolveStatus::kSolverFailure, "a subproblem failed; last feasible iterate returned");
+    default:
+      break;
+  }
+  if (hit_cap) return search.finish(SolveStatus::kMaxIterations, "iteration cap reached; best feasible plan returned");
+  return search.finish(SolveStatus::kConverged, "converged");
+}
+
+SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptions& options) {
+  const StepOutcome outcome = search.run_stage(stage, 1, options.max_inner_iterations);
+  return finish(search, outcome, outcome == StepOutcome::kImproved);
+}
+
+// Paper Algorithm 1: power with the trajectory fixed, then trajectory with the power fixed.
+SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
+  StepOutcome outcome = StepOutcome::kStalled;
+  for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
+    const double before = search.current_rate();
+    const bool was_feasible = search.current_feasible();
+    outcome = search.run_stage(Stage::kPower, outer, options.inner_iterations_per_outer);
+    if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
+    outcome = search.run_stage(Stage::kTrajectory, outer, options.inner_iterations_per_outer);
+    if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
+    const double gain = search.current_rate() - before;
+    if (was_feasible && search.current_feasible() &&
+        gain <= options.relative_tolerance * std::max(std::abs(before), 1e-9)) {
+      return finish(search, StepOutcome::kStalled, false);
+    }
+    if (outer == options.max_outer_iterations) return finish(search, StepOutcome::kStalled, true);
+  }
+  return finish(search, outcome, false);
+}
+
+}  // namespace
+
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress) {
+  validate(scenario);
+  validate(options);
+  PlanSearch search(scenario, options, progress);
+  search.start(initial_plan(scenario));
+  switch (mode) {
+    case PlanMode::kTrajectory: return run_single_stage(search, Stage::kTrajectory, options);
+    case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
+    case PlanMode::kAlternating: break;
+  }
+  return run_alternating(search, options);
+}
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,120 @@
+#include "uav_relay_planner/problems/power_problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/problems/causality_block.h"
+
+namespace uav_relay_planner {
+
+namespace {
+
+const double kLn2 = std::log(2.0);
+
+// Tangent of the concave log2(1 + s u) at u0: value(u) <= intercept + slope * u.
+struct Linearised { double intercept, slope; };
+Linearised linearise(double snr_per_unit, double u0) {
+  const double slope = snr_per_unit / ((1.0 + snr_per_unit * u0) * kLn2);
+  return {std::log2(1.0 + snr_per_unit * u0) - slope * u0, slope};
+}
+
+std::vector<double> unit_snr(const Scenario& s, const Plan& plan, const Vec3& node, double budget_w) {
+  const GroundLink link(node, s.altitude_m);
+  std::vector<double> snr(plan.slots());
+  for (int n = 0; n < plan.slots(); ++n) snr[n] = budget_w * s.ref_snr() / link.distance_sq_m2(plan.position(n));
+  return snr;
+}
+
+}  // namespace
+
+PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current)
+    : scenario_(scenario), current_(current), slots_(current.slots()) {
+  relay_snr_ = unit_snr(scenario, current, scenario.alice, scenario.source_budget_w());
+  bob_snr_ = unit_snr(scenario, current, scenario.bob, scenario.relay_budget_w());
+  for (const Vec3& eve : scenario.eves) eve_snr_.push_back(unit_snr(scenario, current, eve, scenario.relay_budget_w()));
+  add_powers();
+  add_budgets();
+  add_objective();
+  add_causality();
+}
+
+void PowerProblem::add_powers() {
+  const double cap = slots_;  // no slot can use more than the whole budget
+  source_ = problem_.add_variables("source_power", slots_ - 1, 0.0, cap, 0.0);
+  relay_ = problem_.add_variables("relay_power", slots_ - 1, 0.0, cap, 0.0);
+  for (int n = 0; n + 1 < slots_; ++n)
+    problem_.start()[source_ + n] = std::clamp(current_.source_power_w[n] / scenario_.source_budget_w(), 0.0, cap);
+  for (int n = 1; n < slots_; ++n)
+    problem_.start()[relay_ + n - 1] = std::clamp(current_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, cap);
+}
+
+// (1/N) sum u <= 1 for each transmitter (paper (P1c)).
+void PowerProblem::add_budgets() {
+  auto budget = [&](const char* name, int first) {
+    problem_.begin_constraints(name);
+    nlp::Row row;
+    for (int i = 0; i + 1 < slots_; ++i) row.terms.push_back(nlp::linear(first + i, 1.0 / slots_));
+    row.upper = 1.0;
+    problem_.add_row(std::move(row));
+  };
+  budget("source_budget", source_);
+  budget("relay_budget", relay_);
+}
+
+void PowerProblem::add_objective() {
+  const double weight = 1.0 / slots_;
+  const size_t eves = scenario_.eves.size();
+  if (eves > 1) problem_.begin_constraints("eve_max");
+  for (int n = 1; n < slots_; ++n) {
+    const int u = relay_ + n - 1;
+    const double u0 = problem_.start()[u];
+    problem_.add_objective(nlp::power_rate(u, weight, bob_snr_[n]));
+    if (eves == 1) {
+      problem_.add_objective(nlp::linear(u, -weight * linearise(eve_snr_[0][n], u0).slope));
+      continue;
+    }
+    double worst = 0.0;
+    for (size_t k = 0; k < eves; ++k) worst = std::max(worst, std::log2(1.0 + eve_snr_[k][n] * u0));
+    const int t = problem_.add_variables("eve_max", 1, 0.0, nlp::kInf, worst);
+    problem_.add_objective(nlp::linear(t, -weight));
+    for (size_t k = 0; k < eves; ++k) {
+      const Linearised lin = linearise(eve_snr_[k][n], u0);
+      nlp::Row row;
+      row.terms.push_back(nlp::linear(u, lin.slope));
+      row.terms.push_back(nlp::linear(t, -1.0));
+      row.upper = -lin.intercept;
+      problem_.add_row(std::move(row));
+    }
+  }
+}
+
+// Inflow log2(1 + a u_s) stays concave; outflow is the tangent of the receiver's rate.
+void PowerProblem::add_causality() {
+  const auto& start = problem_.start();
+  auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {
+    std::vector<double> inflow(slots_, 0.0), outflow(slots_, 0.0);
+    for (int n = 0; n + 1 < slots_; ++n) inflow[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
+    for (int n = 1; n < slots_; ++n) outflow[n] = std::log2(1.0 + out_snr[n] * start[relay_ + n - 1]);
+    auto terms = [&](int slot, nlp::Row& row) {
+      row.terms.push_back(nlp::power_rate(source_ + slot, -1.0, relay_snr_[slot]));
+      const Linearised lin = linearise(out_snr[slot + 1], start[relay_ + slot]);
+      row.terms.push_back(nlp::linear(relay_ + slot, lin.slope));
+      return -lin.intercept;
+    };
+    add_causality_chain(problem_, name, slots_, terms, running_buffer(inflow, outflow));
+  };
+  add_chain("bob", bob_snr_);
+  for (size_t k = 0; k < eve_snr_.size(); ++k) add_chain("eve" + std::to_string(k), eve_snr_[k]);
+}
+
+Plan PowerProblem::to_plan(const std::vector<double>& x) const {
+  Plan plan = current_;
+  std::fill(plan.source_power_w.begin(), plan.source_power_w.end(), 0.0);
+  std::fill(plan.relay_power_w.begin(), plan.relay_power_w.end(), 0.0);
+  for (int n = 0; n + 1 < slots_; ++n) plan.source_power_w[n] = std::max(0.0, x[source_ + n]) * scenario_.source_budget_w();
+  for (int n = 1; n < slots_; ++n) plan.relay_power_w[n] = std::max(0.0, x[relay_ + n - 1]) * scenario_.relay_budget_w();
+  return plan;
+}
+
+}  // namespace uav_relay_planner

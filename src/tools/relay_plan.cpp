@@ -1,0 +1,198 @@
+// relay_plan: plan a secure UAV relay mission from a YAML scenario.
+//
+//   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
+//
+// Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
+// 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
+#include <csignal>
+#include <cstdlib>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/output_io.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/scenario_io.h"
+
+namespace urp = uav_relay_planner;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_sigint(int) { g_interrupted = 1; }
+
+const char* kUsage =
+    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power]\n"
+    "                  [--set key=value ...] [--quiet]\n"
+    "\n"
+    "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
+    "\n"
+    "  --config FILE   scenario YAML (see config/paper.yaml)\n"
+    "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
+    "  --mode MODE     ao (joint, default) | trajectory (equal power kept) | power (initial\n"
+    "                  trajectory kept)\n"
+    "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
+    "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
+    "  --quiet         no progress lines on stderr\n"
+    "  -h, --help      this help\n"
+    "\n"
+    "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
+
+struct Args {
+  std::string config;
+  std::string out;
+  std::string mode = "ao";
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  bool out_given = false;
+};
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::cerr << "relay_plan: " << msg << "\n\n" << kUsage;
+  std::exit(2);
+}
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    bool has_inline = false;
+    if (arg.rfind("--", 0) == 0) {
+      const auto eq = arg.find('=');
+      if (eq != std::string::npos) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        has_inline = true;
+      }
+    }
+    auto take = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= argc) usage_error("option " + arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (arg == "--config") {
+      a.config = take();
+    } else if (arg == "--out") {
+      a.out = take();
+      a.out_given = true;
+    } else if (arg == "--mode") {
+      a.mode = take();
+    } else if (arg == "--set") {
+      a.overrides.push_back(take());
+    } else if (arg == "--quiet" && !has_inline) {
+      a.quiet = true;
+    } else {
+      usage_error("unknown argument '" + std::string(argv[i]) + "'");
+    }
+  }
+  if (a.config.empty()) usage_error("--config FILE.yaml is required");
+  if (a.out_given && a.out.empty()) usage_error("--out needs a non-empty directory");
+  return a;
+}
+
+}  // namespace
+
+namespace {
+
+const char* yes_no(bool b) { return b ? "yes" : "no"; }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std::string& mode,
+                   const std::string& out_dir) {
+  const urp::Evaluation& e = r.evaluation;
+  std::cout << "mode: " << mode << "   N: " << s.slots() << " slots of " << s.slot_s << " s   eves: "
+            << s.eves.size() << "   endpoints: " << (s.start ? "start fixed" : "start free") << ", "
+            << (s.end ? "end fixed" : "end free") << "\n";
+  std::cout << "status: " << urp::to_string(r.status);
+  if (!r.message.empty()) std::cout << " (" << r.message << ")";
+  std::cout << "\n";
+  std::cout << "feasible: " << yes_no(e.feasible) << "   max violation: " << fmt("%.3g", e.max_violation);
+  if (e.max_violation > 0.0) std::cout << " (" << e.violations.worst() << ")";
+  std::cout << "\n";
+  std::cout << "average secrecy rate: " << fmt("%.6f", e.avg_secrecy_rate_bps_hz) << " bps/Hz";
+  if (!r.history.empty()) {
+    std::cout << "   (initial plan: " << fmt("%.6f", r.history.front().avg_secrecy_rate_bps_hz) << " bps/Hz, "
+              << (r.history.front().feasible ? "feasible" : "infeasible") << ")";
+  }
+  std::cout << "\n";
+  std::cout << "secrecy rate sum: " << fmt("%.6f", e.secrecy_rate_bits_per_hz) << " bits/Hz";
+  if (s.bandwidth_hz) std::cout << "   secrecy bits: " << fmt("%.6g", e.secrecy_bits) << " (" << fmt("%.6g", *s.bandwidth_hz) << " Hz)";
+  std::cout << "\n";
+  std::cout << "iterations: " << r.iterations << " outer, " << r.ipopt_iterations << " Ipopt   solve time: "
+            << fmt("%.3f", r.solve_time_s) << " s\n";
+  if (!out_dir.empty()) {
+    std::cout << "outputs: " << out_dir << "/plan.csv, " << out_dir << "/history.csv, " << out_dir
+              << "/summary.json\n";
+  }
+}
+
+int run(int argc, char** argv) {
+  const Args args = parse_args(argc, argv);
+
+  urp::Scenario scenario;
+  urp::PlannerOptions options;
+  urp::PlanMode mode;
+  try {
+    mode = urp::parse_plan_mode(args.mode);
+    urp::load_scenario_file(args.config, scenario, options, args.overrides);
+    if (!args.out.empty()) {
+      std::error_code ec;
+      if (std::filesystem::exists(args.out, ec) && !std::filesystem::is_directory(args.out, ec)) {
+        throw urp::InputError("--out: '" + args.out + "' exists and is not a directory");
+      }
+    }
+  } catch (const urp::InputError& e) {
+    std::cerr << "relay_plan: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::signal(SIGINT, on_sigint);
+  urp::ProgressCallback progress = [&](const urp::IterateRecord& rec) {
+    if (!args.quiet) {
+      std::fprintf(stderr, "[outer %3d inner %3d] %-10s avg %.6f bps/Hz  feasible %-3s  viol %.2e  %.3f s\n",
+                   rec.outer, rec.inner, rec.stage.c_str(), rec.avg_secrecy_rate_bps_hz, yes_no(rec.feasible),
+                   rec.max_violation, rec.elapsed_s);
+    }
+    return g_interrupted == 0;
+  };
+
+  urp::SolveResult result;
+  try {
+    result = urp::plan_relay(scenario, options, mode, progress);
+  } catch (const urp::InputError& e) {
+    std::cerr << "relay_plan: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  const std::string mode_name = urp::to_string(mode);
+  if (!args.out.empty()) urp::write_outputs(args.out, scenario, result, mode_name);
+  print_summary(scenario, result, mode_name, args.out);
+  return result.success() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "relay_plan: error: " << e.what() << "\n";
+    return 3;
+  } catch (...) {
+    std::cerr << "relay_plan: error: unknown exception\n";
+    return 3;
+  }
+}
