@@ -17,7 +17,7 @@ enum class Stage { kPower, kTrajectory };
 enum class StepOutcome {
   kImproved,   // candidate accepted, rate rose by at least the relative tolerance
   kStalled,    // accepted with a tiny gain, or rejected as not better: the stage has converged
-  kFailed,     // subproblem failed and gave no usable feasible candidate
+  kFailed,     // no feasible plan: the subproblem failed and feasibility could not be restored
   kStopped,    // time limit or cancellation
 };
 
@@ -34,6 +34,7 @@ class PlanSearch {
   double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
   bool out_of_time() const;       // time limit reached or cancelled
   bool cancelled() const { return cancelled_; }
+  const std::string& last_failure() const { return last_failure_; }
   SolveResult finish(SolveStatus status, const std::string& message);
 
  private:
@@ -51,6 +52,8 @@ class PlanSearch {
   Evaluation evaluation_;
   SolveResult result_;
   bool cancelled_ = false;
+  std::string last_failure_;  // what the last failed subproblem reported
+  int failed_subproblems_ = 0;
 };
 
 }  // namespace uav_relay_planner

@@ -4,21 +4,22 @@
 
 namespace uav_relay_planner {
 
-CausalityChain add_causality_chain(nlp::Problem& problem, const std::string& name, int slots,
-                                   const ChainTerms& terms, const std::vector<double>& start_buffer) {
-  CausalityChain chain;
-  chain.buffer_offset = problem.add_variables(name + ".buffer", slots - 1, 0.0, nlp::kInf, 0.0);
-  for (int n = 1; n < slots; ++n)
-    problem.set_variable(chain.buffer_offset + n - 1, 0.0, nlp::kInf, start_buffer[n]);
+int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<int>& inflow,
+                        const std::vector<int>& outflow, const std::vector<double>& start_buffer) {
+  const int slots = static_cast<int>(inflow.size());
+  const int first = problem.add_variables(name + ".buffer", slots - 1, 0.0, nlp::kInf, 0.0);
+  for (int n = 1; n < slots; ++n) problem.set_variable(first + n - 1, 0.0, nlp::kInf, start_buffer[n]);
   problem.begin_constraints(name + ".causality");
   for (int n = 1; n < slots; ++n) {
     nlp::Row row;
-    row.terms.push_back(nlp::linear(chain.buffer_offset + n - 1, 1.0));
-    if (n > 1) row.terms.push_back(nlp::linear(chain.buffer_offset + n - 2, -1.0));
-    row.upper = terms(n - 1, row);
+    row.terms.push_back(nlp::linear(first + n - 1, 1.0));
+    if (n > 1) row.terms.push_back(nlp::linear(first + n - 2, -1.0));
+    if (inflow[n - 1] >= 0) row.terms.push_back(nlp::linear(inflow[n - 1], -1.0));
+    if (outflow[n] >= 0) row.terms.push_back(nlp::linear(outflow[n], 1.0));
+    row.upper = 0.0;
     problem.add_row(std::move(row));
   }
-  return chain;
+  return first;
 }
 
 std::vector<double> running_buffer(const std::vector<double>& inflow, const std::vector<double>& outflow) {

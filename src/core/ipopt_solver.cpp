@@ -13,6 +13,13 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+constexpr double kBoundRelaxFactor = 1e-8;  // Ipopt's default, set explicitly below
+
+double tighten(double bound, double direction) {
+  if (!std::isfinite(bound)) return bound;
+  return bound + direction * kBoundRelaxFactor * std::max(1.0, std::abs(bound));
+}
+
 // Ipopt minimises; we maximise, so the objective is negated here and only here.
 class TnlpAdapter : public Ipopt::TNLP {
  public:
@@ -32,9 +39,11 @@ class TnlpAdapter : public Ipopt::TNLP {
     const Problem& p = compiled_.problem();
     std::copy(p.lower().begin(), p.lower().end(), x_l);
     std::copy(p.upper().begin(), p.upper().end(), x_u);
+    // Ipopt relaxes every bound by bound_relax_factor before solving; rows are tightened by the
+    // same amount here so that its solution meets the rows as written (the evaluator's check).
     for (Index r = 0; r < m; ++r) {
-      g_l[r] = p.rows()[r].lower;
-      g_u[r] = p.rows()[r].upper;
+      g_l[r] = tighten(p.rows()[r].lower, +1.0);
+      g_u[r] = tighten(p.rows()[r].upper, -1.0);
     }
     (void)n;
     return true;
@@ -86,7 +95,7 @@ class TnlpAdapter : public Ipopt::TNLP {
       std::copy(compiled_.hessian_rows().begin(), compiled_.hessian_rows().end(), rows);
       std::copy(compiled_.hessian_cols().begin(), compiled_.hessian_cols().end(), cols);
     } else {
-      compiled_.hessian(x, -obj_factor, lambda, values);
+      compiled_.hessian(x, -obj_factor, lambda, values, options_.convex);
     }
     return true;
   }
@@ -166,8 +175,14 @@ NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIt
   opt.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   opt.SetNumericValue("max_cpu_time", options.max_cpu_time_s);
   opt.SetStringValue("mu_strategy", "adaptive");
+  opt.SetNumericValue("bound_relax_factor", kBoundRelaxFactor);
   opt.SetStringValue("hessian_approximation", "exact");
   opt.SetStringValue("derivative_test", options.derivative_test);
+  // Measured on the paper scenario: MC64 permuting/scaling and the default pivot tolerance made
+  // MUMPS reallocate and refactor repeatedly (10x slower) on these banded, well-scaled systems.
+  opt.SetIntegerValue("mumps_permuting_scaling", 0);
+  opt.SetIntegerValue("mumps_scaling", 0);
+  opt.SetNumericValue("mumps_pivtol", 1e-8);
   if (options.warm_start && warm) {
     opt.SetStringValue("warm_start_init_point", "yes");
     opt.SetNumericValue("warm_start_bound_push", 1e-9);

@@ -251,12 +251,17 @@ void CompiledProblem::jacobian(const double* x, double* values) const {
 }
 
 void CompiledProblem::hessian(const double* x, double objective_factor, const double* lambda,
-                              double* values) const {
+                              double* values, bool convex_signs) const {
   std::fill(values, values + hessian_nonzeros(), 0.0);
   double local[4], h[16];
   for (const Placed& p : placed_) {
     if (p.term->kind == TermKind::kLinear) continue;
-    const double weight = p.row < 0 ? objective_factor : lambda[p.row];
+    double weight = p.row < 0 ? objective_factor : lambda[p.row];
+    if (convex_signs && p.row >= 0) {
+      const Row& row = problem_.rows()[p.row];
+      if (row.lower == -kInf) weight = std::max(weight, 0.0);
+      else if (row.upper == kInf) weight = std::min(weight, 0.0);
+    }
     if (weight == 0.0) continue;
     const int k = p.term->arity();
     for (int i = 0; i < k; ++i) local[i] = x[p.term->var[i]];

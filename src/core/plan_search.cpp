@@ -98,9 +98,15 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   if (!accept(c.plan, candidate_eval)) {
     result_.ipopt_iterations += c.nlp.iterations;
     if (c.nlp.status == nlp::NlpStatus::kStopped) return StepOutcome::kStopped;
+    last_failure_ = std::string(stage_name(stage)) + " subproblem at outer iteration " + std::to_string(outer) +
+                    ": Ipopt " + nlp::to_string(c.nlp.status) + " after " + std::to_string(c.nlp.iterations) +
+                    " iterations, candidate " + (candidate_eval.feasible ? "not better" : "infeasible (" + candidate_eval.violations.worst() + ")");
     // From an infeasible start a subproblem may be unsolvable: make the start feasible and go on.
     if (!evaluation_.feasible) return restore_feasibility(outer) ? StepOutcome::kImproved : StepOutcome::kFailed;
-    return c.nlp.usable() ? StepOutcome::kStalled : StepOutcome::kFailed;
+    // From a feasible plan a failed subproblem only means this stage cannot improve it further;
+    // the plan stays, and the failure is reported in the result's message.
+    if (!c.nlp.usable()) ++failed_subproblems_;
+    return StepOutcome::kStalled;
   }
   const bool was_feasible = evaluation_.feasible;
   const double before = evaluation_.secrecy_rate_bits_per_hz;
@@ -131,6 +137,8 @@ SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
   result_.evaluation = evaluation_;
   result_.status = status;
   result_.message = message;
+  if (failed_subproblems_ > 0)
+    result_.message += "; " + std::to_string(failed_subproblems_) + " subproblem(s) failed, last: " + last_failure_;
   result_.solve_time_s = elapsed_s();
   return result_;
 }

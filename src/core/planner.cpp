@@ -26,7 +26,7 @@ SolveResult finish(PlanSearch& search, StepOutcome outcome, bool hit_cap) {
       return search.cancelled() ? search.finish(SolveStatus::kCancelled, "cancelled; best feasible plan returned")
                                 : search.finish(SolveStatus::kTimeLimit, "time limit reached; best feasible plan returned");
     case StepOutcome::kFailed:
-      return search.finish(SolveStatus::kSolverFailure, "a subproblem failed; last feasible iterate returned");
+      return search.finish(SolveStatus::kSolverFailure, "no feasible plan could be reached");
     default:
       break;
   }

@@ -89,20 +89,38 @@ void PowerProblem::add_objective() {
   }
 }
 
-// Inflow log2(1 + a u_s) stays concave; outflow is the tangent of the receiver's rate.
+// Inflow w[n] <= log2(1 + a u_s[n]) stays concave; each outflow v[n] >= tangent of the
+// receiver's rate at the current relay power (an upper bound of the true rate).
 void PowerProblem::add_causality() {
-  const auto& start = problem_.start();
+  const std::vector<double> start = problem_.start();
+  std::vector<double> inflow_rate(slots_, 0.0);
+  std::vector<int> inflow(slots_, -1);
+  problem_.begin_constraints("reception_rate");
+  for (int n = 0; n + 1 < slots_; ++n) {
+    inflow_rate[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
+    inflow[n] = problem_.add_variables("reception_rate", 1, -nlp::kInf, nlp::kInf, inflow_rate[n]);
+    nlp::Row row;
+    row.terms.push_back(nlp::linear(inflow[n], 1.0));
+    row.terms.push_back(nlp::power_rate(source_ + n, -1.0, relay_snr_[n]));
+    row.upper = 0.0;
+    problem_.add_row(std::move(row));
+  }
   auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {
-    std::vector<double> inflow(slots_, 0.0), outflow(slots_, 0.0);
-    for (int n = 0; n + 1 < slots_; ++n) inflow[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
-    for (int n = 1; n < slots_; ++n) outflow[n] = std::log2(1.0 + out_snr[n] * start[relay_ + n - 1]);
-    auto terms = [&](int slot, nlp::Row& row) {
-      row.terms.push_back(nlp::power_rate(source_ + slot, -1.0, relay_snr_[slot]));
-      const Linearised lin = linearise(out_snr[slot + 1], start[relay_ + slot]);
-      row.terms.push_back(nlp::linear(relay_ + slot, lin.slope));
-      return -lin.intercept;
-    };
-    add_causality_chain(problem_, name, slots_, terms, running_buffer(inflow, outflow));
+    std::vector<double> outflow_rate(slots_, 0.0);
+    std::vector<int> outflow(slots_, -1);
+    problem_.begin_constraints(name + ".rate");
+    for (int n = 1; n < slots_; ++n) {
+      const int u = relay_ + n - 1;
+      const Linearised lin = linearise(out_snr[n], start[u]);
+      outflow_rate[n] = lin.intercept + lin.slope * start[u];
+      outflow[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf, outflow_rate[n]);
+      nlp::Row row;
+      row.terms.push_back(nlp::linear(u, lin.slope));
+      row.terms.push_back(nlp::linear(outflow[n], -1.0));
+      row.upper = -lin.intercept;
+      problem_.add_row(std::move(row));
+    }
+    add_causality_chain(problem_, name, inflow, outflow, running_buffer(inflow_rate, outflow_rate));
   };
   add_chain("bob", bob_snr_);
   for (size_t k = 0; k < eve_snr_.size(); ++k) add_chain("eve" + std::to_string(k), eve_snr_[k]);

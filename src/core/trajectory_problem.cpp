@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Geometry>
 
 #include "uav_relay_planner/channel.h"
 #include "uav_relay_planner/problems/causality_block.h"
@@ -35,16 +36,38 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
   add_positions();
   add_mobility();
   add_slacks();
+  add_reception_rates();
+  bob_rate_ = add_receiver_rates("bob", scenario.bob, bob_slack_);
+  for (size_t k = 0; k < scenario.eves.size(); ++k)
+    eve_rate_.push_back(add_receiver_rates("eve" + std::to_string(k), scenario.eves[k], eve_slack_[k]));
   add_objective();
   add_causality();
 }
 
+// Each slot gets the box it can reach from the fixed endpoints (implied by mobility, so the
+// feasible set is unchanged), or the nodes' bounding box widened by the whole flight when both
+// ends are free: this keeps interior-point iterates from wandering kilometres away.
 void TrajectoryProblem::add_positions() {
   x_ = problem_.add_variables("x_km", slots_, -nlp::kInf, nlp::kInf, 0.0);
   y_ = problem_.add_variables("y_km", slots_, -nlp::kInf, nlp::kInf, 0.0);
+  const double step = scenario_.step_m();
+  Eigen::AlignedBox2d area;
+  for (const Vec3* node : {&scenario_.alice, &scenario_.bob}) area.extend(Vec2(node->x(), node->y()));
+  for (const Vec3& eve : scenario_.eves) area.extend(Vec2(eve.x(), eve.y()));
+  for (int n = 0; n < slots_; ++n) area.extend(current_.position(n));
+  const double margin = std::min(slots_ * step, 10.0 * (area.sizes().maxCoeff() + step));
   for (int n = 0; n < slots_; ++n) {
-    problem_.start()[x_ + n] = current_.x_m[n] / kMetresPerUnit;
-    problem_.start()[y_ + n] = current_.y_m[n] / kMetresPerUnit;
+    Vec2 low = area.min() - Vec2::Constant(margin), high = area.max() + Vec2::Constant(margin);
+    auto clip = [&](const std::optional<Vec2>& anchor, int moves) {
+      if (!anchor) return;
+      low = low.cwiseMax(*anchor - Vec2::Constant(moves * step));
+      high = high.cwiseMin(*anchor + Vec2::Constant(moves * step));
+    };
+    clip(scenario_.start, n + 1);
+    clip(scenario_.end, slots_ - n);
+    const Vec2 q = current_.position(n);
+    problem_.set_variable(x_ + n, low.x() / kMetresPerUnit, high.x() / kMetresPerUnit, q.x() / kMetresPerUnit);
+    problem_.set_variable(y_ + n, low.y() / kMetresPerUnit, high.y() / kMetresPerUnit, q.y() / kMetresPerUnit);
   }
 }
 
@@ -97,13 +120,54 @@ void TrajectoryProblem::add_slacks() {
     add_slack_block("eve" + std::to_string(k), GroundLink(scenario_.eves[k], scenario_.altitude_m), eve_slack_[k]);
 }
 
-// Maximise (1/N) sum_n [R_d^lb(q[n]) - max_k R_e,k(tau_k[n])]; constants are dropped.
+// w[n] <= R_r^lb(q[n]) (lb_a): w + (-slope) |q - a|^2 <= value - slope z0.
+void TrajectoryProblem::add_reception_rates() {
+  const double g0 = scenario_.ref_snr();
+  const LinkKm alice(GroundLink(scenario_.alice, scenario_.altitude_m));
+  reception_.assign(slots_, -1);
+  problem_.begin_constraints("reception_rate");
+  for (int n = 0; n + 1 < slots_; ++n) {
+    const double gs = snr_km2(current_.source_power_w[n], g0);
+    if (gs <= 0.0) continue;
+    const Vec2 ql = current_.position(n) / kMetresPerUnit;
+    const double z0 = (ql - alice.xy).squaredNorm();
+    const Tangent tr = rate_tangent(gs, alice.a, z0);
+    reception_[n] = problem_.add_variables("reception_rate", 1, -nlp::kInf, nlp::kInf, tr.value);
+    nlp::Row row;
+    row.terms.push_back(nlp::linear(reception_[n], 1.0));
+    row.terms.push_back(nlp::sq_dist(x_ + n, y_ + n, -tr.slope, alice.xy.x(), alice.xy.y()));
+    row.upper = tr.value - tr.slope * z0;
+    problem_.add_row(std::move(row));
+  }
+}
+
+// v[n] >= log2(1 + g/(A + slack[n])), convex in the slack.
+std::vector<int> TrajectoryProblem::add_receiver_rates(const std::string& name, const Vec3& receiver,
+                                                       const std::vector<int>& slack) {
+  const double g0 = scenario_.ref_snr();
+  const LinkKm rx(GroundLink(receiver, scenario_.altitude_m));
+  std::vector<int> rate(slots_, -1);
+  problem_.begin_constraints(name + ".rate");
+  for (int n = 1; n < slots_; ++n) {
+    if (slack[n] < 0) continue;
+    const double g = snr_km2(current_.relay_power_w[n], g0);
+    rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf,
+                                     std::log2(1.0 + g / (rx.a + problem_.start()[slack[n]])));
+    nlp::Row row;
+    row.terms.push_back(nlp::slack_rate(slack[n], 1.0, g, rx.a));
+    row.terms.push_back(nlp::linear(rate[n], -1.0));
+    row.upper = 0.0;
+    problem_.add_row(std::move(row));
+  }
+  return rate;
+}
+
+// Maximise (1/N) sum_n [R_d^lb(q[n]) - max_k R_e,k[n]]; constants are dropped.
 void TrajectoryProblem::add_objective() {
   const double g0 = scenario_.ref_snr();
   const double weight = 1.0 / slots_;
   const LinkKm bob(GroundLink(scenario_.bob, scenario_.altitude_m));
   const size_t eves = scenario_.eves.size();
-  eve_max_.assign(slots_, -1);
   if (eves > 1) problem_.begin_constraints("eve_max");
   for (int n = 1; n < slots_; ++n) {
     if (bob_slack_[n] < 0) continue;
@@ -112,62 +176,39 @@ void TrajectoryProblem::add_objective() {
     const Tangent tb = rate_tangent(g, bob.a, (ql - bob.xy).squaredNorm());
     problem_.add_objective(nlp::sq_dist(x_ + n, y_ + n, weight * tb.slope, bob.xy.x(), bob.xy.y()));
     if (eves == 1) {
-      const LinkKm eve(GroundLink(scenario_.eves[0], scenario_.altitude_m));
-      problem_.add_objective(nlp::slack_rate(eve_slack_[0][n], -weight, g, eve.a));
+      problem_.add_objective(nlp::linear(eve_rate_[0][n], -weight));
       continue;
     }
     double worst = 0.0;
+    for (size_t k = 0; k < eves; ++k) worst = std::max(worst, problem_.start()[eve_rate_[k][n]]);
+    const int t = problem_.add_variables("eve_max", 1, 0.0, nlp::kInf, worst);
+    problem_.add_objective(nlp::linear(t, -weight));
     for (size_t k = 0; k < eves; ++k) {
-      const LinkKm eve(GroundLink(scenario_.eves[k], scenario_.altitude_m));
-      worst = std::max(worst, std::log2(1.0 + g / (eve.a + problem_.start()[eve_slack_[k][n]])));
-    }
-    eve_max_[n] = problem_.add_variables("eve_max", 1, 0.0, nlp::kInf, worst);
-    problem_.add_objective(nlp::linear(eve_max_[n], -weight));
-    for (size_t k = 0; k < eves; ++k) {
-      const LinkKm eve(GroundLink(scenario_.eves[k], scenario_.altitude_m));
       nlp::Row row;
-      row.terms.push_back(nlp::slack_rate(eve_slack_[k][n], 1.0, g, eve.a));
-      row.terms.push_back(nlp::linear(eve_max_[n], -1.0));
+      row.terms.push_back(nlp::linear(eve_rate_[k][n], 1.0));
+      row.terms.push_back(nlp::linear(t, -1.0));
       row.upper = 0.0;
       problem_.add_row(std::move(row));
     }
   }
 }
 
-// Bob's and every Eve's chain: outflow log2(1 + g/(A + slack)) against inflow R_r^lb (lb_a).
 void TrajectoryProblem::add_causality() {
   const double g0 = scenario_.ref_snr();
   const GroundLink source(scenario_.alice, scenario_.altitude_m);
-  const LinkKm alice(source);
   std::vector<double> inflow(slots_, 0.0);
   for (int n = 0; n < slots_; ++n)
     inflow[n] = link_rate(current_.source_power_w[n], g0, source.distance_sq_m2(current_.position(n)));
-  auto add_chain = [&](const std::string& name, const GroundLink& receiver, const std::vector<int>& slack) {
-    const LinkKm rx(receiver);
+  auto add_chain = [&](const std::string& name, const Vec3& receiver, const std::vector<int>& rate) {
+    const GroundLink link(receiver, scenario_.altitude_m);
     std::vector<double> outflow(slots_, 0.0);
     for (int n = 0; n < slots_; ++n)
-      outflow[n] = link_rate(current_.relay_power_w[n], g0, receiver.distance_sq_m2(current_.position(n)));
-    auto terms = [&](int slot, nlp::Row& row) {
-      double constant = 0.0;
-      const double gs = snr_km2(current_.source_power_w[slot], g0);
-      if (gs > 0.0) {
-        const Vec2 ql = current_.position(slot) / kMetresPerUnit;
-        const double z0 = (ql - alice.xy).squaredNorm();
-        const Tangent tr = rate_tangent(gs, alice.a, z0);
-        // -R_r^lb = -(value - slope z0) - slope |q - a|^2
-        row.terms.push_back(nlp::sq_dist(x_ + slot, y_ + slot, -tr.slope, alice.xy.x(), alice.xy.y()));
-        constant += tr.value - tr.slope * z0;
-      }
-      const int next = slot + 1;
-      if (slack[next] >= 0)
-        row.terms.push_back(nlp::slack_rate(slack[next], 1.0, snr_km2(current_.relay_power_w[next], g0), rx.a));
-      return constant;
-    };
-    add_causality_chain(problem_, name, slots_, terms, running_buffer(inflow, outflow));
+      outflow[n] = link_rate(current_.relay_power_w[n], g0, link.distance_sq_m2(current_.position(n)));
+    add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow));
   };
-  add_chain("bob", GroundLink(scenario_.bob, scenario_.altitude_m), bob_slack_);
+  add_chain("bob", scenario_.bob, bob_rate_);
   for (size_t k = 0; k < scenario_.eves.size(); ++k)
-    add_chain("eve" + std::to_string(k), GroundLink(scenario_.eves[k], scenario_.altitude_m), eve_slack_[k]);
+    add_chain("eve" + std::to_string(k), scenario_.eves[k], eve_rate_[k]);
 }
 
 Plan TrajectoryProblem::to_plan(const std::vector<double>& x) const {

@@ -16,6 +16,7 @@ struct IpoptOptions {
   double constraint_tolerance = 1e-9;  // Ipopt constr_viol_tol (absolute, rows are normalised)
   double max_cpu_time_s = 1e6;     // Ipopt max_cpu_time
   int print_level = 0;             // Ipopt print_level; 0 = silent
+  bool convex = true;              // problem is convex: keep its Hessian PSD (CompiledProblem::hessian)
   bool warm_start = false;         // use the multipliers in the start iterate
   std::string derivative_test = "none";  // Ipopt derivative_test: none, first-order, second-order
   std::function<bool()> should_stop;  // polled every Ipopt iteration; true = stop now

@@ -102,7 +102,12 @@ class CompiledProblem {
   void constraints(const double* x, double* g) const;
   void jacobian(const double* x, double* values) const;
   // Hessian of objective_factor * objective + sum lambda_i * row_i, lower triangle values.
-  void hessian(const double* x, double objective_factor, const double* lambda, double* values) const;
+  // With `convex_signs`, a multiplier of the wrong sign for its row (negative on an upper bound,
+  // positive on a lower bound) counts as 0: for a convex problem the Hessian then stays PSD, as
+  // it is at any KKT point, where it is exact. Interior-point iterates can carry such multipliers
+  // and would otherwise force large inertia corrections.
+  void hessian(const double* x, double objective_factor, const double* lambda, double* values,
+               bool convex_signs = false) const;
 
  private:
   struct Placed {

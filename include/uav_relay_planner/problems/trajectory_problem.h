@@ -1,6 +1,7 @@
 // The paper's convex trajectory subproblem (convex_approx) around the current trajectory, powers
-// fixed: variables q[n] (km), slacks eps[n] (Bob) and tau_k[n] (each Eve) in km^2, the epigraph
-// t[n] of max_k R_e,k when K > 1, and one causality buffer per receiver. Bounds (lb_a), (lb_b),
+// fixed: variables q[n] (km), slacks eps[n] (Bob) and tau_k[n] (each Eve) in km^2, the relay's
+// reception rate (hypograph of (lb_a)), each receiver's rate (epigraph in its slack), the
+// epigraph t[n] of max_k R_e,k when K > 1, and one linear causality buffer per receiver. Bounds (lb_a), (lb_b),
 // (lb2_a), (lb2_b) are global, so every solution is feasible for the true problem and its true
 // secrecy rate is at least the subproblem optimum, which is at least the current rate.
 #pragma once
@@ -26,6 +27,8 @@ class TrajectoryProblem {
   void add_positions();
   void add_mobility();
   void add_slacks();
+  void add_reception_rates();
+  std::vector<int> add_receiver_rates(const std::string& name, const Vec3& receiver, const std::vector<int>& slack);
   void add_objective();
   void add_causality();
 
@@ -36,7 +39,9 @@ class TrajectoryProblem {
   int x_ = 0, y_ = 0;               // first x and y variable
   std::vector<int> bob_slack_;      // eps[n] variable or -1 where the relay is silent
   std::vector<std::vector<int>> eve_slack_;  // [k][n]
-  std::vector<int> eve_max_;        // t[n] or -1
+  std::vector<int> reception_;      // relay's reception rate w[n] <= R_r^lb, or -1
+  std::vector<int> bob_rate_;       // v[n] >= R_b(eps[n]), or -1
+  std::vector<std::vector<int>> eve_rate_;  // [k][n]: v >= R_e,k(tau_k[n]), or -1
 };
 
 }  // namespace uav_relay_planner
