@@ -8,6 +8,7 @@
 
 #include "uav_relay_planner/nlp/ipopt_solver.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/problems/power_problem.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -25,6 +26,8 @@ class PlanSearch {
  public:
   PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress);
 
+  // Restricts the power stage to the given slots (before start()).
+  void set_power_mask(PowerMask mask) { power_mask_ = std::move(mask); }
   // Records the starting plan as history row 0.
   void start(const Plan& initial);
   StepOutcome step(Stage stage, int outer, int inner);
@@ -52,6 +55,7 @@ class PlanSearch {
   Evaluation evaluation_;
   SolveResult result_;
   bool cancelled_ = false;
+  PowerMask power_mask_;
   std::string last_failure_;  // what the last failed subproblem reported
   int failed_subproblems_ = 0;
 };

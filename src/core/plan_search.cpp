@@ -17,9 +17,10 @@ struct Candidate {
   nlp::NlpResult nlp;
 };
 
-template <typename Subproblem>
-Candidate solve_subproblem(const Scenario& scenario, const Plan& current, const nlp::IpoptOptions& options) {
-  const Subproblem sub(scenario, current);
+template <typename Subproblem, typename... Extra>
+Candidate solve_subproblem(const Scenario& scenario, const Plan& current, const nlp::IpoptOptions& options,
+                           const Extra&... extra) {
+  const Subproblem sub(scenario, current, extra...);
   Candidate c;
   c.nlp = nlp::solve(sub.problem(), options);
   c.plan = sub.to_plan(c.nlp.solution.x);
@@ -92,7 +93,7 @@ bool PlanSearch::restore_feasibility(int outer) {
 StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   if (out_of_time()) return StepOutcome::kStopped;
   const nlp::IpoptOptions options = ipopt_options();
-  Candidate c = stage == Stage::kPower ? solve_subproblem<PowerProblem>(scenario_, plan_, options)
+  Candidate c = stage == Stage::kPower ? solve_subproblem<PowerProblem>(scenario_, plan_, options, power_mask_)
                                        : solve_subproblem<TrajectoryProblem>(scenario_, plan_, options);
   Evaluation candidate_eval;
   if (!accept(c.plan, candidate_eval)) {

@@ -28,8 +28,8 @@ std::vector<double> unit_snr(const Scenario& s, const Plan& plan, const Vec3& no
 
 }  // namespace
 
-PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current)
-    : scenario_(scenario), current_(current), slots_(current.slots()) {
+PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current, const PowerMask& mask)
+    : scenario_(scenario), current_(current), mask_(mask), slots_(current.slots()) {
   relay_snr_ = unit_snr(scenario, current, scenario.alice, scenario.source_budget_w());
   bob_snr_ = unit_snr(scenario, current, scenario.bob, scenario.relay_budget_w());
   for (const Vec3& eve : scenario.eves) eve_snr_.push_back(unit_snr(scenario, current, eve, scenario.relay_budget_w()));
@@ -43,10 +43,17 @@ void PowerProblem::add_powers() {
   const double cap = slots_;  // no slot can use more than the whole budget
   source_ = problem_.add_variables("source_power", slots_ - 1, 0.0, cap, 0.0);
   relay_ = problem_.add_variables("relay_power", slots_ - 1, 0.0, cap, 0.0);
-  for (int n = 0; n + 1 < slots_; ++n)
-    problem_.start()[source_ + n] = std::clamp(current_.source_power_w[n] / scenario_.source_budget_w(), 0.0, cap);
-  for (int n = 1; n < slots_; ++n)
-    problem_.start()[relay_ + n - 1] = std::clamp(current_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, cap);
+  auto allowed = [](const std::vector<bool>& may_send, int n) { return may_send.empty() || may_send[n]; };
+  for (int n = 0; n + 1 < slots_; ++n) {
+    const double upper = allowed(mask_.source_may_send, n) ? cap : 0.0;
+    problem_.set_variable(source_ + n, 0.0, upper,
+                          std::clamp(current_.source_power_w[n] / scenario_.source_budget_w(), 0.0, upper));
+  }
+  for (int n = 1; n < slots_; ++n) {
+    const double upper = allowed(mask_.relay_may_send, n) ? cap : 0.0;
+    problem_.set_variable(relay_ + n - 1, 0.0, upper,
+                          std::clamp(current_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, upper));
+  }
 }
 
 // (1/N) sum u <= 1 for each transmitter (paper (P1c)).

@@ -14,9 +14,16 @@
 
 namespace uav_relay_planner {
 
+// Slots where a transmitter may send; empty = every active slot (used by data ferrying, where
+// nothing is sent while the UAV flies between the hover points).
+struct PowerMask {
+  std::vector<bool> source_may_send;  // per slot, size N or empty
+  std::vector<bool> relay_may_send;   // per slot, size N or empty
+};
+
 class PowerProblem {
  public:
-  PowerProblem(const Scenario& scenario, const Plan& current);
+  PowerProblem(const Scenario& scenario, const Plan& current, const PowerMask& mask = {});
   const nlp::Problem& problem() const { return problem_; }
   Plan to_plan(const std::vector<double>& x) const;
 
@@ -28,6 +35,7 @@ class PowerProblem {
 
   const Scenario& scenario_;
   const Plan& current_;
+  const PowerMask& mask_;
   int slots_;
   std::vector<double> relay_snr_, bob_snr_;   // per unit budget: P g0 / d^2
   std::vector<std::vector<double>> eve_snr_;  // [k][n]
