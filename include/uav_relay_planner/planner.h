@@ -37,4 +37,8 @@ void validate(const PlannerOptions& options);
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress = {});
 
+// The same from a given starting plan (e.g. a warm start); InputError if its shape is wrong.
+SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                            const Plan& initial, const ProgressCallback& progress = {});
+
 }  // namespace uav_relay_planner

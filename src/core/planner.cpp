@@ -64,9 +64,15 @@ SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
   validate(scenario);
+  return plan_relay_from(scenario, options, mode, initial_plan(scenario), progress);
+}
+
+SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                            const Plan& initial, const ProgressCallback& progress) {
+  validate(scenario);
   validate(options);
   PlanSearch search(scenario, options, progress);
-  search.start(initial_plan(scenario));
+  search.start(initial);  // evaluate() checks the plan's shape
   switch (mode) {
     case PlanMode::kTrajectory: return run_single_stage(search, Stage::kTrajectory, options);
     case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);

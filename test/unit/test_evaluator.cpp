@@ -1,0 +1,123 @@
+// The evaluator against values computed by hand on a 3-slot case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "uav_relay_planner/evaluator.h"
+
+namespace uav_relay_planner {
+namespace {
+
+// Alice (0,0), Bob (100,0), Eve (50,100) on the ground, H = 10 m, g0 = 100 (20 dB), N = 3.
+// The UAV passes over Alice, the midpoint and Bob. Hand values:
+//   slot 1: d_ar^2 = 100,  ps = 3 W          -> R_r = log2(1 + 3) = 2
+//   slot 2: d_rd^2 = 2600, pr = 26 W         -> R_b = log2(1 + 1) = 1
+//           d_re^2 = 10100                   -> R_e = log2(1 + 2600/10100)
+//   slot 3: d_rd^2 = 100,  pr = 1 W          -> R_b = 1,  d_re^2 = 12600 -> R_e = log2(1 + 100/12600)
+Scenario three_slot_scenario() {
+  Scenario s;
+  s.alice = Vec3(0, 0, 0);
+  s.bob = Vec3(100, 0, 0);
+  s.eves = {Vec3(50, 100, 0)};
+  s.altitude_m = 10;
+  s.horizon_s = 3;
+  s.slot_s = 1;
+  s.max_speed_mps = 100;
+  s.start.reset();
+  s.end.reset();
+  s.source_power_dbm = 30;  // 1 W: N Ps = 3 W, used exactly
+  s.relay_power_dbm = 40;   // 10 W: N Pr = 30 W
+  s.ref_snr_db = 20;
+  s.bandwidth_hz = 1e6;
+  return s;
+}
+
+Plan three_slot_plan() {
+  Plan p;
+  p.x_m = {0, 50, 100};
+  p.y_m = {0, 0, 0};
+  p.source_power_w = {3, 0, 0};
+  p.relay_power_w = {0, 26, 1};
+  return p;
+}
+
+TEST(Evaluator, ThreeSlotRatesMatchHandValues) {
+  const Evaluation ev = evaluate(three_slot_scenario(), three_slot_plan());
+  EXPECT_NEAR(ev.rate_relay[0], 2.0, 1e-12);
+  EXPECT_NEAR(ev.rate_relay[1], 0.0, 1e-12);
+  EXPECT_NEAR(ev.rate_bob[1], 1.0, 1e-12);
+  EXPECT_NEAR(ev.rate_bob[2], 1.0, 1e-12);
+  const double eve1 = std::log2(1.0 + 2600.0 / 10100.0), eve2 = std::log2(1.0 + 100.0 / 12600.0);
+  EXPECT_NEAR(ev.rate_eve[1], eve1, 1e-12);
+  EXPECT_NEAR(ev.rate_eve[2], eve2, 1e-12);
+  const double secrecy = 2.0 - eve1 - eve2;
+  EXPECT_NEAR(ev.secrecy_rate_bits_per_hz, secrecy, 1e-12);
+  EXPECT_NEAR(ev.avg_secrecy_rate_bps_hz, secrecy / 3.0, 1e-12);
+  EXPECT_NEAR(ev.secrecy_bits, secrecy / 3.0 * 1e6 * 3.0, 1e-6);
+  // Bob's causality is tight at n = 3 (2 bits out, 2 bits in) and the source budget is used exactly.
+  EXPECT_TRUE(ev.feasible) << "worst: " << ev.violations.worst() << " = " << ev.max_violation;
+  EXPECT_EQ(ev.max_violation, 0.0);
+}
+
+TEST(Evaluator, ViolationsAreScaledByTheirConstraint) {
+  const Scenario s = three_slot_scenario();
+  Plan p = three_slot_plan();
+  p.relay_power_w[2] = 2;  // R_b[3] = log2(3): Bob receives 1 + log2 3 > 2 bits relayed
+  Evaluation ev = evaluate(s, p);
+  EXPECT_FALSE(ev.feasible);
+  EXPECT_NEAR(ev.violations.causality_bob, (1.0 + std::log2(3.0) - 2.0) / 2.0, 1e-12)
+      << "scaled by max(1, total reception = 2 bits)";
+  EXPECT_EQ(ev.violations.worst(), "causality_bob");
+
+  Scenario slow = s;
+  slow.max_speed_mps = 40;  // V = 40 m, the plan moves 50 m per slot
+  ev = evaluate(slow, three_slot_plan());
+  EXPECT_NEAR(ev.violations.mobility, 0.25, 1e-12);
+
+  p = three_slot_plan();
+  p.source_power_w[0] = 3.3;  // 10 % over N Ps
+  EXPECT_NEAR(evaluate(s, p).violations.source_budget, 0.1, 1e-12);
+  p = three_slot_plan();
+  p.relay_power_w[0] = 0.5;  // the relay has nothing to send in slot 1
+  EXPECT_NEAR(evaluate(s, p).violations.nonnegativity, 0.05, 1e-12);
+
+  Scenario fixed = s;
+  fixed.start = Vec2(-200, 0);  // 200 m from q[1], V = 100 m
+  fixed.end = Vec2(100, 150);   // 150 m from q[N]
+  ev = evaluate(fixed, three_slot_plan());
+  EXPECT_NEAR(ev.violations.start, 1.0, 1e-12);
+  EXPECT_NEAR(ev.violations.end, 0.5, 1e-12);
+}
+
+TEST(Evaluator, WrongShapeOrNonFiniteIsAnInputError) {
+  const Scenario s = three_slot_scenario();
+  Plan p = three_slot_plan();
+  p.x_m.pop_back();
+  EXPECT_THROW(evaluate(s, p), InputError);
+  p = three_slot_plan();
+  p.relay_power_w[1] = std::nan("");
+  try {
+    evaluate(s, p);
+    FAIL() << "NaN power accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("relay_power_w"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Evaluator, ASecondEveNeverRaisesTheRate) {
+  const Scenario one = three_slot_scenario();
+  Scenario two = one;
+  two.eves.push_back(Vec3(80, -20, 0));
+  Scenario same = one;
+  same.eves.push_back(one.eves[0]);
+  Plan p = three_slot_plan();
+  for (int trial = 0; trial < 50; ++trial) {
+    p.y_m = {std::sin(trial) * 40.0, std::cos(trial) * 30.0, std::sin(2.0 * trial) * 20.0};
+    const double base = evaluate(one, p).secrecy_rate_bits_per_hz;
+    EXPECT_LE(evaluate(two, p).secrecy_rate_bits_per_hz, base + 1e-12) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(evaluate(same, p).secrecy_rate_bits_per_hz, base) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace uav_relay_planner

@@ -1,0 +1,128 @@
+// Every subproblem's exact derivatives against central finite differences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/nlp/ipopt_solver.h"
+#include "uav_relay_planner/problems/power_problem.h"
+#include "uav_relay_planner/problems/trajectory_problem.h"
+
+namespace uav_relay_planner {
+namespace {
+
+// A small paper-like scenario with two eavesdroppers, so the max-over-Eves epigraph is built too.
+Scenario small_scenario() {
+  Scenario s;
+  s.slot_s = 10.0;  // N = 10
+  s.eves.push_back(Vec3(1500, -300, 0));
+  return s;
+}
+
+std::vector<double> perturbed_start(const nlp::Problem& p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(0.02, 0.08);
+  std::vector<double> x = p.start();
+  for (double& v : x) v += jitter(rng);  // stay inside the domain (slacks, powers >= 0)
+  return x;
+}
+
+// Compares gradient, Jacobian and Lagrangian Hessian with central differences at x.
+void check_derivatives(const nlp::Problem& problem, const std::vector<double>& x) {
+  const nlp::CompiledProblem c(problem);
+  const int n = problem.num_variables(), m = problem.num_rows();
+  const double h = 1e-6;
+  std::vector<double> grad(n), jac(c.jacobian_nonzeros()), g_plus(m), g_minus(m);
+  c.objective_gradient(x.data(), grad.data());
+  c.jacobian(x.data(), jac.data());
+  std::vector<double> dense_jac(static_cast<size_t>(m) * n, 0.0);
+  for (int k = 0; k < c.jacobian_nonzeros(); ++k)
+    dense_jac[static_cast<size_t>(c.jacobian_rows()[k]) * n + c.jacobian_cols()[k]] += jac[k];
+
+  // Lagrangian with arbitrary weights, as Ipopt uses it.
+  std::vector<double> lambda(m);
+  for (int r = 0; r < m; ++r) lambda[r] = 0.3 + 0.1 * (r % 7);
+  const double sigma = 0.7;
+  auto lagrangian_gradient = [&](const std::vector<double>& at) {
+    std::vector<double> lg(n), jv(c.jacobian_nonzeros());
+    c.objective_gradient(at.data(), lg.data());
+    for (double& v : lg) v *= sigma;
+    c.jacobian(at.data(), jv.data());
+    for (int k = 0; k < c.jacobian_nonzeros(); ++k) lg[c.jacobian_cols()[k]] += lambda[c.jacobian_rows()[k]] * jv[k];
+    return lg;
+  };
+  std::vector<double> hess(c.hessian_nonzeros());
+  c.hessian(x.data(), sigma, lambda.data(), hess.data());
+  std::vector<double> dense_hess(static_cast<size_t>(n) * n, 0.0);
+  for (int k = 0; k < c.hessian_nonzeros(); ++k) {
+    dense_hess[static_cast<size_t>(c.hessian_rows()[k]) * n + c.hessian_cols()[k]] += hess[k];
+    if (c.hessian_rows()[k] != c.hessian_cols()[k])
+      dense_hess[static_cast<size_t>(c.hessian_cols()[k]) * n + c.hessian_rows()[k]] += hess[k];
+  }
+
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    const double fd = (c.objective(xp.data()) - c.objective(xm.data())) / (2 * h);
+    ASSERT_NEAR(grad[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << "objective gradient, variable " << i;
+    c.constraints(xp.data(), g_plus.data());
+    c.constraints(xm.data(), g_minus.data());
+    for (int r = 0; r < m; ++r) {
+      const double fdj = (g_plus[r] - g_minus[r]) / (2 * h);
+      ASSERT_NEAR(dense_jac[static_cast<size_t>(r) * n + i], fdj, 1e-5 * std::max(1.0, std::abs(fdj)))
+          << "Jacobian row " << r << " variable " << i;
+    }
+    const std::vector<double> lp = lagrangian_gradient(xp), lm = lagrangian_gradient(xm);
+    for (int j = 0; j < n; ++j) {
+      const double fdh = (lp[j] - lm[j]) / (2 * h);
+      ASSERT_NEAR(dense_hess[static_cast<size_t>(j) * n + i], fdh, 1e-4 * std::max(1.0, std::abs(fdh)))
+          << "Hessian (" << j << ", " << i << ")";
+    }
+  }
+}
+
+TEST(NlpDerivatives, TrajectorySubproblemMatchesFiniteDifferences) {
+  const Scenario s = small_scenario();
+  const Plan plan = initial_plan(s);
+  const TrajectoryProblem problem(s, plan);
+  check_derivatives(problem.problem(), perturbed_start(problem.problem(), 1));
+}
+
+TEST(NlpDerivatives, PowerSubproblemMatchesFiniteDifferences) {
+  const Scenario s = small_scenario();
+  const Plan plan = initial_plan(s);
+  const PowerProblem problem(s, plan);
+  check_derivatives(problem.problem(), perturbed_start(problem.problem(), 2));
+}
+
+TEST(NlpDerivatives, JointRateTermMatchesFiniteDifferences) {
+  nlp::Problem p;
+  p.add_variables("q", 2, -nlp::kInf, nlp::kInf, 0.3);
+  p.add_variables("power", 1, 0.0, nlp::kInf, 0.8);
+  p.add_variables("other", 1, -nlp::kInf, nlp::kInf, 0.1);
+  p.add_objective(nlp::joint_rate(0, 1, 2, 1.0, 2.0, 0.01, 0.5, -0.2));
+  nlp::Row row;
+  row.terms.push_back(nlp::joint_rate(0, 1, 2, -0.5, 3.0, 0.04, 1.0, 0.1));
+  row.terms.push_back(nlp::sq_diff(0, 3, 1, 2, 0.7));
+  row.upper = 1.0;
+  p.add_row(row);
+  check_derivatives(p, {0.31, -0.12, 0.9, 0.45});
+}
+
+TEST(NlpSparsity, CausalityKeepsTheJacobianLinearInN) {
+  auto nonzeros_per_slot = [](double slot_s) {
+    Scenario s;
+    s.slot_s = slot_s;
+    const Plan plan = initial_plan(s);
+    const TrajectoryProblem problem(s, plan);
+    const nlp::CompiledProblem c(problem.problem());
+    return double(c.jacobian_nonzeros()) / s.slots();
+  };
+  const double small = nonzeros_per_slot(1.0), large = nonzeros_per_slot(0.1);  // N = 100 and 1000
+  EXPECT_NEAR(large, small, 0.05 * small) << "Jacobian nonzeros per slot should not grow with N";
+}
+
+}  // namespace
+}  // namespace uav_relay_planner

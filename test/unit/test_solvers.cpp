@@ -1,0 +1,148 @@
+// The paper's claims, asserted on our numbers: SCP and DC are monotone and feasible, AO beats
+// SCP alone, the optimised trajectory bends toward Alice and Bob and away from Eve (Fig. 1).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/planner.h"
+
+namespace uav_relay_planner {
+namespace {
+
+// Sec. V: Alice (0,0,0), Bob (2000,0,0), Eve (1000,100,0), H = 100 m, 50 m/s, 10 dBm, 80 dB,
+// start (200,-100), end (1800,-100), T = 100 s. The slot length sets N.
+Scenario paper(double slot_s) {
+  Scenario s;
+  s.slot_s = slot_s;
+  return s;
+}
+
+// Every iterate after the initial plan is feasible, and the true rate never falls.
+void expect_monotone_and_feasible(const SolveResult& r) {
+  ASSERT_GE(r.history.size(), 2u) << "no iterate recorded";
+  for (size_t i = 1; i < r.history.size(); ++i) {
+    const IterateRecord& it = r.history[i];
+    EXPECT_TRUE(it.feasible) << "iterate " << i << " (" << it.stage << ") violates by " << it.max_violation;
+    if (i >= 2)
+      EXPECT_GE(it.secrecy_rate_bits_per_hz, r.history[i - 1].secrecy_rate_bits_per_hz - 1e-9)
+          << "rate fell at iterate " << i << " (" << it.stage << ")";
+  }
+  EXPECT_TRUE(r.success()) << to_string(r.status) << ": " << r.message;
+  EXPECT_TRUE(r.evaluation.feasible) << r.evaluation.violations.worst() << " = " << r.evaluation.max_violation;
+}
+
+double min_distance_m(const Plan& p, const Vec3& node) {
+  double best = 1e300;
+  for (int n = 0; n < p.slots(); ++n) best = std::min(best, (p.position(n) - Vec2(node.x(), node.y())).norm());
+  return best;
+}
+
+TEST(TrajectoryScp, EveryIterateIsFeasibleAndTheRateNeverFalls) {
+  const SolveResult r = plan_relay(paper(2.0), PlannerOptions{}, PlanMode::kTrajectory);
+  expect_monotone_and_feasible(r);
+  EXPECT_EQ(r.status, SolveStatus::kConverged) << r.message;
+}
+
+TEST(PowerDc, EveryIterateIsFeasibleAndTheRateNeverFalls) {
+  const SolveResult r = plan_relay(paper(2.0), PlannerOptions{}, PlanMode::kPower);
+  expect_monotone_and_feasible(r);
+  // DC keeps the trajectory: the straight line.
+  const Plan line = straight_line_trajectory(paper(2.0));
+  for (int n = 0; n < line.slots(); ++n) ASSERT_EQ(r.plan.position(n), line.position(n)) << "slot " << n;
+}
+
+TEST(PaperScenario, AlternatingBeatsTrajectoryOnlyWhichBeatsTheStraightLine) {
+  const Scenario s = paper(0.5);  // the paper's own N = 200
+  const SolveResult scp = plan_relay(s, PlannerOptions{}, PlanMode::kTrajectory);
+  const SolveResult ao = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating);
+  expect_monotone_and_feasible(scp);
+  expect_monotone_and_feasible(ao);
+  // The straight line with equal power breaks Eve's causality; made feasible it is our baseline.
+  Plan line = initial_plan(s);
+  scale_relay_power_to_feasible(s, line);
+  const double line_rate = evaluate(s, line).avg_secrecy_rate_bps_hz;
+  EXPECT_GT(scp.evaluation.avg_secrecy_rate_bps_hz, line_rate + 0.5)
+      << "trajectory optimisation should raise the rate a lot even at constant power (Fig. 2)";
+  EXPECT_GT(ao.evaluation.avg_secrecy_rate_bps_hz, scp.evaluation.avg_secrecy_rate_bps_hz)
+      << "optimising the power too should add to the trajectory-only rate";
+}
+
+TEST(PaperScenario, OptimisedTrajectoryBendsTowardAliceAndBobAndAwayFromEve) {
+  const Scenario s = paper(1.0);
+  const SolveResult r = plan_relay(s, PlannerOptions{}, PlanMode::kTrajectory);
+  ASSERT_TRUE(r.success()) << r.message;
+  const Plan line = straight_line_trajectory(s);
+  EXPECT_LT(min_distance_m(r.plan, s.alice), min_distance_m(line, s.alice) - 50.0) << "does not approach Alice";
+  EXPECT_LT(min_distance_m(r.plan, s.bob), min_distance_m(line, s.bob) - 50.0) << "does not approach Bob";
+  // Where the UAV passes Eve's x, it is farther south than the straight line (Eve is north).
+  for (int n = 0; n < r.plan.slots(); ++n) {
+    if (std::abs(r.plan.x_m[n] - s.eves[0].x()) < 50.0)
+      EXPECT_LT(r.plan.y_m[n], -100.0) << "slot " << n << " passes Eve at y = " << r.plan.y_m[n];
+  }
+}
+
+TEST(FreeEndpoints, WarmStartFromTheFixedEndpointPlanNeverEndsLower) {
+  const Scenario fixed = paper(2.0);
+  Scenario free_ends = fixed;
+  free_ends.start.reset();
+  free_ends.end.reset();
+  const SolveResult base = plan_relay(fixed, PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(base.success()) << base.message;
+  const SolveResult warm = plan_relay_from(free_ends, PlannerOptions{}, PlanMode::kAlternating, base.plan);
+  ASSERT_TRUE(warm.success()) << warm.message;
+  EXPECT_GE(warm.evaluation.secrecy_rate_bits_per_hz, base.evaluation.secrecy_rate_bits_per_hz - 1e-9);
+}
+
+TEST(Eavesdroppers, ASecondEveOnTheFirstGivesTheSameOptimum) {
+  const Scenario one = paper(4.0);
+  Scenario twice = one;
+  twice.eves.push_back(one.eves[0]);
+  const SolveResult a = plan_relay(one, PlannerOptions{}, PlanMode::kAlternating);
+  const SolveResult b = plan_relay(twice, PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(a.success() && b.success()) << a.message << " / " << b.message;
+  EXPECT_NEAR(b.evaluation.avg_secrecy_rate_bps_hz, a.evaluation.avg_secrecy_rate_bps_hz,
+              1e-3 * a.evaluation.avg_secrecy_rate_bps_hz);
+}
+
+TEST(Eavesdroppers, ASecondEveElsewhereLowersTheOptimum) {
+  const Scenario one = paper(4.0);
+  Scenario two = one;
+  two.eves.push_back(Vec3(1500, -200, 0));
+  const SolveResult a = plan_relay(one, PlannerOptions{}, PlanMode::kAlternating);
+  const SolveResult b = plan_relay(two, PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(a.success() && b.success()) << a.message << " / " << b.message;
+  EXPECT_LT(b.evaluation.avg_secrecy_rate_bps_hz, a.evaluation.avg_secrecy_rate_bps_hz);
+  EXPECT_TRUE(b.evaluation.feasible);
+}
+
+TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
+  PlannerOptions options;
+  options.ipopt_max_iterations = 1;
+  for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating}) {
+    const SolveResult r = plan_relay(paper(4.0), options, mode);
+    if (r.success()) EXPECT_TRUE(evaluate(paper(4.0), r.plan).feasible) << to_string(mode);
+    else EXPECT_EQ(r.status, SolveStatus::kInfeasible) << to_string(mode) << ": " << r.message;
+  }
+}
+
+TEST(SolverTrouble, TimeLimitReturnsTheBestFeasiblePlanSoFar) {
+  PlannerOptions options;
+  options.time_limit_s = 0.3;
+  const SolveResult r = plan_relay(paper(1.0), options, PlanMode::kAlternating);
+  EXPECT_TRUE(r.status == SolveStatus::kTimeLimit || r.status == SolveStatus::kInfeasible) << to_string(r.status);
+  EXPECT_LT(r.solve_time_s, 5.0) << "the time limit was not honoured";
+  if (r.success()) EXPECT_TRUE(evaluate(paper(1.0), r.plan).feasible);
+}
+
+TEST(SolverTrouble, CancellingFromTheProgressCallbackStopsTheSolve) {
+  int calls = 0;
+  const SolveResult r = plan_relay(paper(4.0), PlannerOptions{}, PlanMode::kAlternating,
+                                   [&](const IterateRecord&) { return ++calls < 3; });
+  EXPECT_EQ(calls, 3);
+  EXPECT_TRUE(r.status == SolveStatus::kCancelled || r.status == SolveStatus::kInfeasible) << to_string(r.status);
+}
+
+}  // namespace
+}  // namespace uav_relay_planner
