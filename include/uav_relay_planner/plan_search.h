@@ -56,6 +56,7 @@ class PlanSearch {
   SolveResult result_;
   bool cancelled_ = false;
   PowerMask power_mask_;
+  nlp::NlpIterate warm_[2];  // last solution of the power and of the trajectory stage
   std::string last_failure_;  // what the last failed subproblem reported
   int failed_subproblems_ = 0;
 };

@@ -25,6 +25,7 @@ struct PlannerOptions {
   int ipopt_max_iterations = 500;       // cap for one convex subproblem
   double ipopt_tolerance = 1e-8;        // Ipopt tol for one subproblem
   int ipopt_print_level = 0;            // 0 = silent .. 12
+  bool warm_start = true;               // seed Ipopt with the previous step's multipliers
   double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
   bool verbose = false;                 // progress line per iterate on stderr
 };

@@ -4,7 +4,7 @@
 
 namespace uav_relay_planner {
 
-int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<int>& inflow,
+int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<Expression>& inflow,
                         const std::vector<int>& outflow, const std::vector<double>& start_buffer) {
   const int slots = static_cast<int>(inflow.size());
   const int first = problem.add_variables(name + ".buffer", slots - 1, 0.0, nlp::kInf, 0.0);
@@ -14,9 +14,12 @@ int add_causality_chain(nlp::Problem& problem, const std::string& name, const st
     nlp::Row row;
     row.terms.push_back(nlp::linear(first + n - 1, 1.0));
     if (n > 1) row.terms.push_back(nlp::linear(first + n - 2, -1.0));
-    if (inflow[n - 1] >= 0) row.terms.push_back(nlp::linear(inflow[n - 1], -1.0));
+    for (nlp::Term term : inflow[n - 1].terms) {
+      term.a = -term.a;  // every term is a * f(...)
+      row.terms.push_back(term);
+    }
     if (outflow[n] >= 0) row.terms.push_back(nlp::linear(outflow[n], 1.0));
-    row.upper = 0.0;
+    row.upper = inflow[n - 1].constant;
     problem.add_row(std::move(row));
   }
   return first;

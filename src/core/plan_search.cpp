@@ -17,12 +17,18 @@ struct Candidate {
   nlp::NlpResult nlp;
 };
 
+// `warm` holds the previous solution of the same stage; its multipliers seed Ipopt when the
+// layout is unchanged (same active slots), which cuts the iterations of late SCP/DC steps.
 template <typename Subproblem, typename... Extra>
-Candidate solve_subproblem(const Scenario& scenario, const Plan& current, const nlp::IpoptOptions& options,
-                           const Extra&... extra) {
+Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::IpoptOptions options,
+                           nlp::NlpIterate& warm, const Extra&... extra) {
   const Subproblem sub(scenario, current, extra...);
   Candidate c;
-  c.nlp = nlp::solve(sub.problem(), options);
+  const bool same_layout = warm.x.size() == static_cast<size_t>(sub.problem().num_variables()) &&
+                           warm.lambda.size() == static_cast<size_t>(sub.problem().num_rows());
+  options.warm_start = options.warm_start && same_layout;
+  c.nlp = nlp::solve(sub.problem(), options, options.warm_start ? &warm : nullptr);
+  if (c.nlp.usable()) warm = c.nlp.solution;
   c.plan = sub.to_plan(c.nlp.solution.x);
   return c;
 }
@@ -45,6 +51,7 @@ nlp::IpoptOptions PlanSearch::ipopt_options() const {
   o.max_iterations = options_.ipopt_max_iterations;
   o.tolerance = options_.ipopt_tolerance;
   o.print_level = options_.ipopt_print_level;
+  o.warm_start = options_.warm_start;
   if (options_.time_limit_s > 0.0) {
     o.should_stop = [this] { return out_of_time(); };
   }
@@ -92,9 +99,13 @@ bool PlanSearch::restore_feasibility(int outer) {
 
 StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   if (out_of_time()) return StepOutcome::kStopped;
+  // A DC step keeps feasibility only from a feasible point (its tangents are exact there), so
+  // the power stage starts by scaling the relay power down; the paper's SCP starts as it is.
+  if (stage == Stage::kPower && !evaluation_.feasible && !restore_feasibility(outer)) return StepOutcome::kFailed;
   const nlp::IpoptOptions options = ipopt_options();
-  Candidate c = stage == Stage::kPower ? solve_subproblem<PowerProblem>(scenario_, plan_, options, power_mask_)
-                                       : solve_subproblem<TrajectoryProblem>(scenario_, plan_, options);
+  Candidate c = stage == Stage::kPower
+                    ? solve_subproblem<PowerProblem>(scenario_, plan_, options, warm_[0], power_mask_)
+                    : solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, warm_[1]);
   Evaluation candidate_eval;
   if (!accept(c.plan, candidate_eval)) {
     result_.ipopt_iterations += c.nlp.iterations;

@@ -56,14 +56,25 @@ void PowerProblem::add_powers() {
   }
 }
 
-// (1/N) sum u <= 1 for each transmitter (paper (P1c)).
+// (1/N) sum u <= 1 for each transmitter (paper (P1c)), as a running sum
+// spent[i] >= spent[i-1] + u[i]/N, spent[last] <= 1: a dense budget row made MUMPS refactor and
+// reallocate for seconds per solve, the chain keeps every row short.
 void PowerProblem::add_budgets() {
-  auto budget = [&](const char* name, int first) {
+  auto budget = [&](const std::string& name, int first) {
+    const int count = slots_ - 1;
+    const int spent = problem_.add_variables(name + ".spent", count, 0.0, 1.0, 0.0);
     problem_.begin_constraints(name);
-    nlp::Row row;
-    for (int i = 0; i + 1 < slots_; ++i) row.terms.push_back(nlp::linear(first + i, 1.0 / slots_));
-    row.upper = 1.0;
-    problem_.add_row(std::move(row));
+    double running = 0.0;
+    for (int i = 0; i < count; ++i) {
+      running += problem_.start()[first + i] / slots_;
+      problem_.set_variable(spent + i, 0.0, 1.0, std::min(running, 1.0));
+      nlp::Row row;
+      row.terms.push_back(nlp::linear(first + i, 1.0 / slots_));
+      row.terms.push_back(nlp::linear(spent + i, -1.0));
+      if (i > 0) row.terms.push_back(nlp::linear(spent + i - 1, 1.0));
+      row.upper = 0.0;
+      problem_.add_row(std::move(row));
+    }
   };
   budget("source_budget", source_);
   budget("relay_budget", relay_);
@@ -96,21 +107,15 @@ void PowerProblem::add_objective() {
   }
 }
 
-// Inflow w[n] <= log2(1 + a u_s[n]) stays concave; each outflow v[n] >= tangent of the
+// Inflow log2(1 + a u_s[n]) stays concave; each outflow v[n] >= tangent of the
 // receiver's rate at the current relay power (an upper bound of the true rate).
 void PowerProblem::add_causality() {
   const std::vector<double> start = problem_.start();
   std::vector<double> inflow_rate(slots_, 0.0);
-  std::vector<int> inflow(slots_, -1);
-  problem_.begin_constraints("reception_rate");
+  std::vector<Expression> inflow(slots_);
   for (int n = 0; n + 1 < slots_; ++n) {
     inflow_rate[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
-    inflow[n] = problem_.add_variables("reception_rate", 1, -nlp::kInf, nlp::kInf, inflow_rate[n]);
-    nlp::Row row;
-    row.terms.push_back(nlp::linear(inflow[n], 1.0));
-    row.terms.push_back(nlp::power_rate(source_ + n, -1.0, relay_snr_[n]));
-    row.upper = 0.0;
-    problem_.add_row(std::move(row));
+    inflow[n].terms.push_back(nlp::power_rate(source_ + n, 1.0, relay_snr_[n]));
   }
   auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {
     std::vector<double> outflow_rate(slots_, 0.0);

@@ -120,24 +120,19 @@ void TrajectoryProblem::add_slacks() {
     add_slack_block("eve" + std::to_string(k), GroundLink(scenario_.eves[k], scenario_.altitude_m), eve_slack_[k]);
 }
 
-// w[n] <= R_r^lb(q[n]) (lb_a): w + (-slope) |q - a|^2 <= value - slope z0.
+// R_r^lb(q[n]) (lb_a) = value + slope (|q - a|^2 - z0): concave, as the chains need.
 void TrajectoryProblem::add_reception_rates() {
   const double g0 = scenario_.ref_snr();
   const LinkKm alice(GroundLink(scenario_.alice, scenario_.altitude_m));
-  reception_.assign(slots_, -1);
-  problem_.begin_constraints("reception_rate");
+  reception_.assign(slots_, Expression{});
   for (int n = 0; n + 1 < slots_; ++n) {
     const double gs = snr_km2(current_.source_power_w[n], g0);
     if (gs <= 0.0) continue;
     const Vec2 ql = current_.position(n) / kMetresPerUnit;
     const double z0 = (ql - alice.xy).squaredNorm();
     const Tangent tr = rate_tangent(gs, alice.a, z0);
-    reception_[n] = problem_.add_variables("reception_rate", 1, -nlp::kInf, nlp::kInf, tr.value);
-    nlp::Row row;
-    row.terms.push_back(nlp::linear(reception_[n], 1.0));
-    row.terms.push_back(nlp::sq_dist(x_ + n, y_ + n, -tr.slope, alice.xy.x(), alice.xy.y()));
-    row.upper = tr.value - tr.slope * z0;
-    problem_.add_row(std::move(row));
+    reception_[n].terms.push_back(nlp::sq_dist(x_ + n, y_ + n, tr.slope, alice.xy.x(), alice.xy.y()));
+    reception_[n].constant = tr.value - tr.slope * z0;
   }
 }
 

@@ -1,9 +1,10 @@
 // Information causality as a linear running buffer, so the Jacobian has O(N) nonzeros:
 //   beta[0] = 0,  beta[n] <= beta[n-1] + inflow[n-1] - outflow[n],  beta[n] >= 0,  n = 1..N-1
 // is feasible exactly when sum_{i=2..n} R_x[i] <= sum_{i=1..n-1} R_r[i] for every n (paper's
-// (P1a)/(P1b)). inflow/outflow are variables: each problem bounds them by the concave reception
-// rate (hypograph) and the convex outflow rate (epigraph) in rows of their own, which keeps every
-// nonlinear row local to one slot and the chain itself linear.
+// (P1a)/(P1b)). The inflow is a concave expression written into each row (a free rate variable
+// in its place has a zero KKT diagonal, and MUMPS then delays pivots along the whole chain:
+// seconds per solve); the outflow is a variable bounded below by the convex receiver rate in a
+// row of its own.
 #pragma once
 
 #include <string>
@@ -13,9 +14,16 @@
 
 namespace uav_relay_planner {
 
-// inflow[n] / outflow[n]: variable index for slot n, or -1 where that rate is identically 0.
-// start_buffer[n] (n = 0..N-1) is the initial guess for beta[n]. Returns the index of beta[1].
-int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<int>& inflow,
+// sum(terms) + constant.
+struct Expression {
+  std::vector<nlp::Term> terms;
+  double constant = 0.0;
+};
+
+// inflow[n]: the relay's reception rate in slot n (concave); outflow[n]: variable index of the
+// receiver's rate in slot n, or -1 where it is identically 0. start_buffer[n] (n = 0..N-1) is the
+// initial guess for beta[n]. Returns the index of beta[1].
+int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<Expression>& inflow,
                         const std::vector<int>& outflow, const std::vector<double>& start_buffer);
 
 // True running buffer of a plan's rates, clipped at 0 (the start guess for beta).

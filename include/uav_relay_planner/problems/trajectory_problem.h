@@ -1,6 +1,6 @@
 // The paper's convex trajectory subproblem (convex_approx) around the current trajectory, powers
-// fixed: variables q[n] (km), slacks eps[n] (Bob) and tau_k[n] (each Eve) in km^2, the relay's
-// reception rate (hypograph of (lb_a)), each receiver's rate (epigraph in its slack), the
+// fixed: variables q[n] (km), slacks eps[n] (Bob) and tau_k[n] (each Eve) in km^2, each
+// receiver's rate (epigraph in its slack), the
 // epigraph t[n] of max_k R_e,k when K > 1, and one linear causality buffer per receiver. Bounds (lb_a), (lb_b),
 // (lb2_a), (lb2_b) are global, so every solution is feasible for the true problem and its true
 // secrecy rate is at least the subproblem optimum, which is at least the current rate.
@@ -10,6 +10,7 @@
 
 #include "uav_relay_planner/nlp/problem.h"
 #include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/problems/causality_block.h"
 #include "uav_relay_planner/scenario.h"
 
 namespace uav_relay_planner {
@@ -39,7 +40,7 @@ class TrajectoryProblem {
   int x_ = 0, y_ = 0;               // first x and y variable
   std::vector<int> bob_slack_;      // eps[n] variable or -1 where the relay is silent
   std::vector<std::vector<int>> eve_slack_;  // [k][n]
-  std::vector<int> reception_;      // relay's reception rate w[n] <= R_r^lb, or -1
+  std::vector<Expression> reception_;  // R_r^lb(q[n]), empty where the source is silent
   std::vector<int> bob_rate_;       // v[n] >= R_b(eps[n]), or -1
   std::vector<std::vector<int>> eve_rate_;  // [k][n]: v >= R_e,k(tau_k[n]), or -1
 };
