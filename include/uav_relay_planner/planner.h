@@ -12,6 +12,8 @@ enum class PlanMode {
   kAlternating,  // "ao": power DC and trajectory SCP in turn (paper Algorithm 1)
   kTrajectory,   // "trajectory": SCP with the equal initial power kept (paper Sec. V-A)
   kPower,        // "power": DC power allocation on the initial trajectory
+  kStatic,       // "static": best fixed hover point, DC power there (baseline; ignores start/end)
+  kFerry,        // "ferry": hover over Alice, fly to Bob, hover over Bob (baseline; ignores start/end)
 };
 
 std::string to_string(PlanMode mode);

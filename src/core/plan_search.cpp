@@ -1,5 +1,6 @@
 #include "uav_relay_planner/plan_search.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "uav_relay_planner/initial_plan.h"
@@ -152,6 +153,8 @@ SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
   if (failed_subproblems_ > 0)
     result_.message += "; " + std::to_string(failed_subproblems_) + " subproblem(s) failed, last: " + last_failure_;
   result_.solve_time_s = elapsed_s();
+  result_.iterations = 0;
+  for (const IterateRecord& r : result_.history) result_.iterations = std::max(result_.iterations, r.outer);
   return result_;
 }
 

@@ -1,5 +1,6 @@
 #include "uav_relay_planner/planner.h"
 
+#include "uav_relay_planner/baselines.h"
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/plan_search.h"
 
@@ -64,6 +65,9 @@ SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
   validate(scenario);
+  validate(options);
+  if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
+  if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   return plan_relay_from(scenario, options, mode, initial_plan(scenario), progress);
 }
 
@@ -77,6 +81,8 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
     case PlanMode::kTrajectory: return run_single_stage(search, Stage::kTrajectory, options);
     case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
     case PlanMode::kAlternating: break;
+    case PlanMode::kStatic:
+    case PlanMode::kFerry: throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
   }
   return run_alternating(search, options);
 }

@@ -55,6 +55,8 @@ std::string to_string(PlanMode mode) {
     case PlanMode::kAlternating: return "ao";
     case PlanMode::kTrajectory: return "trajectory";
     case PlanMode::kPower: return "power";
+    case PlanMode::kStatic: return "static";
+    case PlanMode::kFerry: return "ferry";
   }
   return "unknown";
 }
@@ -63,7 +65,9 @@ PlanMode parse_plan_mode(const std::string& name) {
   if (name == "ao") return PlanMode::kAlternating;
   if (name == "trajectory") return PlanMode::kTrajectory;
   if (name == "power") return PlanMode::kPower;
-  throw InputError("mode: unknown plan mode '" + name + "' (valid: ao, trajectory, power)");
+  if (name == "static") return PlanMode::kStatic;
+  if (name == "ferry") return PlanMode::kFerry;
+  throw InputError("mode: unknown plan mode '" + name + "' (valid: ao, trajectory, power, static, ferry)");
 }
 
 }  // namespace uav_relay_planner
