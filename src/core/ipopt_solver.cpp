@@ -183,6 +183,7 @@ NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIt
   opt.SetIntegerValue("mumps_permuting_scaling", 0);
   opt.SetIntegerValue("mumps_scaling", 0);
   opt.SetNumericValue("mumps_pivtol", 1e-8);
+  opt.SetIntegerValue("mumps_pivot_order", options.mumps_pivot_order);
   if (options.warm_start && warm) {
     opt.SetStringValue("warm_start_init_point", "yes");
     opt.SetNumericValue("warm_start_bound_push", 1e-9);
