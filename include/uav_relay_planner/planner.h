@@ -30,6 +30,7 @@ struct PlannerOptions {
   bool warm_start = true;               // seed Ipopt with the previous step's multipliers
   double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
   bool verbose = false;                 // progress line per iterate on stderr
+  bool keep_iterate_plans = false;      // copy every iterate's plan into SolveResult (figures)
 };
 
 // Throws InputError naming the option and the rule.

@@ -43,6 +43,7 @@ struct SolveResult {
   SolveStatus status = SolveStatus::kInfeasible;
   std::string message;                 // human-readable detail of the status
   std::vector<IterateRecord> history;  // first row = the initial plan
+  std::vector<Plan> iterate_plans;     // plan of each history row, if keep_iterate_plans
   int iterations = 0;                  // outer iterations completed
   int ipopt_iterations = 0;            // summed over all subproblems
   double solve_time_s = 0.0;

@@ -77,6 +77,20 @@ std::string format_plan_csv(const Scenario& scenario, const SolveResult& result)
   return out.str();
 }
 
+// One row per slot of every kept iterate (empty body unless keep_iterate_plans was set).
+std::string format_iterates_csv(const Scenario&, const SolveResult& result) {
+  std::ostringstream os;
+  os << "iterate,outer,inner,stage,n,x_m,y_m,source_power_w,relay_power_w\n";
+  for (size_t i = 0; i < result.iterate_plans.size() && i < result.history.size(); ++i) {
+    const Plan& p = result.iterate_plans[i];
+    const IterateRecord& h = result.history[i];
+    for (int n = 0; n < p.slots(); ++n)
+      os << i << ',' << h.outer << ',' << h.inner << ',' << h.stage << ',' << (n + 1) << ',' << csv_num(p.x_m[n]) << ','
+         << csv_num(p.y_m[n]) << ',' << csv_num(p.source_power_w[n]) << ',' << csv_num(p.relay_power_w[n]) << '\n';
+  }
+  return os.str();
+}
+
 std::string format_history_csv(const SolveResult& result) {
   std::ostringstream out;
   out << "outer,inner,stage,secrecy_rate_bits_per_hz,avg_secrecy_rate_bps_hz,max_violation,feasible,"
@@ -155,11 +169,12 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
   }
 
   // Format everything first: a throw here writes nothing.
-  const std::vector<std::pair<std::string, std::string>> files = {
+  std::vector<std::pair<std::string, std::string>> files = {
       {"plan.csv", format_plan_csv(scenario, result)},
       {"history.csv", format_history_csv(result)},
       {"summary.json", format_summary_json(scenario, result, mode_name)},
   };
+  if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
 
   // A final name taken by a directory would make a later rename fail after earlier ones had
   // succeeded: refuse up front so the output set is all or nothing.

@@ -71,6 +71,7 @@ void PlanSearch::record(const std::string& stage, int outer, int inner, int ipop
   r.ipopt_iterations = ipopt_iterations;
   r.elapsed_s = elapsed_s();
   result_.history.push_back(r);
+  if (options_.keep_iterate_plans) result_.iterate_plans.push_back(plan_);
   result_.ipopt_iterations += ipopt_iterations;
   if (progress_ && !progress_(r)) cancelled_ = true;
 }

@@ -26,18 +26,19 @@ volatile std::sig_atomic_t g_interrupted = 0;
 void on_sigint(int) { g_interrupted = 1; }
 
 const char* kUsage =
-    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power]\n"
-    "                  [--set key=value ...] [--quiet]\n"
+    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
+    "                  [--set key=value ...] [--quiet] [--save-iterates]\n"
     "\n"
     "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
     "\n"
     "  --config FILE   scenario YAML (see config/paper.yaml)\n"
     "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
     "  --mode MODE     ao (joint, default) | trajectory (equal power kept) | power (initial\n"
-    "                  trajectory kept)\n"
+    "                  trajectory kept) | static (best hover point) | ferry (data ferrying)\n"
     "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
     "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
     "  --quiet         no progress lines on stderr\n"
+    "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
     "  -h, --help      this help\n"
     "\n"
     "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
@@ -48,6 +49,7 @@ struct Args {
   std::string mode = "ao";
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool save_iterates = false;
   bool out_given = false;
 };
 
@@ -89,6 +91,8 @@ Args parse_args(int argc, char** argv) {
       a.overrides.push_back(take());
     } else if (arg == "--quiet" && !has_inline) {
       a.quiet = true;
+    } else if (arg == "--save-iterates" && !has_inline) {
+      a.save_iterates = true;
     } else {
       usage_error("unknown argument '" + std::string(argv[i]) + "'");
     }
@@ -148,6 +152,7 @@ int run(int argc, char** argv) {
   try {
     mode = urp::parse_plan_mode(args.mode);
     urp::load_scenario_file(args.config, scenario, options, args.overrides);
+    options.keep_iterate_plans = args.save_iterates;
     if (!args.out.empty()) {
       std::error_code ec;
       if (std::filesystem::exists(args.out, ec) && !std::filesystem::is_directory(args.out, ec)) {
