@@ -11,19 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "uav_relay_planner/format.h"
+
 namespace uav_relay_planner {
 namespace {
 
 namespace fs = std::filesystem;
 
 // Full precision; non-finite values as nan/inf/-inf (CSV) or null (JSON).
-std::string csv_num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
+std::string csv_num(double v) { return format_number(v, 17); }
 
 std::string json_num(double v) { return std::isfinite(v) ? csv_num(v) : "null"; }
 

@@ -5,18 +5,14 @@
 
 #include "uav_relay_planner/planner.h"
 
+#include "uav_relay_planner/format.h"
+
 namespace uav_relay_planner {
 namespace {
 
 constexpr int kMaxIterationCap = 100000;
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.10g", v);
-  return buf;
-}
+std::string num(double v) { return format_number(v); }
 
 void require_count(const std::string& name, int v) {
   if (v < 1 || v > kMaxIterationCap) {
