@@ -25,9 +25,10 @@ void expect_monotone_and_feasible(const SolveResult& r) {
   for (size_t i = 1; i < r.history.size(); ++i) {
     const IterateRecord& it = r.history[i];
     EXPECT_TRUE(it.feasible) << "iterate " << i << " (" << it.stage << ") violates by " << it.max_violation;
-    if (i >= 2)
+    if (i >= 2) {
       EXPECT_GE(it.secrecy_rate_bits_per_hz, r.history[i - 1].secrecy_rate_bits_per_hz - 1e-9)
           << "rate fell at iterate " << i << " (" << it.stage << ")";
+    }
   }
   EXPECT_TRUE(r.success()) << to_string(r.status) << ": " << r.message;
   EXPECT_TRUE(r.evaluation.feasible) << r.evaluation.violations.worst() << " = " << r.evaluation.max_violation;
@@ -78,8 +79,9 @@ TEST(PaperScenario, OptimisedTrajectoryBendsTowardAliceAndBobAndAwayFromEve) {
   EXPECT_LT(min_distance_m(r.plan, s.bob), min_distance_m(line, s.bob) - 50.0) << "does not approach Bob";
   // Where the UAV passes Eve's x, it is farther south than the straight line (Eve is north).
   for (int n = 0; n < r.plan.slots(); ++n) {
-    if (std::abs(r.plan.x_m[n] - s.eves[0].x()) < 50.0)
+    if (std::abs(r.plan.x_m[n] - s.eves[0].x()) < 50.0) {
       EXPECT_LT(r.plan.y_m[n], -100.0) << "slot " << n << " passes Eve at y = " << r.plan.y_m[n];
+    }
   }
 }
 
@@ -117,13 +119,32 @@ TEST(Eavesdroppers, ASecondEveElsewhereLowersTheOptimum) {
   EXPECT_TRUE(b.evaluation.feasible);
 }
 
+TEST(PaperScenario, FreeEndpointAlternatingBeatsStaticRelayAndDataFerrying) {
+  Scenario s = paper(2.0);
+  s.start.reset();
+  s.end.reset();
+  const SolveResult ao = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating);
+  const SolveResult fixed_point = plan_relay(s, PlannerOptions{}, PlanMode::kStatic);
+  const SolveResult ferry = plan_relay(s, PlannerOptions{}, PlanMode::kFerry);
+  ASSERT_TRUE(ao.success() && fixed_point.success() && ferry.success())
+      << ao.message << " / " << fixed_point.message << " / " << ferry.message;
+  EXPECT_GT(ao.evaluation.avg_secrecy_rate_bps_hz, fixed_point.evaluation.avg_secrecy_rate_bps_hz)
+      << "Fig. 3, first observation: mobile relaying beats static relaying";
+  EXPECT_GT(ao.evaluation.avg_secrecy_rate_bps_hz, ferry.evaluation.avg_secrecy_rate_bps_hz)
+      << "Fig. 3, third observation: AO beats data ferrying";
+  EXPECT_TRUE(evaluate(s, fixed_point.plan).feasible && evaluate(s, ferry.plan).feasible);
+}
+
 TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
   PlannerOptions options;
   options.ipopt_max_iterations = 1;
   for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating}) {
     const SolveResult r = plan_relay(paper(4.0), options, mode);
-    if (r.success()) EXPECT_TRUE(evaluate(paper(4.0), r.plan).feasible) << to_string(mode);
-    else EXPECT_EQ(r.status, SolveStatus::kInfeasible) << to_string(mode) << ": " << r.message;
+    if (r.success()) {
+      EXPECT_TRUE(evaluate(paper(4.0), r.plan).feasible) << to_string(mode);
+    } else {
+      EXPECT_EQ(r.status, SolveStatus::kInfeasible) << to_string(mode) << ": " << r.message;
+    }
   }
 }
 
@@ -133,7 +154,9 @@ TEST(SolverTrouble, TimeLimitReturnsTheBestFeasiblePlanSoFar) {
   const SolveResult r = plan_relay(paper(1.0), options, PlanMode::kAlternating);
   EXPECT_TRUE(r.status == SolveStatus::kTimeLimit || r.status == SolveStatus::kInfeasible) << to_string(r.status);
   EXPECT_LT(r.solve_time_s, 5.0) << "the time limit was not honoured";
-  if (r.success()) EXPECT_TRUE(evaluate(paper(1.0), r.plan).feasible);
+  if (r.success()) {
+    EXPECT_TRUE(evaluate(paper(1.0), r.plan).feasible);
+  }
 }
 
 TEST(SolverTrouble, CancellingFromTheProgressCallbackStopsTheSolve) {
