@@ -15,10 +15,11 @@ add_compile_options(-Wall -Wextra)
 # ---------------------------------------------------------------------------------------------
 # Dependencies
 # ---------------------------------------------------------------------------------------------
-# ROS: the core library and the CLI need only catkin. When the ROS nodes arrive, extend this to
-#   find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs nav_msgs
-#                visualization_msgs tf2_ros message_generation actionlib actionlib_msgs ...)
-find_package(catkin REQUIRED)
+# ROS: the core library and the CLI need none of these; the ROS targets below (messages, nodes,
+# the uav_relay_planner_ros library and the rostests) do.
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros
+  actionlib actionlib_msgs message_generation)
 
 find_package(Eigen3 REQUIRED)      # /usr/share/eigen3/cmake, target Eigen3::Eigen
 find_package(yaml-cpp REQUIRED)    # imported target yaml-cpp
@@ -33,22 +34,31 @@ list(REMOVE_ITEM UAV_RELAY_OMPL_INCLUDE_DIRS /usr/include)
 list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 
 # ---------------------------------------------------------------------------------------------
-# ROS interfaces (placeholder for a later issue)
+# ROS interfaces
 # ---------------------------------------------------------------------------------------------
-# add_message_files(DIRECTORY msg FILES ...)
-# add_service_files(DIRECTORY srv FILES ...)
-# add_action_files(DIRECTORY action FILES ...)
-# generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
+add_message_files(DIRECTORY msg FILES Obstacle.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
+add_service_files(DIRECTORY srv FILES PlanRelay.srv)
+add_action_files(DIRECTORY action FILES PlanRelay.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
 # ---------------------------------------------------------------------------------------------
 # catkin package
 # ---------------------------------------------------------------------------------------------
-# When the ROS nodes arrive add: CATKIN_DEPENDS roscpp message_runtime ...
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES uav_relay_planner_core
+  LIBRARIES uav_relay_planner_core uav_relay_planner_ros
+  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros
+                 actionlib actionlib_msgs
   DEPENDS EIGEN3
 )
+
+# catkin's include dirs hold /usr/include on Debian; as an -I path it breaks #include_next of the
+# C library headers (see OMPL above), so drop it. The generated message headers are in the devel
+# space. Only the ROS targets get these: the core library stays ROS-free.
+set(UAV_RELAY_ROS_INCLUDE_DIRS ${catkin_INCLUDE_DIRS})
+list(REMOVE_ITEM UAV_RELAY_ROS_INCLUDE_DIRS /usr/include)
+list(REMOVE_DUPLICATES UAV_RELAY_ROS_INCLUDE_DIRS)
+set(UAV_RELAY_MSG_INCLUDE_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
 # Core library: the model, the evaluator, the solvers, YAML and output I/O. No ROS in it.
@@ -91,10 +101,22 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# ROS nodes (placeholder for a later issue): src/ros/*.cpp, linking uav_relay_planner_core and
-# ${catkin_LIBRARIES}, with add_dependencies(<node> ${${PROJECT_NAME}_EXPORTED_TARGETS}
-# ${catkin_EXPORTED_TARGETS}) for the generated messages; append them to UAV_RELAY_EXECUTABLES.
+# ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp)
+target_include_directories(uav_relay_planner_ros PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${UAV_RELAY_MSG_INCLUDE_DIR}>)
+target_include_directories(uav_relay_planner_ros SYSTEM PUBLIC ${UAV_RELAY_ROS_INCLUDE_DIRS})
+target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
+add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+
+foreach(_node planner_node relay_sim_node demo_client)
+  add_executable(${_node} src/ros/${_node}.cpp)
+  target_link_libraries(${_node} uav_relay_planner_ros)
+  add_dependencies(${_node} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  list(APPEND UAV_RELAY_EXECUTABLES ${_node})
+endforeach()
 
 # ---------------------------------------------------------------------------------------------
 # Tests
@@ -113,16 +135,34 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endif()
 
-  # ROS integration tests (placeholder for a later issue):
-  #   find_package(rostest REQUIRED)
-  #   add_rostest_gtest(<name> test/ros/<name>.test test/ros/<name>.cpp)
-  # Their XML lands in test_results/ as well, and scripts/test counts it.
+  # ROS unit tests without a master: conversions and the parameter loader.
+  catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET ros_unit_tests)
+    target_link_libraries(ros_unit_tests uav_relay_planner_ros GTest::gtest_main)
+    target_compile_definitions(ros_unit_tests PRIVATE
+      UAV_RELAY_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
+
+  # ROS integration tests (rostest): each .test starts a master, the nodes and one test client.
+  # Their XML lands in test_results/ as well, and scripts/test counts it. Every <test> has a
+  # time-limit, so nothing hangs.
+  find_package(rostest REQUIRED)
+  foreach(_t planner_service planner_action relay_sim)
+    add_rostest_gtest(${_t}_test test/ros/${_t}.test test/ros/test_${_t}.cpp)
+    target_link_libraries(${_t}_test uav_relay_planner_ros GTest::gtest)
+    target_compile_definitions(${_t}_test PRIVATE
+      UAV_RELAY_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(${_t}_test ${${PROJECT_NAME}_EXPORTED_TARGETS} planner_node relay_sim_node)
+  endforeach()
+  # Python client: the README's rosservice call, and planner_node refusing bad parameters.
+  add_rostest(test/ros/readme_example.test DEPENDENCIES planner_node)
 endif()
 
 # ---------------------------------------------------------------------------------------------
 # Install
 # ---------------------------------------------------------------------------------------------
-install(TARGETS uav_relay_planner_core
+install(TARGETS uav_relay_planner_core uav_relay_planner_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

@@ -5,7 +5,8 @@
   <description>
     Secure UAV relay planner: joint power and trajectory design for physical-layer secrecy in a
     UAV-aided mobile relaying system (Wang, Chen, Li), generalised to several eavesdroppers.
-    A ROS-free core library (Eigen, Ipopt, OMPL, yaml-cpp), a command-line planner and tests.
+    A ROS-free core library (Eigen, Ipopt, OMPL, yaml-cpp), a command-line planner, ROS nodes
+    (planner service and action, a simulated relay on tf2), launch files and tests.
   </description>
 
   <maintainer email="dev@uav-relay-planner.org">uav_relay_planner developers</maintainer>
@@ -19,7 +20,23 @@
   <depend>coinor-libipopt-dev</depend>
   <depend>ompl</depend>
 
-  <!-- ROS dependencies (roscpp, message_generation, tf2, ...) are added with the ROS nodes. -->
+  <!-- ROS: messages, nodes, launch files. -->
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <exec_depend>roslaunch</exec_depend>
+  <!-- rviz is optional: only `roslaunch uav_relay_planner demo.launch rviz:=true` starts it. -->
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rosservice</test_depend>
 </package>

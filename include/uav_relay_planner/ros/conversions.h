@@ -1,0 +1,60 @@
+// ROS messages <-> the core's types (Scenario, PlannerOptions, Plan, SolveResult).
+#pragma once
+
+#include <geometry_msgs/Point.h>
+#include <nav_msgs/Path.h>
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/PlanIterate.h"
+#include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/PlanRelayAction.h"
+#include "uav_relay_planner/RelayPlan.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/ros/parameters.h"
+#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+namespace ros_bridge {
+
+// A validated planning job.
+struct PlanInput {
+  Scenario scenario;
+  PlannerOptions options;
+  PlanMode mode = PlanMode::kAlternating;
+};
+
+// Service request / action goal (same fields) -> a planning job. Node positions come from the
+// request; a scalar left at 0 (mode "") takes the default; start / end follow the free_* and
+// fixed_* flags, neither flag keeps the default. The result passes validate(Scenario) and
+// validate(PlannerOptions). Throws InputError naming the field on any bad input.
+PlanInput plan_input_from_request(const PlanRelayRequest& request, const NodeDefaults& defaults);
+PlanInput plan_input_from_goal(const PlanRelayGoal& goal, const NodeDefaults& defaults);
+
+geometry_msgs::Point to_point(const Vec3& v);
+geometry_msgs::Point to_point(double x, double y, double z);
+Vec3 to_vec3(const geometry_msgs::Point& p);
+
+// A solve result -> RelayPlan (scenario, schedule, evaluation, status).
+RelayPlan to_plan_msg(const Scenario& scenario, const SolveResult& result, PlanMode mode,
+                      const std::string& frame_id, const ros::Time& stamp);
+PlanIterate to_msg(const IterateRecord& record);
+std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history);
+
+// RelayPlan -> the core's types, e.g. to re-evaluate a received plan. Throws InputError when the
+// per-slot arrays disagree in length.
+Scenario scenario_from_msg(const RelayPlan& plan);
+Plan plan_from_msg(const RelayPlan& plan);
+
+// The UAV path (one pose per slot, stamped plan stamp + slot midpoint, heading along the motion).
+nav_msgs::Path to_path_msg(const RelayPlan& plan);
+// Alice, Bob, the eves, start / end and the trajectory coloured by relay power (blue = 0, red =
+// the plan's largest relay power). Starts with a DELETEALL so older markers disappear.
+visualization_msgs::MarkerArray to_marker_array(const RelayPlan& plan);
+
+}  // namespace ros_bridge
+}  // namespace uav_relay_planner

@@ -1,0 +1,43 @@
+# A secure relay plan: the UAV position and the powers in every slot, with its evaluation and the
+# scenario it was planned for. Slot n (0-based; the paper's slot n+1) is centred at
+# t = (n + 0.5) * slot_s after the mission start.
+std_msgs/Header header             # frame_id: the world frame; stamp: when the plan was made
+string mode                        # ao | trajectory | power
+
+# The scenario.
+geometry_msgs/Point alice          # source [m]
+geometry_msgs/Point bob            # legitimate receiver [m]
+geometry_msgs/Point[] eves         # eavesdroppers [m]
+float64 altitude_m                 # UAV flight altitude [m]
+float64 horizon_s                  # mission length T [s]
+float64 slot_s                     # slot length [s]; N = positions.size()
+float64 max_speed_mps              # UAV speed limit [m/s]
+bool fixed_start                   # the UAV's initial point is fixed at start (x, y)
+geometry_msgs/Point start
+bool fixed_end                     # the UAV's final point is fixed at end (x, y)
+geometry_msgs/Point end
+float64 source_power_dbm           # average power budgets [dBm]
+float64 relay_power_dbm
+float64 ref_snr_db                 # beta0 / sigma^2 at 1 m with power in W [dB]
+float64 bandwidth_hz               # only to report secrecy bits; 0 = none
+
+# The schedule, one entry per slot.
+geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)
+float64[] source_power_w           # Alice's transmit power [W] (0 in the last slot)
+float64[] relay_power_w            # the relay's transmit power [W] (0 in the first slot)
+float64[] rate_relay               # Alice -> relay rate [bits/s/Hz]
+float64[] rate_bob                 # relay -> Bob rate [bits/s/Hz]
+float64[] rate_eve                 # relay -> strongest eavesdropper rate [bits/s/Hz]
+
+# Its evaluation and how it was found.
+float64 avg_secrecy_rate_bps_hz    # average secrecy rate [bits/s/Hz]
+float64 secrecy_rate_bits_per_hz   # sum over the slots [bits/Hz]
+float64 secrecy_bits               # avg * bandwidth * T; 0 without a bandwidth
+bool feasible                      # every constraint holds (evaluator tolerance 1e-6)
+float64 max_violation              # scaled worst constraint violation (see evaluator.h)
+string worst_constraint            # the worst constraint family, "" when nothing is violated
+string status                      # converged | max_iterations | time_limit | solver_failure | cancelled | infeasible
+string status_message              # detail of the status
+int32 iterations                   # outer iterations completed
+int32 ipopt_iterations             # summed over all subproblems
+float64 solve_time_s

@@ -1,0 +1,173 @@
+// rostest client for relay_sim_node (relay_sim.test): tf world -> uav in replay time, the static
+// frames of the ground nodes, RelayState, and a new plan replacing the running one.
+#include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/ros/conversions.h"
+
+namespace urp = uav_relay_planner;
+namespace rb = uav_relay_planner::ros_bridge;
+
+namespace {
+
+struct States {
+  std::mutex mutex;
+  std::vector<urp::RelayState> all;
+  void add(const urp::RelayState::ConstPtr& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    all.push_back(*s);
+  }
+  // States of the plan stamped `stamp`, received so far.
+  std::vector<urp::RelayState> of(const ros::Time& stamp) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::vector<urp::RelayState> out;
+    for (const auto& s : all) {
+      if (s.plan_stamp == stamp) out.push_back(s);
+    }
+    return out;
+  }
+};
+
+// Independent of the node's code: slot n sits at its midpoint (n + 0.5) * slot_s; linear between.
+geometry_msgs::Point expected_position(const urp::RelayPlan& p, double t) {
+  const int n = static_cast<int>(p.positions.size());
+  const double u = t / p.slot_s - 0.5;
+  if (u <= 0) return p.positions.front();
+  if (u >= n - 1) return p.positions.back();
+  const int i = static_cast<int>(u);
+  const double f = u - i;
+  geometry_msgs::Point q;
+  q.x = (1 - f) * p.positions[i].x + f * p.positions[i + 1].x;
+  q.y = (1 - f) * p.positions[i].y + f * p.positions[i + 1].y;
+  q.z = (1 - f) * p.positions[i].z + f * p.positions[i + 1].z;
+  return q;
+}
+
+urp::PlanRelay::Response plan(const std::vector<geometry_msgs::Point>& eves) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::PlanRelay srv;
+  srv.request.alice = rb::to_point(0, 0, 0);
+  srv.request.bob = rb::to_point(2000, 0, 0);
+  srv.request.eves = eves;
+  srv.request.slot_s = 4.0;  // N = 25, T = 100 s: 5 s of replay at 20x
+  srv.request.mode = "trajectory";
+  EXPECT_TRUE(client.call(srv));
+  return srv.response;
+}
+
+std::vector<urp::RelayState> wait_for_states(States& states, const ros::Time& stamp, std::size_t count,
+                                             double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  std::vector<urp::RelayState> got;
+  while ((got = states.of(stamp)).size() < count && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  return got;
+}
+
+void expect_static_frame(tf2_ros::Buffer& buffer, const std::string& frame, const geometry_msgs::Point& at) {
+  std::string error;
+  ASSERT_TRUE(buffer.canTransform("world", frame, ros::Time(0), ros::Duration(5.0), &error)) << frame << ": " << error;
+  const geometry_msgs::TransformStamped t = buffer.lookupTransform("world", frame, ros::Time(0));
+  EXPECT_DOUBLE_EQ(t.transform.translation.x, at.x) << frame;
+  EXPECT_DOUBLE_EQ(t.transform.translation.y, at.y) << frame;
+  EXPECT_DOUBLE_EQ(t.transform.translation.z, at.z) << frame;
+}
+
+}  // namespace
+
+TEST(RelaySim, TfFollowsThePlanInReplayTime) {
+  ros::NodeHandle nh;
+  tf2_ros::Buffer buffer(ros::Duration(60.0));
+  tf2_ros::TransformListener listener(buffer);
+  States states;
+  ros::Subscriber sub = nh.subscribe<urp::RelayState>("/relay_sim/state", 100, [&](const urp::RelayState::ConstPtr& s) {
+    states.add(s);
+  });
+
+  const urp::PlanRelay::Response res = plan({rb::to_point(1000, 100, 0)});
+  ASSERT_TRUE(res.success) << res.message;
+  const urp::RelayPlan& p = res.plan;
+  ASSERT_EQ(p.positions.size(), 25u);
+
+  // 1.5 s of replay at 20x: 30 s of the mission, passing several slot midpoints.
+  ros::WallDuration(1.5).sleep();
+  const std::vector<urp::RelayState> got = wait_for_states(states, p.header.stamp, 20, 10.0);
+  ASSERT_GE(got.size(), 20u) << "too few RelayState messages for the plan";
+
+  int checked = 0;
+  double last_t = -1.0;
+  for (const auto& s : got) {
+    EXPECT_GE(s.t_s, last_t) << "replay time went backwards";
+    last_t = s.t_s;
+    EXPECT_EQ(s.slots, 25);
+    EXPECT_EQ(s.slot, std::min(24, static_cast<int>(std::floor(s.t_s / p.slot_s))));
+    const geometry_msgs::Point want = expected_position(p, s.t_s);
+    EXPECT_NEAR(s.position.x, want.x, 1e-6);
+    EXPECT_NEAR(s.position.y, want.y, 1e-6);
+    EXPECT_DOUBLE_EQ(s.relay_power_w, p.relay_power_w[s.slot]);
+    EXPECT_DOUBLE_EQ(s.rate_bob, p.rate_bob[s.slot]);
+    // The transform stamped with the state's stamp is the plan's position at the state's t.
+    std::string error;
+    if (!buffer.canTransform("world", "uav", s.header.stamp, ros::Duration(1.0), &error)) {
+      ADD_FAILURE() << "no world -> uav at " << s.header.stamp << ": " << error;
+      continue;
+    }
+    const geometry_msgs::TransformStamped t = buffer.lookupTransform("world", "uav", s.header.stamp);
+    EXPECT_NEAR(t.transform.translation.x, want.x, 1e-6) << "t = " << s.t_s;
+    EXPECT_NEAR(t.transform.translation.y, want.y, 1e-6) << "t = " << s.t_s;
+    EXPECT_NEAR(t.transform.translation.z, 100.0, 1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_GT(last_t, 2 * p.slot_s) << "the replay does not advance";
+
+  expect_static_frame(buffer, "alice", p.alice);
+  expect_static_frame(buffer, "bob", p.bob);
+  expect_static_frame(buffer, "eve_0", p.eves[0]);
+
+  // The replay ends: at 20x the 100 s mission takes 5 s; the last state holds the last slot.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(15.0);
+  bool finished = false;
+  while (!finished && ros::WallTime::now() < deadline) {
+    for (const auto& s : states.of(p.header.stamp)) finished = finished || s.finished;
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(finished) << "the replay did not finish";
+  const auto last = states.of(p.header.stamp).back();
+  EXPECT_DOUBLE_EQ(last.t_s, p.horizon_s);
+  EXPECT_EQ(last.slot, 24);
+  EXPECT_DOUBLE_EQ(last.position.x, p.positions.back().x);
+
+  // A new plan (two eves) replaces the running one: replay restarts, eve_1 appears.
+  const urp::PlanRelay::Response res2 = plan({rb::to_point(700, 150, 0), rb::to_point(1300, -150, 0)});
+  ASSERT_TRUE(res2.success) << res2.message;
+  const std::vector<urp::RelayState> got2 = wait_for_states(states, res2.plan.header.stamp, 5, 10.0);
+  ASSERT_GE(got2.size(), 5u);
+  EXPECT_LT(got2.front().t_s, 5.0 * 20.0 * 0.5) << "the new plan did not restart the replay";
+  EXPECT_FALSE(got2.front().finished);
+  expect_static_frame(buffer, "eve_0", res2.plan.eves[0]);
+  expect_static_frame(buffer, "eve_1", res2.plan.eves[1]);
+  for (const auto& s : got2) {
+    const geometry_msgs::Point want = expected_position(res2.plan, s.t_s);
+    EXPECT_NEAR(s.position.x, want.x, 1e-6);
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "relay_sim_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
