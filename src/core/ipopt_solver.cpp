@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace uav_relay_planner {
 namespace nlp {
@@ -162,7 +163,15 @@ std::string to_string(NlpStatus status) {
   return "unknown";
 }
 
+// Debian's Ipopt 3.11 factors with the sequential MUMPS, which keeps global state: two solves
+// at once in one process abort in DMUMPS_LOAD_INIT. Every solve in the process takes this lock.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIterate* warm) {
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, options, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& opt = *app->Options();

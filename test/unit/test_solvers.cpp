@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/planner.h"
@@ -165,6 +167,17 @@ TEST(SolverTrouble, CancellingFromTheProgressCallbackStopsTheSolve) {
                                    [&](const IterateRecord&) { return ++calls < 3; });
   EXPECT_EQ(calls, 3);
   EXPECT_TRUE(r.status == SolveStatus::kCancelled || r.status == SolveStatus::kInfeasible) << to_string(r.status);
+}
+
+TEST(Concurrency, FourThreadsPlanningAtOnceGetTheSameAnswerAsOne) {
+  const Scenario s = paper(4.0);
+  const double alone = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating).evaluation.avg_secrecy_rate_bps_hz;
+  std::vector<double> rates(4, 0.0);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i)
+    threads.emplace_back([&, i] { rates[i] = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating).evaluation.avg_secrecy_rate_bps_hz; });
+  for (std::thread& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(rates[i], alone) << "thread " << i;
 }
 
 }  // namespace
