@@ -29,7 +29,7 @@ MODE_STYLE = {  # label, colour, marker
     "ao": ("AO (proposed, Algorithm 2)", "tab:blue", "o"),
     "static": ("static relay (best hover point)", "tab:orange", "s"),
     "ferry": ("data ferrying", "tab:green", "^"),
-    "joint": ("joint NLP", "tab:red", "D"),
+    "joint": ("joint NLP from the AO plan (ours)", "tab:red", "D"),
 }
 
 
@@ -193,8 +193,7 @@ def fig3(runs, scenario, out, t_list, modes, slot_s):
     top = max([r["avg_secrecy_rate_bps_hz"] for r in table if math.isfinite(r["avg_secrecy_rate_bps_hz"])] + [0.1])
     ax.set_ylim(min(0.0, ax.get_ylim()[0]), 1.3 * top)  # head room for the legend
     ax.grid(True, alpha=0.3)
-    ax.set_title(f"Fig. 3: average secrecy rate vs T, free endpoints, slot {slot_s:g} s\n"
-                 "(joint NLP mode not implemented yet: not shown)", fontsize=11)
+    ax.set_title(f"Fig. 3: average secrecy rate vs T, free endpoints, slot {slot_s:g} s", fontsize=11)
     ax.legend(loc="upper left", fontsize=9, framealpha=0.95)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig3_rate_vs_T.png"), dpi=150)

@@ -13,7 +13,7 @@
 
 namespace uav_relay_planner {
 
-enum class Stage { kPower, kTrajectory };
+enum class Stage { kPower, kTrajectory, kJoint };
 
 enum class StepOutcome {
   kImproved,   // candidate accepted, rate rose by at least the relative tolerance
@@ -44,6 +44,7 @@ class PlanSearch {
   void record(const std::string& stage, int outer, int inner, int ipopt_iterations);
   bool accept(const Plan& candidate, Evaluation& candidate_eval) const;
   bool restore_feasibility(int outer);
+  void make_joint_candidate_feasible(Plan& candidate) const;
   nlp::IpoptOptions ipopt_options() const;
   double elapsed_s() const;
 
@@ -56,7 +57,7 @@ class PlanSearch {
   SolveResult result_;
   bool cancelled_ = false;
   PowerMask power_mask_;
-  nlp::NlpIterate warm_[2];  // last solution of the power and of the trajectory stage
+  nlp::NlpIterate warm_[3];  // last solution of each stage
   std::string last_failure_;  // what the last failed subproblem reported
   int failed_subproblems_ = 0;
 };

@@ -14,6 +14,7 @@ enum class PlanMode {
   kPower,        // "power": DC power allocation on the initial trajectory
   kStatic,       // "static": best fixed hover point, DC power there (baseline; ignores start/end)
   kFerry,        // "ferry": hover over Alice, fly to Bob, hover over Bob (baseline; ignores start/end)
+  kJoint,        // "joint": AO, then the full nonconvex problem (Ipopt) from the AO plan; the better wins
 };
 
 std::string to_string(PlanMode mode);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/problems/joint_problem.h"
 #include "uav_relay_planner/problems/power_problem.h"
 #include "uav_relay_planner/problems/trajectory_problem.h"
 
@@ -11,7 +12,14 @@ namespace uav_relay_planner {
 
 namespace {
 
-const char* stage_name(Stage stage) { return stage == Stage::kPower ? "power" : "trajectory"; }
+const char* stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::kPower: return "power";
+    case Stage::kTrajectory: return "trajectory";
+    case Stage::kJoint: return "joint";
+  }
+  return "unknown";
+}
 
 struct Candidate {
   Plan plan;
@@ -92,6 +100,15 @@ bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const
   return !evaluation_.feasible || candidate_eval.secrecy_rate_bits_per_hz >= evaluation_.secrecy_rate_bits_per_hz;
 }
 
+// Ipopt's own tolerance leaves the joint solution's causality violated by ~1e-6 relative:
+// scaling the relay power down by the least factor that restores it loses almost no rate.
+void PlanSearch::make_joint_candidate_feasible(Plan& candidate) const {
+  try {
+    if (!evaluate(scenario_, candidate).feasible) scale_relay_power_to_feasible(scenario_, candidate);
+  } catch (const InputError&) {  // non-finite values: accept() rejects the candidate
+  }
+}
+
 bool PlanSearch::restore_feasibility(int outer) {
   scale_relay_power_to_feasible(scenario_, plan_);
   evaluation_ = evaluate(scenario_, plan_);
@@ -108,9 +125,19 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // Measured at N = 200: PORD factors the power step's KKT systems 4x faster than the automatic
   // choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower) options.mumps_pivot_order = 4;
-  Candidate c = stage == Stage::kPower
-                    ? solve_subproblem<PowerProblem>(scenario_, plan_, options, warm_[0], power_mask_)
-                    : solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, warm_[1]);
+  Candidate c;
+  switch (stage) {
+    case Stage::kPower: c = solve_subproblem<PowerProblem>(scenario_, plan_, options, warm_[0], power_mask_); break;
+    case Stage::kTrajectory: c = solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, warm_[1]); break;
+    case Stage::kJoint:
+      // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash.
+      options.convex = false;
+      options.warm_start = false;
+      options.max_iterations = 3 * options.max_iterations;
+      c = solve_subproblem<JointProblem>(scenario_, plan_, options, warm_[2]);
+      make_joint_candidate_feasible(c.plan);
+      break;
+  }
   Evaluation candidate_eval;
   if (!accept(c.plan, candidate_eval)) {
     result_.ipopt_iterations += c.nlp.iterations;

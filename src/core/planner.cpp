@@ -1,5 +1,7 @@
 #include "uav_relay_planner/planner.h"
 
+#include <cstdio>
+
 #include "uav_relay_planner/baselines.h"
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/plan_search.h"
@@ -60,6 +62,21 @@ SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
   return finish(search, outcome, false);
 }
 
+// AO, then one joint NLP solve from its plan, kept only if feasible and better (PlanSearch).
+SolveResult run_joint(PlanSearch& search, const PlannerOptions& options) {
+  SolveResult ao = run_alternating(search, options);
+  if (!ao.success() || search.out_of_time()) return ao;
+  const double ao_rate = search.current_rate();
+  const int outer = ao.iterations + 1;
+  search.step(Stage::kJoint, outer, 1);
+  const double gain = search.current_rate() - ao_rate;
+  char note[160];
+  std::snprintf(note, sizeof note, "; joint NLP %s: %+.4g %% over AO (%.6g -> %.6g bits/Hz)",
+                gain > 0.0 ? "improved" : "kept the AO plan", 100.0 * gain / std::max(std::abs(ao_rate), 1e-12), ao_rate,
+                search.current_rate());
+  return search.finish(ao.status, ao.message + note);
+}
+
 }  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
@@ -81,6 +98,7 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
     case PlanMode::kTrajectory: return run_single_stage(search, Stage::kTrajectory, options);
     case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
     case PlanMode::kAlternating: break;
+    case PlanMode::kJoint: return run_joint(search, options);
     case PlanMode::kStatic:
     case PlanMode::kFerry: throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
   }

@@ -53,6 +53,7 @@ std::string to_string(PlanMode mode) {
     case PlanMode::kPower: return "power";
     case PlanMode::kStatic: return "static";
     case PlanMode::kFerry: return "ferry";
+    case PlanMode::kJoint: return "joint";
   }
   return "unknown";
 }
@@ -63,7 +64,8 @@ PlanMode parse_plan_mode(const std::string& name) {
   if (name == "power") return PlanMode::kPower;
   if (name == "static") return PlanMode::kStatic;
   if (name == "ferry") return PlanMode::kFerry;
-  throw InputError("mode: unknown plan mode '" + name + "' (valid: ao, trajectory, power, static, ferry)");
+  if (name == "joint") return PlanMode::kJoint;
+  throw InputError("mode: unknown plan mode '" + name + "' (valid: ao, trajectory, power, static, ferry, joint)");
 }
 
 }  // namespace uav_relay_planner

@@ -5,6 +5,7 @@
 
 #include "uav_relay_planner/channel.h"
 #include "uav_relay_planner/problems/causality_block.h"
+#include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace uav_relay_planner {
 
@@ -56,28 +57,10 @@ void PowerProblem::add_powers() {
   }
 }
 
-// (1/N) sum u <= 1 for each transmitter (paper (P1c)), as a running sum
-// spent[i] >= spent[i-1] + u[i]/N, spent[last] <= 1: a dense budget row made MUMPS refactor and
-// reallocate for seconds per solve, the chain keeps every row short.
+// Paper (P1c), one running-sum chain per transmitter.
 void PowerProblem::add_budgets() {
-  auto budget = [&](const std::string& name, int first) {
-    const int count = slots_ - 1;
-    const int spent = problem_.add_variables(name + ".spent", count, 0.0, 1.0, 0.0);
-    problem_.begin_constraints(name);
-    double running = 0.0;
-    for (int i = 0; i < count; ++i) {
-      running += problem_.start()[first + i] / slots_;
-      problem_.set_variable(spent + i, 0.0, 1.0, std::min(running, 1.0));
-      nlp::Row row;
-      row.terms.push_back(nlp::linear(first + i, 1.0 / slots_));
-      row.terms.push_back(nlp::linear(spent + i, -1.0));
-      if (i > 0) row.terms.push_back(nlp::linear(spent + i - 1, 1.0));
-      row.upper = 0.0;
-      problem_.add_row(std::move(row));
-    }
-  };
-  budget("source_budget", source_);
-  budget("relay_budget", relay_);
+  add_budget_chain(problem_, "source_budget", source_, slots_ - 1, slots_);
+  add_budget_chain(problem_, "relay_budget", relay_, slots_ - 1, slots_);
 }
 
 void PowerProblem::add_objective() {

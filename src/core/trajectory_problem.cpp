@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
 
 #include "uav_relay_planner/channel.h"
 #include "uav_relay_planner/problems/causality_block.h"
+#include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace uav_relay_planner {
 
@@ -44,56 +44,9 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
   add_causality();
 }
 
-// Each slot gets the box it can reach from the fixed endpoints (implied by mobility, so the
-// feasible set is unchanged), or the nodes' bounding box widened by the whole flight when both
-// ends are free: this keeps interior-point iterates from wandering kilometres away.
-void TrajectoryProblem::add_positions() {
-  x_ = problem_.add_variables("x_km", slots_, -nlp::kInf, nlp::kInf, 0.0);
-  y_ = problem_.add_variables("y_km", slots_, -nlp::kInf, nlp::kInf, 0.0);
-  const double step = scenario_.step_m();
-  Eigen::AlignedBox2d area;
-  for (const Vec3* node : {&scenario_.alice, &scenario_.bob}) area.extend(Vec2(node->x(), node->y()));
-  for (const Vec3& eve : scenario_.eves) area.extend(Vec2(eve.x(), eve.y()));
-  for (int n = 0; n < slots_; ++n) area.extend(current_.position(n));
-  const double margin = std::min(slots_ * step, 10.0 * (area.sizes().maxCoeff() + step));
-  for (int n = 0; n < slots_; ++n) {
-    Vec2 low = area.min() - Vec2::Constant(margin), high = area.max() + Vec2::Constant(margin);
-    auto clip = [&](const std::optional<Vec2>& anchor, int moves) {
-      if (!anchor) return;
-      low = low.cwiseMax(*anchor - Vec2::Constant(moves * step));
-      high = high.cwiseMin(*anchor + Vec2::Constant(moves * step));
-    };
-    clip(scenario_.start, n + 1);
-    clip(scenario_.end, slots_ - n);
-    const Vec2 q = current_.position(n);
-    problem_.set_variable(x_ + n, low.x() / kMetresPerUnit, high.x() / kMetresPerUnit, q.x() / kMetresPerUnit);
-    problem_.set_variable(y_ + n, low.y() / kMetresPerUnit, high.y() / kMetresPerUnit, q.y() / kMetresPerUnit);
-  }
-}
+void TrajectoryProblem::add_positions() { add_position_variables(problem_, scenario_, current_, x_, y_); }
 
-// Rows are |.|^2 / V^2 <= 1 so every mobility row has unit scale.
-void TrajectoryProblem::add_mobility() {
-  const double step = scenario_.step_m() / kMetresPerUnit;
-  const double inv_step_sq = 1.0 / (step * step);
-  problem_.begin_constraints("mobility");
-  for (int n = 0; n + 1 < slots_; ++n) {
-    nlp::Row row;
-    row.terms.push_back(nlp::sq_diff(x_ + n + 1, x_ + n, y_ + n + 1, y_ + n, inv_step_sq));
-    row.upper = 1.0;
-    problem_.add_row(std::move(row));
-  }
-  auto endpoint = [&](const char* name, const std::optional<Vec2>& point, int slot) {
-    if (!point) return;
-    problem_.begin_constraints(name);
-    nlp::Row row;
-    const Vec2 p = *point / kMetresPerUnit;
-    row.terms.push_back(nlp::sq_dist(x_ + slot, y_ + slot, inv_step_sq, p.x(), p.y()));
-    row.upper = 1.0;
-    problem_.add_row(std::move(row));
-  };
-  endpoint("start", scenario_.start, 0);
-  endpoint("end", scenario_.end, slots_ - 1);
-}
+void TrajectoryProblem::add_mobility() { add_mobility_rows(problem_, scenario_, x_, y_, slots_); }
 
 // slack[n] <= |q_l - p|^2 + 2 (q_l - p).(q - q_l)  (paper (lb2_a)/(lb2_b), constraints (ca_f)/(ca_g)).
 void TrajectoryProblem::add_slacks() {

@@ -137,10 +137,26 @@ TEST(PaperScenario, FreeEndpointAlternatingBeatsStaticRelayAndDataFerrying) {
   EXPECT_TRUE(evaluate(s, fixed_point.plan).feasible && evaluate(s, ferry.plan).feasible);
 }
 
+TEST(JointNlp, NeverEndsBelowItsAlternatingWarmStartAndPassesTheEvaluator) {
+  for (double horizon_s : {20.0, 60.0}) {
+    Scenario s = paper(1.0);
+    s.horizon_s = horizon_s;
+    s.start.reset();
+    s.end.reset();
+    const SolveResult ao = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating);
+    const SolveResult joint = plan_relay(s, PlannerOptions{}, PlanMode::kJoint);
+    ASSERT_TRUE(ao.success() && joint.success()) << ao.message << " / " << joint.message;
+    EXPECT_GE(joint.evaluation.secrecy_rate_bits_per_hz, ao.evaluation.secrecy_rate_bits_per_hz)
+        << "T = " << horizon_s << ": " << joint.message;
+    EXPECT_TRUE(evaluate(s, joint.plan).feasible) << "T = " << horizon_s;
+    EXPECT_EQ(joint.history.back().stage, "joint") << "the joint step should improve a short horizon: " << joint.message;
+  }
+}
+
 TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
   PlannerOptions options;
   options.ipopt_max_iterations = 1;
-  for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating}) {
+  for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating, PlanMode::kJoint}) {
     const SolveResult r = plan_relay(paper(4.0), options, mode);
     if (r.success()) {
       EXPECT_TRUE(evaluate(paper(4.0), r.plan).feasible) << to_string(mode);

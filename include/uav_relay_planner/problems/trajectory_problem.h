@@ -11,11 +11,10 @@
 #include "uav_relay_planner/nlp/problem.h"
 #include "uav_relay_planner/plan.h"
 #include "uav_relay_planner/problems/causality_block.h"
+#include "uav_relay_planner/problems/shared_blocks.h"
 #include "uav_relay_planner/scenario.h"
 
 namespace uav_relay_planner {
-
-constexpr double kMetresPerUnit = 1000.0;  // positions enter the NLP in km
 
 class TrajectoryProblem {
  public:

@@ -1,0 +1,114 @@
+#include "uav_relay_planner/problems/joint_problem.h"
+
+#include <algorithm>
+#include <string>
+
+#include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/problems/shared_blocks.h"
+
+namespace uav_relay_planner {
+
+namespace {
+
+// A link's rate as a term in (x, y, u): log2(1 + u P g0 / (A + |q - p|^2)), lengths in km,
+// power u in budget units P.
+nlp::Term rate_term(int x, int y, int u, double weight, const Vec3& node, const Scenario& s, double budget_w) {
+  const GroundLink link(node, s.altitude_m);
+  const double km2 = kMetresPerUnit * kMetresPerUnit;
+  return nlp::joint_rate(x, y, u, weight, budget_w * s.ref_snr() / km2, link.vertical_sq_m2 / km2,
+                         link.node_xy.x() / kMetresPerUnit, link.node_xy.y() / kMetresPerUnit);
+}
+
+}  // namespace
+
+JointProblem::JointProblem(const Scenario& scenario, const Plan& start)
+    : scenario_(scenario), start_(start), slots_(start.slots()) {
+  add_variables();
+  add_mobility();
+  add_budget_chain(problem_, "source_budget", source_, slots_ - 1, slots_);
+  add_budget_chain(problem_, "relay_budget", relay_, slots_ - 1, slots_);
+  add_objective_and_rates();
+}
+
+void JointProblem::add_variables() {
+  add_position_variables(problem_, scenario_, start_, x_, y_);
+  const double cap = slots_;
+  source_ = problem_.add_variables("source_power", slots_ - 1, 0.0, cap, 0.0);
+  relay_ = problem_.add_variables("relay_power", slots_ - 1, 0.0, cap, 0.0);
+  for (int n = 0; n + 1 < slots_; ++n)
+    problem_.start()[source_ + n] = std::clamp(start_.source_power_w[n] / scenario_.source_budget_w(), 0.0, cap);
+  for (int n = 1; n < slots_; ++n)
+    problem_.start()[relay_ + n - 1] = std::clamp(start_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, cap);
+}
+
+void JointProblem::add_mobility() { add_mobility_rows(problem_, scenario_, x_, y_, slots_); }
+
+// Objective (1/N) sum [R_b - max_k R_e,k] with the exact rates; each receiver's rate is a
+// variable v >= R(q, u) that also feeds its causality chain against the exact reception rate.
+void JointProblem::add_objective_and_rates() {
+  const Scenario& s = scenario_;
+  const double weight = 1.0 / slots_, pr = s.relay_budget_w();
+  const std::vector<double>& x0 = problem_.start();
+  std::vector<Expression> inflow(slots_);
+  std::vector<double> inflow_rate(slots_, 0.0);
+  for (int n = 0; n + 1 < slots_; ++n) {
+    inflow[n].terms.push_back(rate_term(x_ + n, y_ + n, source_ + n, 1.0, s.alice, s, s.source_budget_w()));
+    inflow_rate[n] = link_rate(start_.source_power_w[n], s.ref_snr(),
+                               GroundLink(s.alice, s.altitude_m).distance_sq_m2(start_.position(n)));
+  }
+  auto receiver_rates = [&](const std::string& name, const Vec3& node, std::vector<double>& start_rate) {
+    std::vector<int> rate(slots_, -1);
+    start_rate.assign(slots_, 0.0);
+    problem_.begin_constraints(name + ".rate");
+    for (int n = 1; n < slots_; ++n) {
+      start_rate[n] = link_rate(x0[relay_ + n - 1] * pr, s.ref_snr(),
+                                GroundLink(node, s.altitude_m).distance_sq_m2(start_.position(n)));
+      rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf, start_rate[n]);
+      nlp::Row row;
+      row.terms.push_back(rate_term(x_ + n, y_ + n, relay_ + n - 1, 1.0, node, s, pr));
+      row.terms.push_back(nlp::linear(rate[n], -1.0));
+      row.upper = 0.0;
+      problem_.add_row(std::move(row));
+    }
+    add_causality_chain(problem_, name, inflow, rate, running_buffer(inflow_rate, start_rate));
+    return rate;
+  };
+  std::vector<double> ignored;
+  receiver_rates("bob", s.bob, ignored);
+  std::vector<std::vector<int>> eve_rate;
+  std::vector<std::vector<double>> eve_start(s.eves.size());
+  for (size_t k = 0; k < s.eves.size(); ++k) eve_rate.push_back(receiver_rates("eve" + std::to_string(k), s.eves[k], eve_start[k]));
+
+  if (s.eves.size() > 1) problem_.begin_constraints("eve_max");
+  for (int n = 1; n < slots_; ++n) {
+    problem_.add_objective(rate_term(x_ + n, y_ + n, relay_ + n - 1, weight, s.bob, s, pr));
+    if (s.eves.size() == 1) {
+      problem_.add_objective(nlp::linear(eve_rate[0][n], -weight));
+      continue;
+    }
+    double worst = 0.0;
+    for (size_t k = 0; k < s.eves.size(); ++k) worst = std::max(worst, eve_start[k][n]);
+    const int t = problem_.add_variables("eve_max", 1, 0.0, nlp::kInf, worst);
+    problem_.add_objective(nlp::linear(t, -weight));
+    for (size_t k = 0; k < s.eves.size(); ++k) {
+      nlp::Row row;
+      row.terms.push_back(nlp::linear(eve_rate[k][n], 1.0));
+      row.terms.push_back(nlp::linear(t, -1.0));
+      row.upper = 0.0;
+      problem_.add_row(std::move(row));
+    }
+  }
+}
+
+Plan JointProblem::to_plan(const std::vector<double>& x) const {
+  Plan plan = start_;
+  for (int n = 0; n < slots_; ++n) {
+    plan.x_m[n] = x[x_ + n] * kMetresPerUnit;
+    plan.y_m[n] = x[y_ + n] * kMetresPerUnit;
+    plan.source_power_w[n] = n + 1 < slots_ ? std::max(0.0, x[source_ + n]) * scenario_.source_budget_w() : 0.0;
+    plan.relay_power_w[n] = n > 0 ? std::max(0.0, x[relay_ + n - 1]) * scenario_.relay_budget_w() : 0.0;
+  }
+  return plan;
+}
+
+}  // namespace uav_relay_planner
