@@ -1,6 +1,9 @@
 // Starting points: the paper's straight line with equal power, and making a plan feasible.
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include "uav_relay_planner/plan.h"
 #include "uav_relay_planner/scenario.h"
 
@@ -14,6 +17,16 @@ Plan straight_line_trajectory(const Scenario& scenario);
 void set_equal_power(const Scenario& scenario, Plan& plan);
 
 Plan initial_plan(const Scenario& scenario);
+
+// Constant speed along start -> waypoints -> end (fixed endpoints only), equal power; empty when
+// the path is longer than the UAV can fly in the horizon.
+std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Vec2>& waypoints);
+
+// Starting plans for multi-start, best guesses first: the straight line (initial_plan); with a
+// fixed endpoint a detour over Alice and Bob; with free endpoints a hover at the best static
+// point, the Alice -> Bob sweep offset away from the eavesdroppers, a path bent that way through
+// the middle, and the data-ferrying plan. At most `count`.
+std::vector<Plan> multi_start_plans(const Scenario& scenario, int count);
 
 // Largest scaling of the relay power (in [0, 1], by bisection) that makes causality hold; the
 // plan must otherwise be feasible. Returns the factor used.

@@ -29,6 +29,8 @@ struct PlannerOptions {
   double ipopt_tolerance = 1e-8;        // Ipopt tol for one subproblem
   int ipopt_print_level = 0;            // 0 = silent .. 12
   bool warm_start = true;               // seed Ipopt with the previous step's multipliers
+  int starts = 0;                       // initial plans to try, best kept (multi_start_plans);
+                                        // 0 = 2 with both endpoints free, else 1
   double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
   bool verbose = false;                 // progress line per iterate on stderr
   bool keep_iterate_plans = false;      // copy every iterate's plan into SolveResult (figures)

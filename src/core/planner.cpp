@@ -1,5 +1,6 @@
 #include "uav_relay_planner/planner.h"
 
+#include <chrono>
 #include <cstdio>
 
 #include "uav_relay_planner/baselines.h"
@@ -85,7 +86,32 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   validate(options);
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
-  return plan_relay_from(scenario, options, mode, initial_plan(scenario), progress);
+  // With free endpoints AO depends strongly on where it starts: try several, keep the best.
+  const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
+  const std::vector<Plan> starts = multi_start_plans(scenario, wanted);
+  if (starts.size() == 1) return plan_relay_from(scenario, options, mode, starts.front(), progress);
+  const auto began = std::chrono::steady_clock::now();
+  SolveResult best;
+  size_t best_index = 0, tried = 0;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    PlannerOptions remaining = options;
+    if (options.time_limit_s > 0.0) {
+      remaining.time_limit_s = options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      if (remaining.time_limit_s <= 0.0) break;
+    }
+    SolveResult r = plan_relay_from(scenario, remaining, mode, starts[i], progress);
+    ++tried;
+    const bool better = r.success() && (!best.success() || r.evaluation.secrecy_rate_bits_per_hz >
+                                                               best.evaluation.secrecy_rate_bits_per_hz);
+    if (tried == 1 || better) {
+      best = std::move(r);
+      best_index = i;
+    }
+    if (best.status == SolveStatus::kCancelled) break;
+  }
+  best.message += "; best of " + std::to_string(tried) + " starts (start " + std::to_string(best_index + 1) + ")";
+  best.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return best;
 }
 
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,

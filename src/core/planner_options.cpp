@@ -11,6 +11,7 @@ namespace uav_relay_planner {
 namespace {
 
 constexpr int kMaxIterationCap = 100000;
+constexpr int kMaxStarts = 16;
 
 std::string num(double v) { return format_number(v); }
 
@@ -35,6 +36,9 @@ void validate(const PlannerOptions& o) {
   require_count("inner_iterations_per_outer", o.inner_iterations_per_outer);
   require_tolerance("relative_tolerance", o.relative_tolerance);
   require_count("ipopt_max_iterations", o.ipopt_max_iterations);
+  if (o.starts < 0 || o.starts > kMaxStarts)
+    throw InputError("solver.starts: must be an integer in [0, " + std::to_string(kMaxStarts) + "], 0 = automatic (got " +
+                     std::to_string(o.starts) + ")");
   require_tolerance("ipopt_tolerance", o.ipopt_tolerance);
   if (o.ipopt_print_level < 0 || o.ipopt_print_level > 12) {
     throw InputError("solver.ipopt_print_level: must be an integer in [0, 12] (got " +

@@ -126,6 +126,7 @@ void read_solver(const YAML::Node& node, PlannerOptions& o) {
   h["ipopt_tolerance"] = [&](const YAML::Node& n) { o.ipopt_tolerance = read_double(n, p + "ipopt_tolerance"); };
   h["ipopt_print_level"] = [&](const YAML::Node& n) { o.ipopt_print_level = read_int(n, p + "ipopt_print_level"); };
   h["time_limit_s"] = [&](const YAML::Node& n) { o.time_limit_s = read_double(n, p + "time_limit_s"); };
+  h["starts"] = [&](const YAML::Node& n) { o.starts = read_int(n, p + "starts"); };
   h["warm_start"] = [&](const YAML::Node& n) { o.warm_start = read_bool(n, p + "warm_start"); };
   h["verbose"] = [&](const YAML::Node& n) { o.verbose = read_bool(n, p + "verbose"); };
   read_mapping(node, "solver", h);

@@ -27,7 +27,7 @@ void on_sigint(int) { g_interrupted = 1; }
 
 const char* kUsage =
     "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
-    "                  [--set key=value ...] [--quiet] [--save-iterates]\n"
+    "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
     "\n"
     "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
     "\n"
@@ -39,6 +39,8 @@ const char* kUsage =
     "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
     "  --quiet         no progress lines on stderr\n"
     "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
+    "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
+    "                  with both endpoints free, else 1)\n"
     "  -h, --help      this help\n"
     "\n"
     "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
@@ -89,6 +91,8 @@ Args parse_args(int argc, char** argv) {
       a.mode = take();
     } else if (arg == "--set") {
       a.overrides.push_back(take());
+    } else if (arg == "--starts") {
+      a.overrides.push_back("solver.starts=" + take());
     } else if (arg == "--quiet" && !has_inline) {
       a.quiet = true;
     } else if (arg == "--save-iterates" && !has_inline) {

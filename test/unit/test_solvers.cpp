@@ -153,6 +153,50 @@ TEST(JointNlp, NeverEndsBelowItsAlternatingWarmStartAndPassesTheEvaluator) {
   }
 }
 
+// Fig. 3 on 2 s slots: at every T, AO >= static and ferry, joint >= AO; the static relay beats
+// ferrying only where the trip barely fits, and ferrying gives 0 when it does not fit at all.
+TEST(PaperSweep, RateVersusHorizonKeepsThePapersOrderAtEveryT) {
+  for (double horizon_s : {20.0, 42.0, 60.0, 100.0, 160.0}) {
+    Scenario s = paper(2.0);
+    s.horizon_s = horizon_s;
+    s.start.reset();
+    s.end.reset();
+    const double ao = plan_relay(s, PlannerOptions{}, PlanMode::kAlternating).evaluation.avg_secrecy_rate_bps_hz;
+    const double joint = plan_relay(s, PlannerOptions{}, PlanMode::kJoint).evaluation.avg_secrecy_rate_bps_hz;
+    const SolveResult fixed_point = plan_relay(s, PlannerOptions{}, PlanMode::kStatic);
+    const SolveResult ferry = plan_relay(s, PlannerOptions{}, PlanMode::kFerry);
+    ASSERT_TRUE(fixed_point.success() && ferry.success()) << "T = " << horizon_s;
+    const double st = fixed_point.evaluation.avg_secrecy_rate_bps_hz, fe = ferry.evaluation.avg_secrecy_rate_bps_hz;
+    EXPECT_GE(ao, st) << "T = " << horizon_s;
+    EXPECT_GE(ao, fe) << "T = " << horizon_s;
+    EXPECT_GE(joint, ao - 1e-12) << "T = " << horizon_s;
+    if (horizon_s < 40.0) {
+      EXPECT_EQ(fe, 0.0) << "the 40 s trip does not fit in T = " << horizon_s;
+    }
+    if (horizon_s == 42.0) {
+      EXPECT_GT(st, fe) << "the trip barely fits: static should beat ferrying";
+    }
+    if (horizon_s >= 100.0) {
+      EXPECT_GT(fe, st) << "T = " << horizon_s;
+    }
+  }
+}
+
+TEST(MultiStart, TheBestOfSeveralStartsIsNeverBelowTheFirst) {
+  Scenario s = paper(2.0);
+  s.start.reset();
+  s.end.reset();
+  PlannerOptions one, three;
+  one.starts = 1;
+  three.starts = 3;
+  const SolveResult a = plan_relay(s, one, PlanMode::kAlternating);
+  const SolveResult b = plan_relay(s, three, PlanMode::kAlternating);
+  ASSERT_TRUE(a.success() && b.success());
+  EXPECT_GE(b.evaluation.secrecy_rate_bits_per_hz, a.evaluation.secrecy_rate_bits_per_hz);
+  EXPECT_NE(b.message.find("best of 3 starts"), std::string::npos) << b.message;
+  EXPECT_EQ(multi_start_plans(s, 3).size(), 3u);
+}
+
 TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
   PlannerOptions options;
   options.ipopt_max_iterations = 1;
