@@ -185,19 +185,20 @@ TEST(ScenarioIo, HoverPlan) {
 }
 
 TEST(ScenarioIo, PlanModeNames) {
-  for (auto m : {urp::PlanMode::kAlternating, urp::PlanMode::kTrajectory, urp::PlanMode::kPower}) {
+  for (auto m : {urp::PlanMode::kAlternating, urp::PlanMode::kTrajectory, urp::PlanMode::kPower, urp::PlanMode::kStatic,
+                 urp::PlanMode::kFerry, urp::PlanMode::kJoint}) {
     EXPECT_EQ(urp::parse_plan_mode(urp::to_string(m)), m);
   }
   EXPECT_EQ(urp::to_string(urp::PlanMode::kAlternating), "ao");
   EXPECT_EQ(urp::to_string(urp::PlanMode::kTrajectory), "trajectory");
   EXPECT_EQ(urp::to_string(urp::PlanMode::kPower), "power");
   try {
-    urp::parse_plan_mode("joint");
+    urp::parse_plan_mode("warp");
     FAIL() << "no error";
   } catch (const urp::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("mode"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("ao, trajectory, power"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("ao, trajectory, power, static, ferry, joint"), std::string::npos) << msg;
   }
 }
 
