@@ -27,5 +27,9 @@ mkdir -p "$WS"
 
 # Debian's ROS is under /usr; a pyenv/venv python3 on PATH lacks catkin_pkg.
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+# Every ROS node here talks over loopback: naming it localhost spares the tests and the demo a
+# dependency on the machine's hostname resolving (a fresh chroot's "vm" did not: rostests failed
+# with "Unable to contact my own server").
+export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
 JOBS=${UAV_RELAY_JOBS:-2}
 DEVEL_BIN="$WS/devel/lib/$PKG"
