@@ -37,8 +37,10 @@ class PlanSearch {
   double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
   bool out_of_time() const;       // time limit reached or cancelled
   bool cancelled() const { return cancelled_; }
-  const std::string& last_failure() const { return last_failure_; }
   SolveResult finish(SolveStatus status, const std::string& message);
+  // Maps a stage's last outcome to the run's status and message (`prefix`, if given, leads the
+  // message); `hit_cap` = the iteration cap ended a run that was still improving.
+  SolveResult finish(StepOutcome outcome, bool hit_cap, const std::string& prefix = "");
 
  private:
   void record(const std::string& stage, int outer, int inner, int ipopt_iterations);

@@ -173,6 +173,21 @@ StepOutcome PlanSearch::run_stage(Stage stage, int outer, int max_steps) {
   return outcome;
 }
 
+SolveResult PlanSearch::finish(StepOutcome outcome, bool hit_cap, const std::string& prefix) {
+  const std::string lead = prefix.empty() ? "" : prefix + "; ";
+  switch (outcome) {
+    case StepOutcome::kStopped:
+      return cancelled_ ? finish(SolveStatus::kCancelled, lead + "cancelled; best feasible plan returned")
+                        : finish(SolveStatus::kTimeLimit, lead + "time limit reached; best feasible plan returned");
+    case StepOutcome::kFailed:
+      return finish(SolveStatus::kSolverFailure, lead + "no feasible plan could be reached");
+    default:
+      break;
+  }
+  if (hit_cap) return finish(SolveStatus::kMaxIterations, lead + "iteration cap reached; best feasible plan returned");
+  return finish(SolveStatus::kConverged, lead + "converged");
+}
+
 SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
   if (!evaluation_.feasible) {
     status = SolveStatus::kInfeasible;

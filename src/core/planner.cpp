@@ -23,24 +23,9 @@ std::string to_string(SolveStatus status) {
 
 namespace {
 
-// Maps the last stage outcome to the run's status and message.
-SolveResult finish(PlanSearch& search, StepOutcome outcome, bool hit_cap) {
-  switch (outcome) {
-    case StepOutcome::kStopped:
-      return search.cancelled() ? search.finish(SolveStatus::kCancelled, "cancelled; best feasible plan returned")
-                                : search.finish(SolveStatus::kTimeLimit, "time limit reached; best feasible plan returned");
-    case StepOutcome::kFailed:
-      return search.finish(SolveStatus::kSolverFailure, "no feasible plan could be reached");
-    default:
-      break;
-  }
-  if (hit_cap) return search.finish(SolveStatus::kMaxIterations, "iteration cap reached; best feasible plan returned");
-  return search.finish(SolveStatus::kConverged, "converged");
-}
-
 SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptions& options) {
   const StepOutcome outcome = search.run_stage(stage, 1, options.max_inner_iterations);
-  return finish(search, outcome, outcome == StepOutcome::kImproved);
+  return search.finish(outcome, outcome == StepOutcome::kImproved);
 }
 
 // Paper Algorithm 1: power with the trajectory fixed, then trajectory with the power fixed.
@@ -56,11 +41,11 @@ SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
     const double gain = search.current_rate() - before;
     if (was_feasible && search.current_feasible() &&
         gain <= options.relative_tolerance * std::max(std::abs(before), 1e-9)) {
-      return finish(search, StepOutcome::kStalled, false);
+      return search.finish(StepOutcome::kStalled, false);
     }
-    if (outer == options.max_outer_iterations) return finish(search, StepOutcome::kStalled, true);
+    if (outer == options.max_outer_iterations) return search.finish(StepOutcome::kStalled, true);
   }
-  return finish(search, outcome, false);
+  return search.finish(outcome, false);
 }
 
 // AO, then one joint NLP solve from its plan, kept only if feasible and better (PlanSearch).

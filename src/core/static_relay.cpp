@@ -139,19 +139,7 @@ SolveResult run_power_stage(const Scenario& free_scenario, const PlannerOptions&
   search.set_power_mask(mask);
   search.start(initial);
   const StepOutcome outcome = search.run_stage(Stage::kPower, 1, options.max_inner_iterations);
-  switch (outcome) {
-    case StepOutcome::kStopped:
-      return search.cancelled()
-                 ? search.finish(SolveStatus::kCancelled, what + "; cancelled; best feasible plan returned")
-                 : search.finish(SolveStatus::kTimeLimit, what + "; time limit reached; best feasible plan returned");
-    case StepOutcome::kFailed:
-      return search.finish(SolveStatus::kSolverFailure, what + "; no feasible plan could be reached");
-    case StepOutcome::kImproved:
-      return search.finish(SolveStatus::kMaxIterations, what + "; iteration cap reached; best feasible plan returned");
-    case StepOutcome::kStalled:
-      break;
-  }
-  return search.finish(SolveStatus::kConverged, what + "; converged");
+  return search.finish(outcome, outcome == StepOutcome::kImproved, what);
 }
 
 }  // namespace detail
