@@ -1,5 +1,7 @@
 #include "uav_relay_planner/nlp/ipopt_solver.h"
 
+#include "uav_relay_planner/nlp/sparse_ldl.h"
+
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -187,12 +189,21 @@ NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIt
   opt.SetNumericValue("bound_relax_factor", kBoundRelaxFactor);
   opt.SetStringValue("hessian_approximation", "exact");
   opt.SetStringValue("derivative_test", options.derivative_test);
-  // Measured on the paper scenario: MC64 permuting/scaling and the default pivot tolerance made
-  // MUMPS reallocate and refactor repeatedly (10x slower) on these banded, well-scaled systems.
-  opt.SetIntegerValue("mumps_permuting_scaling", 0);
-  opt.SetIntegerValue("mumps_scaling", 0);
-  opt.SetNumericValue("mumps_pivtol", 1e-8);
-  opt.SetIntegerValue("mumps_pivot_order", options.mumps_pivot_order);
+  if (options.linear_solver == "ldl") {
+    install_sparse_ldl();
+    opt.SetStringValue("linear_solver", "ma27");  // served by sparse_ldl.cpp
+    opt.SetStringValue("linear_system_scaling", "none");
+    opt.SetNumericValue("ma27_la_init_factor", 1.0);  // the analysis asks for exactly what it needs
+    opt.SetNumericValue("ma27_liw_init_factor", 1.0);
+  } else {
+    opt.SetStringValue("linear_solver", "mumps");
+    // Measured on the paper scenario: MC64 permuting/scaling and the default pivot tolerance made
+    // MUMPS reallocate and refactor repeatedly (10x slower) on these banded, well-scaled systems.
+    opt.SetIntegerValue("mumps_permuting_scaling", 0);
+    opt.SetIntegerValue("mumps_scaling", 0);
+    opt.SetNumericValue("mumps_pivtol", 1e-8);
+    opt.SetIntegerValue("mumps_pivot_order", options.mumps_pivot_order);
+  }
   if (options.warm_start && warm) {
     opt.SetStringValue("warm_start_init_point", "yes");
     opt.SetNumericValue("warm_start_bound_push", 1e-9);

@@ -19,6 +19,8 @@ struct IpoptOptions {
   bool convex = true;              // problem is convex: keep its Hessian PSD (CompiledProblem::hessian)
   bool warm_start = false;         // use the multipliers in the start iterate
   int mumps_pivot_order = 7;       // MUMPS ordering (7 = automatic; 4 = PORD suits the power step)
+  // KKT solver: "ldl" = our sparse LDL^T (sparse_ldl.h), "mumps" = Debian's MUMPS.
+  std::string linear_solver = "ldl";
   std::string derivative_test = "none";  // Ipopt derivative_test: none, first-order, second-order
   std::function<bool()> should_stop;  // polled every Ipopt iteration; true = stop now
 };
