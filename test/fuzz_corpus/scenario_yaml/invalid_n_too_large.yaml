@@ -1,0 +1,2 @@
+horizon_s: 2001
+slot_s: 0.1

@@ -1,0 +1,2 @@
+horizon_s: .nan
+slot_s: .inf

@@ -1,0 +1,2 @@
+horizon_s: -5
+max_speed_mps: 0
