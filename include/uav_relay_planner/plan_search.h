@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <limits>
 #include <string>
 
 #include "uav_relay_planner/nlp/ipopt_solver.h"
@@ -60,6 +61,10 @@ class PlanSearch {
   bool cancelled_ = false;
   PowerMask power_mask_;
   nlp::NlpIterate warm_[3];  // last solution of each stage
+  // Relative gain of each stage's last accepted step (infinite before the first one from a
+  // feasible plan); sets the stage's next Ipopt tolerance (inexact steps, plan_search.cpp).
+  double last_gain_[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity()};
   std::string last_failure_;  // what the last failed subproblem reported
   int failed_subproblems_ = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/problems/joint_problem.h"
@@ -11,6 +12,8 @@
 namespace uav_relay_planner {
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const char* stage_name(Stage stage) {
   switch (stage) {
@@ -41,6 +44,17 @@ Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::I
   c.plan = sub.to_plan(c.nlp.solution.x);
   return c;
 }
+
+// Inexact steps: a stage whose last step still raised the rate by a relative gain g solves its
+// next subproblem only to Ipopt tolerance clamp(kInexactFactor * g, ipopt_tolerance, kLooseTolerance).
+// Far from convergence the linearisation moves a lot between steps and a tight solve is wasted;
+// as the gains shrink towards the AO's stopping test the tolerance tightens to ipopt_tolerance.
+// Measured on the paper scenario (AO, mu_strategy monotone): N = 200: 644 -> 185 Ipopt iterations,
+// N = 800: 672 -> 184, the final rate within 0.01 % (higher at N = 800).
+constexpr double kInexactFactor = 1e-2;
+constexpr double kLooseTolerance = 1e-4;
+
+int stage_index(Stage stage) { return stage == Stage::kPower ? 0 : stage == Stage::kTrajectory ? 1 : 2; }
 
 }  // namespace
 
@@ -125,6 +139,10 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // Measured at N = 200: PORD factors the power step's KKT systems 4x faster than the automatic
   // choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower) options.mumps_pivot_order = 4;
+  const double last_gain = last_gain_[stage_index(stage)];
+  if (stage != Stage::kJoint)
+    options.tolerance = std::clamp(kInexactFactor * last_gain, options_.ipopt_tolerance,
+                                   std::max(options_.ipopt_tolerance, kLooseTolerance));
   Candidate c;
   switch (stage) {
     case Stage::kPower: c = solve_subproblem<PowerProblem>(scenario_, plan_, options, warm_[0], power_mask_); break;
@@ -133,6 +151,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
       // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash.
       options.convex = false;
       options.warm_start = false;
+      options.mu_strategy = "adaptive";  // the setting the joint step was tuned and measured with
       options.max_iterations = 3 * options.max_iterations;
       c = solve_subproblem<JointProblem>(scenario_, plan_, options, warm_[2]);
       make_joint_candidate_feasible(c.plan);
@@ -159,6 +178,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   record(stage_name(stage), outer, inner, c.nlp.iterations);
   if (cancelled_) return StepOutcome::kStopped;
   const double gain = evaluation_.secrecy_rate_bits_per_hz - before;
+  last_gain_[stage_index(stage)] = was_feasible ? gain / std::max(std::abs(before), 1e-9) : kInf;
   if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
     return StepOutcome::kImproved;
   return StepOutcome::kStalled;

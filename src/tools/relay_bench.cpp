@@ -1,8 +1,11 @@
 // Wall time and Ipopt iterations of a full plan on the paper scenario for growing N.
-//   relay_bench [--mode ao] [--sizes 100,200,400,800,1600,3200] [--free]
-// Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s).
+//   relay_bench [--mode ao] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K]
+// Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s). With --repeat K each
+// size is planned K times and the fastest run (by wall time) is reported; "cpu" is the process
+// CPU time of that run (user + system), which other load on the machine disturbs less.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -28,28 +31,41 @@ std::vector<int> parse_sizes(const std::string& list) {
 int main(int argc, char** argv) {
   std::string mode_name = "ao", sizes_list = "100,200,400,800,1600,3200";
   bool free_ends = false;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
     else if (arg == "--sizes" && i + 1 < argc) sizes_list = argv[++i];
     else if (arg == "--free") free_ends = true;
+    else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: relay_bench [--mode ao|trajectory|power|static|ferry] [--sizes N,N,...] [--free]\n");
+      std::fprintf(stderr, "usage: relay_bench [--mode ao|trajectory|power|static|ferry] [--sizes N,N,...] [--free] [--repeat K]\n");
       return 2;
     }
   }
   try {
     const PlanMode mode = parse_plan_mode(mode_name);
-    std::printf("| N | slot_s | mode | wall time [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (int slots : parse_sizes(sizes_list)) {
       Scenario scenario;
       scenario.slot_s = scenario.horizon_s / slots;
       if (free_ends) { scenario.start.reset(); scenario.end.reset(); }
-      const auto t0 = std::chrono::steady_clock::now();
-      const SolveResult r = plan_relay(scenario, PlannerOptions{}, mode);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("| %d | %g | %s | %.3f | %d | %d | %.5f | %s%s |\n", slots, scenario.slot_s, mode_name.c_str(), wall,
+      SolveResult r;
+      double wall = 0.0, cpu = 0.0;
+      for (int k = 0; k < repeat; ++k) {
+        const std::clock_t c0 = std::clock();
+        const auto t0 = std::chrono::steady_clock::now();
+        SolveResult run = plan_relay(scenario, PlannerOptions{}, mode);
+        const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double c = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (k == 0 || w < wall) {
+          wall = w;
+          cpu = c;
+          r = std::move(run);
+        }
+      }
+      std::printf("| %d | %g | %s | %.3f | %.3f | %d | %d | %.5f | %s%s |\n", slots, scenario.slot_s, mode_name.c_str(), wall, cpu,
                   r.iterations, r.ipopt_iterations, r.evaluation.avg_secrecy_rate_bps_hz, to_string(r.status).c_str(),
                   r.success() ? "" : " (not feasible)");
       std::fflush(stdout);

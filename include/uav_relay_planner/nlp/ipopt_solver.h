@@ -19,6 +19,10 @@ struct IpoptOptions {
   bool convex = true;              // problem is convex: keep its Hessian PSD (CompiledProblem::hessian)
   bool warm_start = false;         // use the multipliers in the start iterate
   int mumps_pivot_order = 7;       // MUMPS ordering (7 = automatic; 4 = PORD suits the power step)
+  // Ipopt mu_strategy. Measured on the paper scenario (AO, N = 800): "monotone" needs 672 Ipopt
+  // iterations where "adaptive" (quality-function oracle, several extra solves per iteration)
+  // needs 1517, each of them about 1.5x as expensive.
+  std::string mu_strategy = "monotone";
   // KKT solver: "ldl" = our sparse LDL^T (sparse_ldl.h), "mumps" = Debian's MUMPS.
   std::string linear_solver = "ldl";
   std::string derivative_test = "none";  // Ipopt derivative_test: none, first-order, second-order
