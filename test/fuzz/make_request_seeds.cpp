@@ -1,7 +1,8 @@
 // Writes serialized uav_relay_planner::PlanRelayRequest seeds for fuzz_plan_request, one file per
 // request: valid requests (the README's example, free endpoints, several eves, every mode) and
-// invalid ones (NaN, negative, huge N, no eves, too many eves, both endpoint flags, obstacles,
-// unknown mode, bad iteration caps). Built against the current .srv, so the seeds always match it.
+// invalid ones (NaN, negative, huge N, no eves, too many eves, both endpoint flags, unknown mode,
+// bad iteration caps). Built against the current .srv, so the seeds always match its layout; only
+// the long-standing fields are set (the others stay at their defaults: 0, false, empty).
 //
 // Usage: make_request_seeds OUTDIR
 #include <ros/serialization.h>
@@ -146,19 +147,6 @@ int main(int argc, char** argv) {
     r.fixed_end = true;
     r.end = point(1e6, 0, 0);
     seeds.emplace_back("invalid_unreachable_end", r);
-  }
-  {
-    Request r = paper();
-    uav_relay_planner::Obstacle o;
-    o.type = uav_relay_planner::Obstacle::CYLINDER;
-    o.center = point(1000, 0, 0);
-    o.radius_m = 50;
-    r.obstacles.push_back(o);
-    uav_relay_planner::Obstacle p;
-    p.type = uav_relay_planner::Obstacle::POLYGON;
-    p.vertices = {point(0, 0, 0), point(100, 0, 0), point(0, 100, 0)};
-    r.obstacles.push_back(p);
-    seeds.emplace_back("invalid_obstacles", r);
   }
   {
     Request r = paper();
