@@ -13,7 +13,7 @@ namespace uav_relay_planner {
 constexpr double kFeasibilityTolerance = 1e-6;
 
 // Each violation is scaled by its constraint's natural size so one tolerance fits all:
-// mobility/start/end by V, budgets by N*P, nonnegativity by P, causality by max(1, total
+// mobility/start/end/no_fly/flight_area by V, budgets by N*P, nonnegativity by P, causality by max(1, total
 // relay reception in bits/Hz).
 struct Violations {
   double mobility = 0.0;       // max (|q[n+1]-q[n]| - V)+ / V
@@ -24,6 +24,9 @@ struct Violations {
   double nonnegativity = 0.0;  // max(-p)+ / P, also counts ps[N-1] != 0 and pr[0] != 0
   double causality_bob = 0.0;  // max_n (sum Rb - sum Rr)+ / scale
   double causality_eve = 0.0;  // max_k,n (sum Re_k - sum Rr)+ / scale
+  double no_fly = 0.0;         // deepest incursion into a zone (inflated by clearance) / V,
+                               // over the slots and the straight flights start->q1..qN->end
+  double flight_area = 0.0;    // farthest excursion out of the flight area / V
   double max() const;
   std::string worst() const;   // name of the largest family, e.g. "causality_eve"
 };
@@ -37,6 +40,7 @@ struct Evaluation {
   double avg_secrecy_rate_bps_hz = 0.0;   // Rs / N
   double secrecy_bits = 0.0;               // avg * bandwidth * T, 0 without bandwidth
   Violations violations;
+  double no_fly_violation_m = 0.0;       // deepest incursion into any zone [m], 0 when clear
   double max_violation = 0.0;
   bool feasible = false;
 };

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "uav_relay_planner/initial_path.h"
 #include "uav_relay_planner/scenario.h"
 #include "uav_relay_planner/solve_result.h"
 
@@ -34,12 +35,15 @@ struct PlannerOptions {
   double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
   bool verbose = false;                 // progress line per iterate on stderr
   bool keep_iterate_plans = false;      // copy every iterate's plan into SolveResult (figures)
+  InitialPathOptions initial_path;      // OMPL initial path, used when no-fly zones exist
 };
 
 // Throws InputError naming the option and the rule.
 void validate(const PlannerOptions& options);
 
-// Validates the scenario and options (InputError), then plans. Never returns an infeasible plan
+// Validates the scenario and options (InputError), then plans. With no-fly zones or a flight area
+// the starting plans come from obstacle_free_start_plans (OMPL); when no path exists the result
+// has status kInfeasible and a message naming the cause. Never returns an infeasible plan
 // as success(): on solver trouble the best feasible iterate is returned with its status.
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress = {});

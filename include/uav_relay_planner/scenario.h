@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/no_fly_zone.h"
+
 namespace uav_relay_planner {
 
-using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
 // Largest number of slots we accept: T = 2000 s at 0.1 s.
@@ -37,16 +38,26 @@ struct Scenario {
   double relay_power_dbm = 10.0;         // average relay power budget Pr [dBm]
   double ref_snr_db = 80.0;              // beta0/sigma^2 at 1 m, power in W [dB]
   std::optional<double> bandwidth_hz;    // optional, only to report bits
+  std::vector<NoFlyZone> no_fly_zones;   // airspace the UAV must not enter; none by default
+  std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
+  double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
 
   int slots() const;                     // N
   double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
   double ref_snr() const;                // g0 (linear)
   double source_budget_w() const;        // Ps [W]
   double relay_budget_w() const;         // Pr [W]
+  bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 
 // Throws InputError naming the first broken rule (finite, positive, slot cap, reachability, ...).
 void validate(const Scenario& scenario);
+// The no-fly zones, clearance and flight area part of validate(); fixed endpoints must be clear.
+void validate_airspace(const Scenario& scenario);
+
+// True when p is inside the flight area (if any) and at least margin_m outside every zone
+// inflated by clearance_m.
+bool point_clear(const Scenario& scenario, const Vec2& p, double margin_m = 0.0);
 
 double dbm_to_w(double dbm);
 

@@ -9,6 +9,11 @@
 //   start, end: [x, y] or null       UAV initial / final point [m]; null or omitted = free
 //   source_power_dbm, relay_power_dbm, ref_snr_db
 //   bandwidth_hz: number or null     optional, only to report bits
+//   no_fly_zones: [{center: [x, y], radius_m: r} | {vertices: [[x, y], ...]}, ...]
+//                                    vertical cylinders / convex prisms, at most kMaxNoFlyZones
+//   flight_area: {min_x, max_x, min_y, max_y} or null   rectangle the UAV stays in [m]
+//   clearance_m                      margin kept from every zone [m]
+//   initial_path: {planner, time_budget_s, max_iterations, seed, simplify_time_s}  (OMPL)
 //   solver: {max_outer_iterations, max_inner_iterations, inner_iterations_per_outer,
 //            relative_tolerance, ipopt_max_iterations, ipopt_tolerance, ipopt_print_level,
 //            time_limit_s, verbose}

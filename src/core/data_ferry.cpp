@@ -9,6 +9,8 @@
 
 #include "uav_relay_planner/baselines.h"
 #include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/format.h"
 #include "uav_relay_planner/plan_search.h"
 
 namespace uav_relay_planner {
@@ -106,6 +108,21 @@ SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, 
   validate(free_scenario);
   validate(options);
   const FerryTimeline t = best_ferry_timeline(free_scenario);
+  if (free_scenario.has_airspace_limits()) {
+    // The baseline's route is fixed (hover over Alice, straight to Bob): no-fly zones on it or a
+    // flight area that excludes it make the baseline undefined, which is said, not hidden.
+    const Evaluation ev = evaluate(free_scenario, ferry_initial_plan(free_scenario, t));
+    if (ev.violations.no_fly > 0.0 || ev.violations.flight_area > 0.0) {
+      SolveResult r;
+      r.status = SolveStatus::kInfeasible;
+      r.message = "data ferrying: the fixed route (hover above Alice, straight to Bob, hover above Bob) " +
+                  std::string(ev.violations.no_fly > 0.0 ? "enters a no-fly zone" : "leaves flight_area") +
+                  " (by " + format_number(ev.violations.no_fly > 0.0 ? ev.no_fly_violation_m
+                                                                     : ev.violations.flight_area * free_scenario.step_m()) +
+                  " m); the ferry baseline needs that route clear";
+      return r;
+    }
+  }
   char what[320];
   if (!t.fits()) {
     // Not an error: the best ferrying plan is to send nothing (rate 0, feasible).

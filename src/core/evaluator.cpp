@@ -45,7 +45,7 @@ double causality_violation(const std::vector<double>& rate_relay, const std::vec
 
 double Violations::max() const {
   return std::max({mobility, start, end, source_budget, relay_budget, nonnegativity, causality_bob,
-                   causality_eve});
+                   causality_eve, no_fly, flight_area});
 }
 
 std::string Violations::worst() const {
@@ -53,7 +53,8 @@ std::string Violations::worst() const {
       {"mobility", mobility},           {"start", start},
       {"end", end},                     {"source_budget", source_budget},
       {"relay_budget", relay_budget},   {"nonnegativity", nonnegativity},
-      {"causality_bob", causality_bob}, {"causality_eve", causality_eve}};
+      {"causality_bob", causality_bob}, {"causality_eve", causality_eve},
+      {"no_fly", no_fly},               {"flight_area", flight_area}};
   const auto* best = std::max_element(std::begin(families), std::end(families),
                                       [](const auto& a, const auto& b) { return a.second < b.second; });
   return best->first;
@@ -118,6 +119,17 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   v.causality_bob = causality_violation(ev.rate_relay, ev.rate_bob, scale);
   for (const auto& eve_rates : ev.rate_eve_each)
     v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, eve_rates, scale));
+
+  if (scenario.has_airspace_limits()) {
+    // The flown path: from the fixed start through every slot to the fixed end.
+    std::vector<Vec2> path;
+    if (scenario.start) path.push_back(*scenario.start);
+    for (int n = 0; n < slots; ++n) path.push_back(plan.position(n));
+    if (scenario.end) path.push_back(*scenario.end);
+    ev.no_fly_violation_m = positive_part(path_incursion_m(scenario.no_fly_zones, scenario.clearance_m, {}, path));
+    v.no_fly = ev.no_fly_violation_m / step;
+    if (scenario.flight_area) v.flight_area = path_incursion_m({}, 0.0, scenario.flight_area, path) / step;
+  }
 
   ev.max_violation = v.max();
   ev.feasible = ev.max_violation <= kFeasibilityTolerance;

@@ -25,6 +25,7 @@ JointProblem::JointProblem(const Scenario& scenario, const Plan& start)
     : scenario_(scenario), start_(start), slots_(start.slots()) {
   add_variables();
   add_mobility();
+  add_keep_out_rows(problem_, scenario_, start_, x_, y_);
   add_budget_chain(problem_, "source_budget", source_, slots_ - 1, slots_);
   add_budget_chain(problem_, "relay_budget", relay_, slots_ - 1, slots_);
   add_objective_and_rates();

@@ -123,8 +123,10 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
        << ", \"end\": " << json_num(v.end) << ", \"source_budget\": " << json_num(v.source_budget)
        << ", \"relay_budget\": " << json_num(v.relay_budget) << ", \"nonnegativity\": " << json_num(v.nonnegativity)
        << ", \"causality_bob\": " << json_num(v.causality_bob) << ", \"causality_eve\": " << json_num(v.causality_eve)
-       << "}";
+       << ", \"no_fly\": " << json_num(v.no_fly) << ", \"flight_area\": " << json_num(v.flight_area) << "}";
   add("violations", viol.str());
+  add("no_fly_violation_m", json_num(e.no_fly_violation_m));
+  add("no_fly_zones", std::to_string(scenario.no_fly_zones.size()));
   add("feasibility_tolerance", json_num(kFeasibilityTolerance));
   add("iterations", std::to_string(result.iterations));
   add("ipopt_iterations", std::to_string(result.ipopt_iterations));

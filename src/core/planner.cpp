@@ -63,17 +63,31 @@ SolveResult run_joint(PlanSearch& search, const PlannerOptions& options) {
   return search.finish(ao.status, ao.message + note);
 }
 
+// No starting plan exists (e.g. no obstacle-free path): nothing to return but the reason.
+// The plan stays empty (no slots).
+SolveResult no_plan_result(const std::string& reason) {
+  SolveResult r;
+  r.status = SolveStatus::kInfeasible;
+  r.message = reason;
+  return r;
+}
+
 }  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
   validate(scenario);
   validate(options);
+  validate(options.initial_path);
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
-  const std::vector<Plan> starts = multi_start_plans(scenario, wanted);
+  std::string no_start;
+  const std::vector<Plan> starts = scenario.has_airspace_limits()
+                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start)
+                                       : multi_start_plans(scenario, wanted);
+  if (starts.empty()) return no_plan_result(no_start);
   if (starts.size() == 1) return plan_relay_from(scenario, options, mode, starts.front(), progress);
   const auto began = std::chrono::steady_clock::now();
   SolveResult best;

@@ -54,6 +54,13 @@ double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
 double Scenario::source_budget_w() const { return dbm_to_w(source_power_dbm); }
 double Scenario::relay_budget_w() const { return dbm_to_w(relay_power_dbm); }
 
+bool point_clear(const Scenario& s, const Vec2& p, double margin_m) {
+  if (s.flight_area && !s.flight_area->contains(p)) return false;
+  for (const NoFlyZone& zone : s.no_fly_zones)
+    if (penetration_m(zone, p, s.clearance_m) > -margin_m) return false;
+  return true;
+}
+
 double dbm_to_w(double dbm) { return std::pow(10.0, (dbm - 30.0) / 10.0); }
 
 void validate(const Scenario& s) {
@@ -116,6 +123,33 @@ void validate(const Scenario& s) {
   require_range("relay_power_dbm", s.relay_power_dbm, -100.0, 60.0, "dBm");
   require_range("ref_snr_db", s.ref_snr_db, 0.0, 200.0, "dB");
   if (s.bandwidth_hz) require_positive("bandwidth_hz", *s.bandwidth_hz);
+
+  validate_airspace(s);
+}
+
+void validate_airspace(const Scenario& s) {
+  if (static_cast<int>(s.no_fly_zones.size()) > kMaxNoFlyZones) {
+    fail("no_fly_zones", "at most " + std::to_string(kMaxNoFlyZones) + " zones (got " +
+                             std::to_string(s.no_fly_zones.size()) + ")");
+  }
+  for (size_t i = 0; i < s.no_fly_zones.size(); ++i)
+    validate_zone(s.no_fly_zones[i], "no_fly_zones[" + std::to_string(i) + "]");
+  if (!std::isfinite(s.clearance_m) || s.clearance_m < 0.0)
+    fail("clearance_m", "must be a finite number >= 0 (got " + num(s.clearance_m) + ")");
+  if (s.flight_area) validate_flight_area(*s.flight_area, "flight_area");
+  // A fixed endpoint must be a place the UAV may be.
+  auto check_endpoint = [&](const char* name, const std::optional<Vec2>& point) {
+    if (!point) return;
+    if (s.flight_area && !s.flight_area->contains(*point))
+      fail(name, vec(*point) + " lies outside flight_area");
+    for (size_t i = 0; i < s.no_fly_zones.size(); ++i) {
+      if (penetration_m(s.no_fly_zones[i], *point, s.clearance_m) > 0.0)
+        fail(name, vec(*point) + " lies inside no_fly_zones[" + std::to_string(i) + "] (inflated by clearance_m " +
+                       num(s.clearance_m) + ")");
+    }
+  };
+  check_endpoint("start", s.start);
+  check_endpoint("end", s.end);
 }
 
 }  // namespace uav_relay_planner

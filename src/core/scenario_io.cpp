@@ -91,6 +91,86 @@ std::vector<Vec3> read_eves(const YAML::Node& node) {
 
 using Handler = std::function<void(const YAML::Node&)>;
 
+void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
+
+unsigned read_seed(const YAML::Node& node, const std::string& field) {
+  long long value = 0;
+  if (!plain_scalar(node) || !YAML::convert<long long>::decode(node, value) || value < 0 || value > 4294967295LL)
+    fail(field, "must be an integer in [0, 4294967295] (got " + describe(node) + ")");
+  return static_cast<unsigned>(value);
+}
+
+// {center: [x, y], radius_m: r} or {vertices: [[x, y], ...]}.
+NoFlyZone read_zone(const YAML::Node& node, const std::string& field) {
+  if (!node.IsMap())
+    fail(field, "must be a mapping {center: [x, y], radius_m: r} or {vertices: [[x, y], ...]} (got " + describe(node) + ")");
+  NoFlyZone zone;
+  bool center = false, radius = false, vertices = false;
+  std::map<std::string, Handler> h;
+  h["center"] = [&](const YAML::Node& n) { zone.center = read_vec<2>(n, field + ".center"); center = true; };
+  h["radius_m"] = [&](const YAML::Node& n) { zone.radius_m = read_double(n, field + ".radius_m"); radius = true; };
+  h["vertices"] = [&](const YAML::Node& n) {
+    if (!n.IsSequence()) fail(field + ".vertices", "must be a list of [x, y] points (got " + describe(n) + ")");
+    if (n.size() > 64) fail(field + ".vertices", "a polygon needs between 3 and 64 vertices (got " + std::to_string(n.size()) + ")");
+    for (std::size_t i = 0; i < n.size(); ++i) zone.vertices.push_back(read_vec<2>(n[i], field + ".vertices[" + std::to_string(i) + "]"));
+    vertices = true;
+  };
+  read_mapping(node, field, h);
+  if (vertices && (center || radius)) fail(field, "is either a cylinder (center, radius_m) or a polygon (vertices), not both");
+  if (vertices) {
+    zone.shape = NoFlyZone::Shape::kPolygon;
+  } else if (!center || !radius) {
+    fail(field, std::string("a cylinder needs both center and radius_m (missing ") + (center ? "radius_m" : "center") + ")");
+  }
+  return zone;
+}
+
+std::vector<NoFlyZone> read_zones(const YAML::Node& node) {
+  if (node.IsNull()) return {};
+  if (!node.IsSequence()) fail("no_fly_zones", "must be a list of zones (got " + describe(node) + ")");
+  if (node.size() > static_cast<std::size_t>(kMaxNoFlyZones))
+    fail("no_fly_zones", "at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(node.size()) + ")");
+  std::vector<NoFlyZone> zones;
+  for (std::size_t i = 0; i < node.size(); ++i) zones.push_back(read_zone(node[i], "no_fly_zones[" + std::to_string(i) + "]"));
+  return zones;
+}
+
+// {min_x, max_x, min_y, max_y} or null.
+std::optional<FlightArea> read_flight_area(const YAML::Node& node) {
+  if (node.IsNull()) return std::nullopt;
+  if (!node.IsMap()) fail("flight_area", "must be a mapping {min_x, max_x, min_y, max_y} or null (got " + describe(node) + ")");
+  FlightArea area;
+  std::set<std::string> given;
+  std::map<std::string, Handler> h;
+  auto bound = [&](const char* key, double& target) {
+    h[key] = [&, key](const YAML::Node& n) { target = read_double(n, std::string("flight_area.") + key); given.insert(key); };
+  };
+  bound("min_x", area.min_m.x());
+  bound("max_x", area.max_m.x());
+  bound("min_y", area.min_m.y());
+  bound("max_y", area.max_m.y());
+  read_mapping(node, "flight_area", h);
+  for (const char* key : {"min_x", "max_x", "min_y", "max_y"})
+    if (!given.count(key)) fail(std::string("flight_area.") + key, "missing (the area needs min_x, max_x, min_y, max_y)");
+  return area;
+}
+
+void read_initial_path(const YAML::Node& node, InitialPathOptions& o) {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) fail("initial_path", "must be a mapping of OMPL options (got " + describe(node) + ")");
+  const std::string p = "initial_path.";
+  std::map<std::string, Handler> h;
+  h["planner"] = [&](const YAML::Node& n) {
+    if (!n.IsScalar()) fail(p + "planner", "must be rrtstar or prmstar (got " + describe(n) + ")");
+    o.planner = n.Scalar();
+  };
+  h["time_budget_s"] = [&](const YAML::Node& n) { o.time_budget_s = read_double(n, p + "time_budget_s"); };
+  h["max_iterations"] = [&](const YAML::Node& n) { o.max_iterations = read_int(n, p + "max_iterations"); };
+  h["seed"] = [&](const YAML::Node& n) { o.seed = read_seed(n, p + "seed"); };
+  h["simplify_time_s"] = [&](const YAML::Node& n) { o.simplify_time_s = read_double(n, p + "simplify_time_s"); };
+  read_mapping(node, "initial_path", h);
+}
+
 std::string key_list(const std::map<std::string, Handler>& handlers) {
   std::string out;
   for (const auto& kv : handlers) out += (out.empty() ? "" : ", ") + kv.first;
@@ -155,7 +235,11 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
       s.bandwidth_hz = read_double(n, "bandwidth_hz", "a number or null");
     }
   };
+  h["no_fly_zones"] = [&](const YAML::Node& n) { s.no_fly_zones = read_zones(n); };
+  h["flight_area"] = [&](const YAML::Node& n) { s.flight_area = read_flight_area(n); };
+  h["clearance_m"] = [&](const YAML::Node& n) { s.clearance_m = read_double(n, "clearance_m"); };
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
+  h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);
 }
 
@@ -188,6 +272,7 @@ void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
   }
   validate(s);
   validate(o);
+  validate(o.initial_path);
   scenario = s;
   options = o;
 }

@@ -24,6 +24,10 @@ void add_position_variables(nlp::Problem& problem, const Scenario& scenario, con
     };
     clip(scenario.start, n + 1);
     clip(scenario.end, slots - n);
+    if (scenario.flight_area) {
+      low = low.cwiseMax(scenario.flight_area->min_m);
+      high = high.cwiseMin(scenario.flight_area->max_m);
+    }
     const Vec2 q = current.position(n);
     problem.set_variable(x + n, low.x() / kMetresPerUnit, high.x() / kMetresPerUnit, q.x() / kMetresPerUnit);
     problem.set_variable(y + n, low.y() / kMetresPerUnit, high.y() / kMetresPerUnit, q.y() / kMetresPerUnit);
@@ -51,6 +55,33 @@ void add_mobility_rows(nlp::Problem& problem, const Scenario& scenario, int x, i
   };
   endpoint("start", scenario.start, 0);
   endpoint("end", scenario.end, slots - 1);
+}
+
+void add_keep_out_rows(nlp::Problem& problem, const Scenario& scenario, const Plan& current, int x, int y) {
+  if (scenario.no_fly_zones.empty()) return;
+  const int slots = current.slots();
+  // Path points: -1 = fixed start, slots = fixed end, else the slot's variables.
+  std::vector<int> points;
+  if (scenario.start) points.push_back(-1);
+  for (int n = 0; n < slots; ++n) points.push_back(n);
+  if (scenario.end) points.push_back(slots);
+  auto where = [&](int p) {
+    return p < 0 ? *scenario.start : p >= slots ? *scenario.end : current.position(p);
+  };
+  problem.begin_constraints("keep_out");
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    for (const NoFlyZone& zone : scenario.no_fly_zones) {
+      const HalfPlane h = separating_half_plane(zone, where(points[i]), where(points[i + 1]), scenario.clearance_m);
+      for (int p : {points[i], points[i + 1]}) {
+        if (p < 0 || p >= slots) continue;  // a fixed endpoint: nothing to constrain
+        nlp::Row row;
+        row.terms.push_back(nlp::linear(x + p, h.normal.x()));
+        row.terms.push_back(nlp::linear(y + p, h.normal.y()));
+        row.lower = (h.offset_m + kKeepOutMargin_m) / kMetresPerUnit;
+        problem.add_row(std::move(row));
+      }
+    }
+  }
 }
 
 void add_budget_chain(nlp::Problem& problem, const std::string& name, int first, int count, int slots) {

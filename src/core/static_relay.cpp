@@ -12,6 +12,7 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/plan_search.h"
+#include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace uav_relay_planner {
 
@@ -57,8 +58,10 @@ double static_secrecy_rate(const Scenario& s, const Vec2& q) {
 
 StaticPoint find_static_point(const Scenario& s) {
   StaticPoint out;
+  // Points in a no-fly zone or out of the flight area are never chosen.
   auto score = [&](const Vec2& q) {
     ++out.evaluations;
+    if (s.has_airspace_limits() && !point_clear(s, q, kKeepOutMargin_m)) return -std::numeric_limits<double>::infinity();
     return static_secrecy_rate(s, q);
   };
 

@@ -35,6 +35,7 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
     : scenario_(scenario), current_(current), slots_(current.slots()) {
   add_positions();
   add_mobility();
+  add_keep_out_rows(problem_, scenario_, current_, x_, y_);
   add_slacks();
   add_reception_rates();
   bob_rate_ = add_receiver_rates("bob", scenario.bob, bob_slack_);
