@@ -36,7 +36,7 @@ list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 # ---------------------------------------------------------------------------------------------
 # ROS interfaces
 # ---------------------------------------------------------------------------------------------
-add_message_files(DIRECTORY msg FILES Obstacle.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
+add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
 add_service_files(DIRECTORY srv FILES PlanRelay.srv)
 add_action_files(DIRECTORY action FILES PlanRelay.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)

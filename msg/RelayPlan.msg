@@ -20,6 +20,11 @@ float64 source_power_dbm           # average power budgets [dBm]
 float64 relay_power_dbm
 float64 ref_snr_db                 # beta0 / sigma^2 at 1 m with power in W [dB]
 float64 bandwidth_hz               # only to report secrecy bits; 0 = none
+KeepOutZone[] no_fly_zones           # airspace the plan keeps out of
+float64 clearance_m                # margin kept from every zone [m]
+bool has_flight_area               # the plan stays inside flight_area_min .. flight_area_max
+geometry_msgs/Point flight_area_min
+geometry_msgs/Point flight_area_max
 
 # The schedule, one entry per slot.
 geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)
@@ -35,6 +40,7 @@ float64 secrecy_rate_bits_per_hz   # sum over the slots [bits/Hz]
 float64 secrecy_bits               # avg * bandwidth * T; 0 without a bandwidth
 bool feasible                      # every constraint holds (evaluator tolerance 1e-6)
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
+float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear
 string worst_constraint            # the worst constraint family, "" when nothing is violated
 string status                      # converged | max_iterations | time_limit | solver_failure | cancelled | infeasible
 string status_message              # detail of the status

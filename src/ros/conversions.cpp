@@ -10,6 +10,38 @@ namespace uav_relay_planner {
 namespace ros_bridge {
 namespace {
 
+}  // namespace
+
+// The zone list is checked here for what the message allows but the core cannot express (a type
+// other than CYLINDER / POLYGON, too many zones or vertices); validate() checks the geometry.
+std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, const std::string& field) {
+  if (static_cast<int>(msgs.size()) > kMaxNoFlyZones) {
+    throw InputError(field + ": at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(msgs.size()) + ")");
+  }
+  std::vector<NoFlyZone> zones;
+  for (std::size_t i = 0; i < msgs.size(); ++i) {
+    const auto& m = msgs[i];
+    const std::string where = field + "[" + std::to_string(i) + "]";
+    if (m.type == KeepOutZone::CYLINDER) {
+      if (!m.vertices.empty()) throw InputError(where + ".vertices: must be empty for a CYLINDER");
+      zones.push_back(NoFlyZone::cylinder(Vec2(m.center.x, m.center.y), m.radius_m));
+    } else if (m.type == KeepOutZone::POLYGON) {
+      if (m.vertices.size() > 64) {
+        throw InputError(where + ".vertices: a polygon needs between 3 and 64 vertices (got " +
+                         std::to_string(m.vertices.size()) + ")");
+      }
+      std::vector<Vec2> vertices;
+      for (const auto& v : m.vertices) vertices.emplace_back(v.x, v.y);
+      zones.push_back(NoFlyZone::polygon(std::move(vertices)));
+    } else {
+      throw InputError(where + ".type: must be CYLINDER (0) or POLYGON (1) (got " + std::to_string(m.type) + ")");
+    }
+  }
+  return zones;
+}
+
+namespace {
+
 // The service request and the action goal have the same fields.
 template <typename Request>
 PlanInput plan_input(const Request& r, const NodeDefaults& d) {
@@ -44,10 +76,19 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   }
   if (r.free_end) s.end.reset();
   if (r.fixed_end) s.end = Vec2(r.end.x, r.end.y);
-  if (!r.obstacles.empty()) {
-    throw InputError("obstacles: no-fly zones are not supported yet (got " + std::to_string(r.obstacles.size()) +
-                     "); send an empty list");
+  if (r.clear_zones && !r.no_fly_zones.empty()) {
+    throw InputError("no_fly_zones: clear_zones is true but " + std::to_string(r.no_fly_zones.size()) +
+                     " zones were sent (set one or the other)");
   }
+  if (r.clear_zones) s.no_fly_zones.clear();
+  if (!r.no_fly_zones.empty()) s.no_fly_zones = zones_from_msg(r.no_fly_zones, "no_fly_zones");
+  s.clearance_m = pick(r.clearance_m, s.clearance_m);
+  if (r.free_flight_area && r.fixed_flight_area) {
+    throw InputError("flight_area: free_flight_area and fixed_flight_area are both true (set at most one)");
+  }
+  if (r.free_flight_area) s.flight_area.reset();
+  if (r.fixed_flight_area)
+    s.flight_area = FlightArea{Vec2(r.flight_area_min.x, r.flight_area_min.y), Vec2(r.flight_area_max.x, r.flight_area_max.y)};
 
   if (r.max_outer_iterations != 0) o.max_outer_iterations = r.max_outer_iterations;
   if (r.max_inner_iterations != 0) o.max_inner_iterations = r.max_inner_iterations;
@@ -58,6 +99,7 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
   validate(s);
   validate(o);
+  validate(o.initial_path);
   return in;
 }
 
@@ -92,6 +134,23 @@ visualization_msgs::Marker base_marker(const RelayPlan& p, const std::string& ns
 }
 
 }  // namespace
+
+std::vector<KeepOutZone> zones_to_msg(const std::vector<NoFlyZone>& zones) {
+  std::vector<KeepOutZone> out;
+  for (const NoFlyZone& z : zones) {
+    KeepOutZone m;
+    if (z.shape == NoFlyZone::Shape::kCylinder) {
+      m.type = KeepOutZone::CYLINDER;
+      m.center = to_point(z.center.x(), z.center.y(), 0.0);
+      m.radius_m = z.radius_m;
+    } else {
+      m.type = KeepOutZone::POLYGON;
+      for (const Vec2& v : z.vertices) m.vertices.push_back(to_point(v.x(), v.y(), 0.0));
+    }
+    out.push_back(m);
+  }
+  return out;
+}
 
 PlanInput plan_input_from_request(const PlanRelayRequest& request, const NodeDefaults& defaults) {
   return plan_input(request, defaults);
@@ -135,6 +194,13 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.relay_power_dbm = s.relay_power_dbm;
   m.ref_snr_db = s.ref_snr_db;
   m.bandwidth_hz = s.bandwidth_hz.value_or(0.0);
+  m.no_fly_zones = zones_to_msg(s.no_fly_zones);
+  m.clearance_m = s.clearance_m;
+  m.has_flight_area = s.flight_area.has_value();
+  if (s.flight_area) {
+    m.flight_area_min = to_point(s.flight_area->min_m.x(), s.flight_area->min_m.y(), 0.0);
+    m.flight_area_max = to_point(s.flight_area->max_m.x(), s.flight_area->max_m.y(), 0.0);
+  }
 
   const Plan& plan = r.plan;
   const int n = plan.slots();
@@ -152,6 +218,7 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.secrecy_bits = e.secrecy_bits;
   m.feasible = e.feasible;
   m.max_violation = e.max_violation;
+  m.no_fly_violation_m = e.no_fly_violation_m;
   m.worst_constraint = e.max_violation > 0.0 ? e.violations.worst() : "";
   m.status = to_string(r.status);
   m.status_message = r.message;
@@ -201,6 +268,11 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   s.ref_snr_db = m.ref_snr_db;
   s.bandwidth_hz.reset();
   if (m.bandwidth_hz > 0.0) s.bandwidth_hz = m.bandwidth_hz;
+  s.no_fly_zones = zones_from_msg(m.no_fly_zones, "plan.no_fly_zones");
+  s.clearance_m = m.clearance_m;
+  s.flight_area.reset();
+  if (m.has_flight_area)
+    s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
   return s;
 }
 
@@ -293,6 +365,51 @@ visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {
   }
   if (p.fixed_start) cube("endpoints", 2, p.start, color(0.2f, 1.0f, 0.2f, 0.4f), 45.0);
   if (p.fixed_end) cube("endpoints", 3, p.end, color(1.0f, 0.6f, 0.0f, 0.4f), 45.0);
+
+  // No-fly zones: translucent red prisms from the ground to above the flight altitude.
+  const double zone_height = 1.5 * std::max(p.altitude_m, 1.0);
+  for (std::size_t i = 0; i < p.no_fly_zones.size(); ++i) {
+    const auto& z = p.no_fly_zones[i];
+    const int id = static_cast<int>(i);
+    if (z.type == KeepOutZone::CYLINDER) {
+      Marker m = base_marker(p, "no_fly_zones", id, Marker::CYLINDER);
+      m.pose.position = to_point(z.center.x, z.center.y, 0.5 * zone_height);
+      m.scale.x = m.scale.y = 2.0 * z.radius_m;
+      m.scale.z = zone_height;
+      m.color = color(1.0f, 0.1f, 0.1f, 0.35f);
+      out.markers.push_back(m);
+    } else if (z.vertices.size() >= 3) {
+      // Side walls as a triangle list (two triangles per edge) plus the top face as a fan.
+      Marker m = base_marker(p, "no_fly_zones", id, Marker::TRIANGLE_LIST);
+      m.scale.x = m.scale.y = m.scale.z = 1.0;
+      m.color = color(1.0f, 0.1f, 0.1f, 0.35f);
+      const std::size_t n = z.vertices.size();
+      auto at = [&](std::size_t k, double h) { return to_point(z.vertices[k % n].x, z.vertices[k % n].y, h); };
+      for (std::size_t k = 0; k < n; ++k) {
+        for (const auto& q : {at(k, 0), at(k + 1, 0), at(k + 1, zone_height), at(k, 0), at(k + 1, zone_height),
+                              at(k, zone_height)})
+          m.points.push_back(q);
+      }
+      for (std::size_t k = 1; k + 1 < n; ++k)
+        for (const auto& q : {at(0, zone_height), at(k, zone_height), at(k + 1, zone_height)}) m.points.push_back(q);
+      out.markers.push_back(m);
+    }
+    // The clearance margin as a ring at the flight altitude.
+    Marker ring = base_marker(p, "no_fly_clearance", id, Marker::LINE_STRIP);
+    ring.scale.x = 3.0;
+    ring.color = color(1.0f, 0.5f, 0.5f, 0.8f);
+    NoFlyZone core = z.type == KeepOutZone::CYLINDER
+                         ? NoFlyZone::cylinder(Vec2(z.center.x, z.center.y), z.radius_m)
+                         : NoFlyZone::polygon({});
+    for (const auto& v : z.vertices) core.vertices.emplace_back(v.x, v.y);
+    const Vec2 c = zone_center(core);
+    for (int k = 0; k <= 72 && (core.shape == NoFlyZone::Shape::kCylinder || core.vertices.size() >= 3); ++k) {
+      const Vec2 u(std::cos(k * M_PI / 36.0), std::sin(k * M_PI / 36.0));
+      const double reach = support_m(core, u) - u.dot(c) + p.clearance_m;  // support of the inflated zone
+      ring.points.push_back(to_point(c.x() + reach * u.x(), c.y() + reach * u.y(), p.altitude_m));
+    }
+    if (ring.points.size() >= 2) out.markers.push_back(ring);
+  }
 
   // The trajectory, coloured by relay power.
   double max_pr = 0.0;

@@ -82,7 +82,7 @@ TEST(PlannerAction, CancelReturnsTheBestFeasiblePlan) {
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   Feedbacks fbs;
   std::atomic<int> feasible_seen{0};
-  urp::PlanRelayGoal goal = paper_goal(2.0);  // N = 50: a few seconds of AO
+  urp::PlanRelayGoal goal = paper_goal(0.1);  // N = 1000: several seconds of AO
   goal.max_outer_iterations = 1000;
   goal.max_inner_iterations = 1000;
   client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
@@ -101,7 +101,7 @@ TEST(PlannerAction, CancelReturnsTheBestFeasiblePlan) {
   EXPECT_EQ(result->plan.status, "cancelled") << result->message;
   EXPECT_TRUE(result->success) << result->message;
   EXPECT_TRUE(result->plan.feasible);
-  ASSERT_EQ(result->plan.positions.size(), 50u);
+  ASSERT_EQ(result->plan.positions.size(), 1000u);
   const urp::Evaluation e = urp::evaluate(rb::scenario_from_msg(result->plan), rb::plan_from_msg(result->plan));
   EXPECT_TRUE(e.feasible);
   // The best feasible iterate so far, not the final one of an uncancelled run.
@@ -125,6 +125,33 @@ TEST(PlannerAction, BadGoalIsAbortedWithTheField) {
   ASSERT_TRUE(result);
   EXPECT_FALSE(result->success);
   EXPECT_NE(result->message.find("source_power_dbm"), std::string::npos) << result->message;
+}
+
+// The goal carries no-fly zones like the service request: the result keeps out of them.
+TEST(PlannerAction, GoalWithNoFlyZonesSucceedsClearOfThem) {
+  Client client(kAction, true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
+  urp::PlanRelayGoal goal = paper_goal(4.0);
+  urp::KeepOutZone cylinder, polygon;
+  cylinder.type = urp::KeepOutZone::CYLINDER;
+  cylinder.center = rb::to_point(700, -20, 0);
+  cylinder.radius_m = 120;
+  polygon.type = urp::KeepOutZone::POLYGON;
+  polygon.vertices = {rb::to_point(1200, -200, 0), rb::to_point(1400, -200, 0), rb::to_point(1400, 60, 0),
+                      rb::to_point(1200, 60, 0)};
+  goal.no_fly_zones = {cylinder, polygon};
+  goal.clearance_m = 20;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  EXPECT_EQ(client.getState(), SimpleClientGoalState::SUCCEEDED);
+  const auto result = client.getResult();
+  ASSERT_TRUE(result);
+  ASSERT_TRUE(result->success) << result->message;
+  EXPECT_EQ(result->plan.no_fly_zones.size(), 2u);
+  EXPECT_EQ(result->plan.no_fly_violation_m, 0.0);
+  const urp::Evaluation ev = urp::evaluate(rb::scenario_from_msg(result->plan), rb::plan_from_msg(result->plan));
+  EXPECT_TRUE(ev.feasible) << ev.violations.worst();
+  EXPECT_EQ(ev.no_fly_violation_m, 0.0);
 }
 
 int main(int argc, char** argv) {

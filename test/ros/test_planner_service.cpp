@@ -132,7 +132,15 @@ TEST(PlannerService, BadRequestsNameTheFieldAndTheNodeKeepsAnswering) {
       {"too many eavesdroppers", "eves", [](urp::PlanRelay::Request& r) { r.eves.resize(17); }},
       {"unknown mode", "mode", [](urp::PlanRelay::Request& r) { r.mode = "teleport"; }},
       {"both endpoint flags", "end", [](urp::PlanRelay::Request& r) { r.free_end = r.fixed_end = true; }},
-      {"obstacles", "obstacles", [](urp::PlanRelay::Request& r) { r.obstacles.resize(2); }},
+      {"zone without a radius", "no_fly_zones[1].radius_m", [](urp::PlanRelay::Request& r) {
+         r.no_fly_zones.resize(2);
+         r.no_fly_zones[0].radius_m = 10;
+       }},
+      {"start inside a zone", "start", [](urp::PlanRelay::Request& r) {
+         r.no_fly_zones.resize(1);
+         r.no_fly_zones[0].center = rb::to_point(200, -100, 0);  // the default start
+         r.no_fly_zones[0].radius_m = 30;
+       }},
       {"negative iteration cap", "max_outer_iterations",
        [](urp::PlanRelay::Request& r) { r.max_outer_iterations = -1; }},
       {"negative time limit", "time_limit_s", [](urp::PlanRelay::Request& r) { r.time_limit_s = -3; }},
@@ -213,6 +221,55 @@ TEST(PlannerService, LatchedTopicsCarryTheLastPlan) {
   }
   EXPECT_EQ(nodes, 4);  // Alice, Bob, 2 eves
   EXPECT_EQ(trajectory, 2);
+}
+
+// config/paper_obstacles.yaml's zones sent in the request: the plan goes around them (the same plan
+// as in-process: the OMPL path is seeded), passes the evaluator with the zones, and the latched
+// markers draw them. A walled-off end is a failure that says so, and the node keeps answering.
+TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
+  urp::Scenario zoned;
+  urp::PlannerOptions opts;
+  urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper_obstacles.yaml", zoned, opts);
+  urp::PlanRelay::Request req = paper_nodes();
+  req.slot_s = 2.0;
+  req.no_fly_zones = rb::zones_to_msg(zoned.no_fly_zones);
+  req.clearance_m = zoned.clearance_m;
+  const urp::PlanRelay::Response res = call(req);
+  ASSERT_TRUE(res.success) << res.message;
+  EXPECT_EQ(res.plan.no_fly_zones.size(), 3u);
+  EXPECT_EQ(res.plan.no_fly_violation_m, 0.0);
+  expect_passes_evaluator(res.plan);
+
+  urp::Scenario s;
+  urp::load_scenario_file(paper_yaml(), s, opts);
+  s.slot_s = 2.0;
+  s.no_fly_zones = zoned.no_fly_zones;
+  s.clearance_m = zoned.clearance_m;
+  expect_same_plan(res.plan, urp::plan_relay(s, opts, urp::PlanMode::kAlternating), "zones");
+
+  ros::NodeHandle nh;
+  auto markers =
+      ros::topic::waitForMessage<visualization_msgs::MarkerArray>("/uav_relay_planner/markers", nh, ros::Duration(10.0));
+  ASSERT_TRUE(markers);
+  int zones = 0;
+  for (const auto& m : markers->markers) zones += m.ns == "no_fly_zones";
+  EXPECT_EQ(zones, 3);
+
+  urp::PlanRelay::Request walled = paper_nodes();
+  walled.slot_s = 2.0;
+  for (int k = 0; k < 12; ++k) {
+    urp::KeepOutZone z;
+    z.center = rb::to_point(1800 + 150 * std::cos(k * M_PI / 6), -100 + 150 * std::sin(k * M_PI / 6), 0);
+    z.radius_m = 50;
+    walled.no_fly_zones.push_back(z);
+  }
+  const urp::PlanRelay::Response blocked = call(walled);
+  EXPECT_FALSE(blocked.success);
+  EXPECT_NE(blocked.message.find("no obstacle-free path"), std::string::npos) << blocked.message;
+  urp::PlanRelay::Request good = paper_nodes();
+  good.slot_s = 4.0;
+  good.mode = "power";
+  EXPECT_TRUE(call(good).success);
 }
 
 int main(int argc, char** argv) {

@@ -216,7 +216,23 @@ TEST(Conversions, BadRequestsNameTheField) {
       {"eves", [](urp::PlanRelayRequest& r) { r.eves.clear(); }},
       {"mode", [](urp::PlanRelayRequest& r) { r.mode = "static-ish"; }},
       {"start", [](urp::PlanRelayRequest& r) { r.free_start = r.fixed_start = true; }},
-      {"obstacles", [](urp::PlanRelayRequest& r) { r.obstacles.resize(1); }},
+      {"no_fly_zones[0].radius_m", [](urp::PlanRelayRequest& r) { r.no_fly_zones.resize(1); }},  // radius 0
+      {"no_fly_zones[0].type", [](urp::PlanRelayRequest& r) {
+         r.no_fly_zones.resize(1);
+         r.no_fly_zones[0].type = 7;
+       }},
+      {"no_fly_zones[0].vertices", [](urp::PlanRelayRequest& r) {
+         r.no_fly_zones.resize(1);
+         r.no_fly_zones[0].type = urp::KeepOutZone::POLYGON;
+         r.no_fly_zones[0].vertices = {rb::to_point(0, 0, 0), rb::to_point(1, 1, 0), rb::to_point(2, 2, 0)};
+       }},
+      {"no_fly_zones", [](urp::PlanRelayRequest& r) {
+         r.clear_zones = true;
+         r.no_fly_zones.resize(1);
+       }},
+      {"flight_area", [](urp::PlanRelayRequest& r) { r.free_flight_area = r.fixed_flight_area = true; }},
+      {"flight_area", [](urp::PlanRelayRequest& r) { r.fixed_flight_area = true; }},  // min == max
+      {"clearance_m", [](urp::PlanRelayRequest& r) { r.clearance_m = -4; }},
       {"max_outer_iterations", [](urp::PlanRelayRequest& r) { r.max_outer_iterations = -2; }},
       {"time_limit_s", [](urp::PlanRelayRequest& r) { r.time_limit_s = -1; }},
       {"altitude_m", [](urp::PlanRelayRequest& r) { r.altitude_m = -5; }},
@@ -259,6 +275,63 @@ TEST(Conversions, PlanMessageRoundTrip) {
   const visualization_msgs::MarkerArray markers = rb::to_marker_array(m);
   ASSERT_FALSE(markers.markers.empty());
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETEALL);
+}
+
+// Zones and the flight area travel in the request and in the plan, the plan's evaluation counts
+// them, and the markers draw each zone and its clearance ring.
+TEST(Conversions, NoFlyZonesRoundTripThroughRequestPlanAndMarkers) {
+  urp::PlanRelayRequest req = basic_request();
+  urp::KeepOutZone cylinder, polygon;
+  cylinder.type = urp::KeepOutZone::CYLINDER;
+  cylinder.center = rb::to_point(1000, 300, 0);
+  cylinder.radius_m = 50;
+  polygon.type = urp::KeepOutZone::POLYGON;
+  polygon.vertices = {rb::to_point(400, -400, 0), rb::to_point(600, -400, 0), rb::to_point(500, -250, 0)};
+  req.no_fly_zones = {cylinder, polygon};
+  req.clearance_m = 15;
+  req.fixed_flight_area = true;
+  req.flight_area_min = rb::to_point(-500, -800, 0);
+  req.flight_area_max = rb::to_point(2500, 800, 0);
+  const rb::PlanInput in = rb::plan_input_from_request(req, rb::NodeDefaults{});
+  ASSERT_EQ(in.scenario.no_fly_zones.size(), 2u);
+  EXPECT_EQ(in.scenario.no_fly_zones[1].shape, urp::NoFlyZone::Shape::kPolygon);
+  EXPECT_DOUBLE_EQ(in.scenario.clearance_m, 15.0);
+  ASSERT_TRUE(in.scenario.flight_area.has_value());
+  EXPECT_DOUBLE_EQ(in.scenario.flight_area->min_m.y(), -800.0);
+
+  // A hover plan over the cylinder: the message keeps the zones, so re-evaluation sees the incursion.
+  urp::SolveResult r;
+  r.plan = urp::hover_plan(in.scenario.slots(), urp::Vec2(1000, 300));
+  r.evaluation = urp::evaluate(in.scenario, r.plan);
+  EXPECT_NEAR(r.evaluation.no_fly_violation_m, 65.0, 1e-9);
+  const urp::RelayPlan m = rb::to_plan_msg(in.scenario, r, urp::PlanMode::kStatic, "world", ros::Time(1, 0));
+  EXPECT_EQ(m.no_fly_zones.size(), 2u);
+  EXPECT_NEAR(m.no_fly_violation_m, 65.0, 1e-9);
+  const urp::Evaluation again = urp::evaluate(rb::scenario_from_msg(m), rb::plan_from_msg(m));
+  EXPECT_FALSE(again.feasible);
+  EXPECT_NEAR(again.no_fly_violation_m, 65.0, 1e-9);
+
+  int zones = 0, rings = 0;
+  for (const auto& marker : rb::to_marker_array(m).markers) {
+    zones += marker.ns == "no_fly_zones";
+    rings += marker.ns == "no_fly_clearance";
+    if (marker.ns == "no_fly_zones" && marker.type == visualization_msgs::Marker::CYLINDER) {
+      EXPECT_DOUBLE_EQ(marker.scale.x, 100.0);
+    }
+    if (marker.ns == "no_fly_zones" && marker.type == visualization_msgs::Marker::TRIANGLE_LIST) {
+      EXPECT_EQ(marker.points.size(), 3u * 6u + 3u) << "3 walls of 2 triangles and a 1-triangle top";
+    }
+  }
+  EXPECT_EQ(zones, 2);
+  EXPECT_EQ(rings, 2);
+
+  // clear_zones drops the node's default zones.
+  rb::NodeDefaults defaults;
+  defaults.scenario.no_fly_zones = in.scenario.no_fly_zones;
+  urp::PlanRelayRequest plain = basic_request();
+  EXPECT_EQ(rb::plan_input_from_request(plain, defaults).scenario.no_fly_zones.size(), 2u);
+  plain.clear_zones = true;
+  EXPECT_TRUE(rb::plan_input_from_request(plain, defaults).scenario.no_fly_zones.empty());
 }
 
 TEST(Replay, InterpolatesBetweenSlotMidpoints) {

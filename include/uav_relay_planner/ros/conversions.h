@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/KeepOutZone.h"
 #include "uav_relay_planner/PlanIterate.h"
 #include "uav_relay_planner/PlanRelay.h"
 #include "uav_relay_planner/PlanRelayAction.h"
@@ -35,6 +36,11 @@ struct PlanInput {
 PlanInput plan_input_from_request(const PlanRelayRequest& request, const NodeDefaults& defaults);
 PlanInput plan_input_from_goal(const PlanRelayGoal& goal, const NodeDefaults& defaults);
 
+// Core zones <-> KeepOutZone messages. zones_from_msg throws InputError naming `field` for what the
+// message can say but the core cannot (unknown type, more than kMaxNoFlyZones zones).
+std::vector<KeepOutZone> zones_to_msg(const std::vector<NoFlyZone>& zones);
+std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, const std::string& field);
+
 geometry_msgs::Point to_point(const Vec3& v);
 geometry_msgs::Point to_point(double x, double y, double z);
 Vec3 to_vec3(const geometry_msgs::Point& p);
@@ -52,7 +58,8 @@ Plan plan_from_msg(const RelayPlan& plan);
 
 // The UAV path (one pose per slot, stamped plan stamp + slot midpoint, heading along the motion).
 nav_msgs::Path to_path_msg(const RelayPlan& plan);
-// Alice, Bob, the eves, start / end and the trajectory coloured by relay power (blue = 0, red =
+// Alice, Bob, the eves, start / end, the no-fly zones (prisms and clearance rings) and the
+// trajectory coloured by relay power (blue = 0, red =
 // the plan's largest relay power). Starts with a DELETEALL so older markers disappear.
 visualization_msgs::MarkerArray to_marker_array(const RelayPlan& plan);
 
