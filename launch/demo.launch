@@ -2,9 +2,14 @@
 <!-- Demo: the planner, the simulated relay (tf world -> uav, static alice / bob / eve_k) and a
      client that plans the scenario once and prints the result. Headless unless rviz:=true.
        roslaunch uav_relay_planner demo.launch [rviz:=true] [slot_s:=2.0] [mode:=trajectory]
-                                               [time_scale:=10] [loop:=true] [scenario:=FILE.yaml] -->
+                                               [time_scale:=10] [loop:=true] [scenario:=FILE.yaml]
+                                               [no_fly_zones:=true]
+     no_fly_zones:=true plans config/paper_obstacles.yaml (the paper scenario with three no-fly
+     zones across its optimal path) instead of config/paper.yaml. -->
 <launch>
-  <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml"/>
+  <arg name="no_fly_zones" default="false"/>
+  <arg name="scenario" default="$(find uav_relay_planner)/config/paper_obstacles.yaml" if="$(arg no_fly_zones)"/>
+  <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml" unless="$(arg no_fly_zones)"/>
   <arg name="mode" default="ao"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="slot_s" default="0"/>          <!-- 0 = the scenario's slot_s -->

@@ -73,6 +73,10 @@ int run() {
                 (ros::WallTime::now() - t0).toSec());
     std::printf("demo_client: UAV from (%.1f, %.1f) to (%.1f, %.1f) at %.0f m\n", p.positions.front().x,
                 p.positions.front().y, p.positions.back().x, p.positions.back().y, p.altitude_m);
+    if (!p.no_fly_zones.empty()) {
+      std::printf("demo_client: %zu no-fly zones (clearance %.0f m), deepest incursion %.3g m\n", p.no_fly_zones.size(),
+                  p.clearance_m, p.no_fly_violation_m);
+    }
   }
   std::printf("demo_client: done\n");
   std::fflush(stdout);
