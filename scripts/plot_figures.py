@@ -201,6 +201,86 @@ def fig3(runs, scenario, out, t_list, modes, slot_s):
     return table
 
 
+def fig4(runs, scenario, out):
+    """The zones, the OMPL initial path (iterate 0), AO around the zones, AO in open airspace."""
+    import matplotlib.patches as mpatches
+
+    def positions(rows):
+        pts = sorted((int(r["n"]), float(r["x_m"]), float(r["y_m"])) for r in rows)
+        return [p[1] for p in pts], [p[2] for p in pts]
+
+    it_rows = read_csv(os.path.join(runs, "fig4_zones", "iterates.csv"))
+    first = min(int(r["iterate"]) for r in it_rows)
+    initial = positions([r for r in it_rows if int(r["iterate"]) == first])
+    zoned = positions(read_csv(os.path.join(runs, "fig4_zones", "plan.csv")))
+    open_air = positions(read_csv(os.path.join(runs, "fig4_open", "plan.csv")))
+    with open(os.path.join(runs, "fig4_zones", "summary.json")) as f:
+        s_zoned = json.load(f)
+    with open(os.path.join(runs, "fig4_open", "summary.json")) as f:
+        s_open = json.load(f)
+    start, end = scenario.get("start"), scenario.get("end")
+
+    def with_ends(xy):
+        xs, ys = list(xy[0]), list(xy[1])
+        if start is not None:
+            xs.insert(0, start[0]); ys.insert(0, start[1])
+        if end is not None:
+            xs.append(end[0]); ys.append(end[1])
+        return xs, ys
+
+    fig, ax = plt.subplots(figsize=(9.5, 5.0))
+    clearance = float(scenario.get("clearance_m", 0.0))
+    for i, z in enumerate(scenario.get("no_fly_zones", [])):
+        lab = "no-fly zone" if i == 0 else None
+        if "center" in z:
+            c, r = z["center"], float(z["radius_m"])
+            ax.add_patch(mpatches.Circle(c, r, color="tab:red", alpha=0.35, label=lab))
+            ax.add_patch(mpatches.Circle(c, r + clearance, fill=False, ls=":", color="tab:red"))
+        else:
+            ax.add_patch(mpatches.Polygon(z["vertices"], closed=True, color="tab:red", alpha=0.35, label=lab))
+            # The clearance margin: the polygon inflated by a disc (its support function).
+            import math
+            vs = z["vertices"]
+            ring = []
+            for k in range(145):
+                a = 2 * math.pi * k / 144
+                u = (math.cos(a), math.sin(a))
+                v = max(vs, key=lambda p: p[0] * u[0] + p[1] * u[1])
+                ring.append((v[0] + clearance * u[0], v[1] + clearance * u[1]))
+            ax.plot([p[0] for p in ring], [p[1] for p in ring], ":", color="tab:red", lw=1)
+    xs, ys = with_ends(initial)
+    ax.plot(xs, ys, "--", color="0.4", lw=1.5, label="OMPL initial path (RRT*, time-parameterised)")
+    xs, ys = with_ends(open_air)
+    ax.plot(xs, ys, "-", color="tab:blue", lw=1.2, alpha=0.7,
+            label=f"AO, open airspace ({s_open['avg_secrecy_rate_bps_hz']:.3f} bps/Hz)")
+    xs, ys = with_ends(zoned)
+    ax.plot(xs, ys, "-o", color="tab:purple", lw=2.0, ms=2.5,
+            label=f"AO with zones ({s_zoned['avg_secrecy_rate_bps_hz']:.3f} bps/Hz)")
+    a, b = scenario["alice"], scenario["bob"]
+    ax.plot(a[0], a[1], "^", color="tab:green", ms=11, mec="k", ls="none", label="Alice")
+    for j, e in enumerate(scenario["eves"]):
+        ax.plot(e[0], e[1], "D", color="tab:red", ms=9, mec="k", ls="none", label="Eve" if j == 0 else None)
+    ax.plot(b[0], b[1], "*", color="tab:blue", ms=16, mec="k", ls="none", label="Bob")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(True, alpha=0.3)
+    ax.set_title(f"Fig. 4: no-fly zones (config/paper_obstacles.yaml), clearance {clearance:g} m, "
+                 f"slot {scenario['slot_s']:g} s\nincursion {s_zoned['no_fly_violation_m']:g} m, "
+                 f"feasible {s_zoned['feasible']}")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig4_no_fly_zones.png"), dpi=150)
+    plt.close(fig)
+    with open(os.path.join(out, "fig4_paths.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["path", "n", "x_m", "y_m"])
+        for name, (px, py) in (("ompl_initial", initial), ("ao_zones", zoned), ("ao_open", open_air)):
+            for n, (x, y) in enumerate(zip(px, py), start=1):
+                w.writerow([name, n, repr(x), repr(y)])
+    return s_zoned, s_open
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--runs", required=True)
@@ -209,12 +289,22 @@ def main():
     p.add_argument("--T-list", required=True, help='e.g. "20 40 60"')
     p.add_argument("--modes", default="ao static ferry")
     p.add_argument("--slot-s", type=float, default=0.5)
+    p.add_argument("--zones-config", help="Fig. 4 scenario (config/paper_obstacles.yaml)")
+    p.add_argument("--only", default="", help='"4": Fig. 4 alone')
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
     scenario = load_scenario(args.config)
     t_list = [float(t) for t in args.T_list.split()]
     modes = args.modes.split()
 
+    if args.zones_config:
+        s_zoned, s_open = fig4(args.runs, load_scenario(args.zones_config), args.out)
+        print(f"Fig. 4: AO with zones {s_zoned['avg_secrecy_rate_bps_hz']:.4f} bps/Hz "
+              f"(incursion {s_zoned['no_fly_violation_m']:g} m, {s_zoned['status']}), "
+              f"open airspace {s_open['avg_secrecy_rate_bps_hz']:.4f} bps/Hz")
+        print("wrote", os.path.join(args.out, "fig4_no_fly_zones.png"))
+    if args.only == "4":
+        return 0
     wanted, last = fig1(args.runs, scenario, args.out)
     init, scp = fig2(args.runs, args.out)
     table = fig3(args.runs, scenario, args.out, t_list, modes, args.slot_s)
