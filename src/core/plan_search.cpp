@@ -27,15 +27,39 @@ const char* stage_name(Stage stage) {
 struct Candidate {
   Plan plan;
   nlp::NlpResult nlp;
+  bool inexact = false;  // solved to a looser tolerance than ipopt_tolerance
 };
 
 // `warm` holds the previous solution of the same stage; its multipliers seed Ipopt when the
 // layout is unchanged (same active slots), which cuts the iterations of late SCP/DC steps.
+//
+// Inexact steps. Far from convergence the linearisation moves a lot between steps and a tight
+// solve is wasted, so a step whose expected gain is G (the stage's last relative gain times the
+// current average secrecy rate, in the objective's units) is solved to the Ipopt tolerance
+//   clamp(factor * G / m, ipopt_tolerance, kLooseTolerance),   m = rows + variables,
+// with factor = kInexactFactor first. An interior point stopped at tolerance tol keeps a duality
+// gap of order m * tol (every complementarity product ~ tol), so a loose step can end below its
+// start (the gap outweighs the gain); such a step is solved again with factor = kRetryFactor
+// (gap of the order of the gain). As the gains shrink the tolerance tightens towards
+// ipopt_tolerance. Measured on the paper scenario (AO, mu_strategy monotone), Ipopt iterations with
+// ipopt_tolerance for every step -> inexact: N = 200: 644 -> 210, N = 800: 672 -> 338; the final
+// rate was equal or higher at every N from 100 to 3200. Without the m in the tolerance, every
+// power step from outer iteration 8 on at N = 3200 was feasible but worse than its start.
+constexpr double kInexactFactor = 20.0;
+constexpr double kRetryFactor = 1.0;
+constexpr double kLooseTolerance = 1e-4;
+
 template <typename Subproblem, typename... Extra>
 Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::IpoptOptions options,
-                           nlp::NlpIterate& warm, const Extra&... extra) {
+                           double expected_gain, double factor, nlp::NlpIterate& warm, const Extra&... extra) {
   const Subproblem sub(scenario, current, extra...);
   Candidate c;
+  if (expected_gain >= 0.0) {
+    const double floor = options.tolerance;
+    const double m = sub.problem().num_rows() + sub.problem().num_variables();
+    options.tolerance = std::clamp(factor * expected_gain / m, floor, std::max(floor, kLooseTolerance));
+    c.inexact = options.tolerance > floor;
+  }
   const bool same_layout = warm.x.size() == static_cast<size_t>(sub.problem().num_variables()) &&
                            warm.lambda.size() == static_cast<size_t>(sub.problem().num_rows());
   options.warm_start = options.warm_start && same_layout;
@@ -44,15 +68,6 @@ Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::I
   c.plan = sub.to_plan(c.nlp.solution.x);
   return c;
 }
-
-// Inexact steps: a stage whose last step still raised the rate by a relative gain g solves its
-// next subproblem only to Ipopt tolerance clamp(kInexactFactor * g, ipopt_tolerance, kLooseTolerance).
-// Far from convergence the linearisation moves a lot between steps and a tight solve is wasted;
-// as the gains shrink towards the AO's stopping test the tolerance tightens to ipopt_tolerance.
-// Measured on the paper scenario (AO, mu_strategy monotone): N = 200: 644 -> 185 Ipopt iterations,
-// N = 800: 672 -> 184, the final rate within 0.01 % (higher at N = 800).
-constexpr double kInexactFactor = 1e-2;
-constexpr double kLooseTolerance = 1e-4;
 
 int stage_index(Stage stage) { return stage == Stage::kPower ? 0 : stage == Stage::kTrajectory ? 1 : 2; }
 
@@ -139,26 +154,35 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // Measured at N = 200: PORD factors the power step's KKT systems 4x faster than the automatic
   // choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower) options.mumps_pivot_order = 4;
-  const double last_gain = last_gain_[stage_index(stage)];
-  if (stage != Stage::kJoint)
-    options.tolerance = std::clamp(kInexactFactor * last_gain, options_.ipopt_tolerance,
-                                   std::max(options_.ipopt_tolerance, kLooseTolerance));
-  Candidate c;
-  switch (stage) {
-    case Stage::kPower: c = solve_subproblem<PowerProblem>(scenario_, plan_, options, warm_[0], power_mask_); break;
-    case Stage::kTrajectory: c = solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, warm_[1]); break;
-    case Stage::kJoint:
-      // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash.
-      options.convex = false;
-      options.warm_start = false;
-      options.mu_strategy = "adaptive";  // the setting the joint step was tuned and measured with
-      options.max_iterations = 3 * options.max_iterations;
-      c = solve_subproblem<JointProblem>(scenario_, plan_, options, warm_[2]);
-      make_joint_candidate_feasible(c.plan);
-      break;
-  }
+  const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_secrecy_rate_bps_hz);
+  auto solve = [&](double factor) {
+    switch (stage) {
+      case Stage::kPower:
+        return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
+      case Stage::kTrajectory:
+        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm_[1]);
+      case Stage::kJoint: break;
+    }
+    // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash, the settings
+    // it was tuned with.
+    options.convex = false;
+    options.warm_start = false;
+    options.mu_strategy = "adaptive";
+    options.max_iterations = 3 * options.max_iterations;
+    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, options, -1.0, factor, warm_[2]);
+    make_joint_candidate_feasible(joint.plan);
+    return joint;
+  };
+  Candidate c = solve(kInexactFactor);
   Evaluation candidate_eval;
-  if (!accept(c.plan, candidate_eval)) {
+  bool accepted = accept(c.plan, candidate_eval);
+  if (!accepted && c.inexact && c.nlp.usable() && candidate_eval.feasible && evaluation_.feasible) {
+    // The loose step ended below its start: its duality gap outweighed the gain. Once more, tighter.
+    result_.ipopt_iterations += c.nlp.iterations;
+    c = solve(kRetryFactor);
+    accepted = accept(c.plan, candidate_eval);
+  }
+  if (!accepted) {
     result_.ipopt_iterations += c.nlp.iterations;
     if (c.nlp.status == nlp::NlpStatus::kStopped) return StepOutcome::kStopped;
     last_failure_ = std::string(stage_name(stage)) + " subproblem at outer iteration " + std::to_string(outer) +
