@@ -41,6 +41,11 @@ struct PlannerOptions {
 // Throws InputError naming the option and the rule.
 void validate(const PlannerOptions& options);
 
+// The scenario a mode's plan is planned and evaluated on: static and ferry ignore start and end
+// (the paper's baselines), so theirs has both free; every other mode's is `scenario` itself.
+// Outputs that describe a plan's scenario (files, messages) must use this one.
+Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode);
+
 // Validates the scenario and options (InputError), then plans. With no-fly zones or a flight area
 // the starting plans come from obstacle_free_start_plans (OMPL); when no path exists the result
 // has status kInfeasible and a message naming the cause. Never returns an infeasible plan

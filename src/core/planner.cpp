@@ -21,6 +21,10 @@ std::string to_string(SolveStatus status) {
   return "unknown";
 }
 
+Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode) {
+  return mode == PlanMode::kStatic || mode == PlanMode::kFerry ? free_endpoints(scenario) : scenario;
+}
+
 namespace {
 
 SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptions& options) {

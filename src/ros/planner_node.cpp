@@ -170,7 +170,7 @@ class PlannerNode {
     out.cancelled = r.status == urp::SolveStatus::kCancelled;
     const std::string status = urp::to_string(r.status);
     out.message = r.message.empty() || r.message == status ? status : status + ": " + r.message;
-    out.plan = rb::to_plan_msg(in.scenario, r, in.mode, world_frame_, stamp);
+    out.plan = rb::to_plan_msg(urp::scenario_for_mode(in.scenario, in.mode), r, in.mode, world_frame_, stamp);
     out.history = rb::to_msg(r.history);
     ROS_INFO("plan (%s): mode %s, N %d, avg secrecy rate %.6f bps/Hz, %s, status %s, %.3f s", via,
              urp::to_string(in.mode).c_str(), in.scenario.slots(), r.evaluation.avg_secrecy_rate_bps_hz,

@@ -187,8 +187,8 @@ int run(int argc, char** argv) {
   }
 
   const std::string mode_name = urp::to_string(mode);
-  if (!args.out.empty()) urp::write_outputs(args.out, scenario, result, mode_name);
-  print_summary(scenario, result, mode_name, args.out);
+  if (!args.out.empty()) urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name);
+  print_summary(urp::scenario_for_mode(scenario, mode), result, mode_name, args.out);
   return result.success() ? 0 : 1;
 }
 

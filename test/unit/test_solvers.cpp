@@ -212,12 +212,12 @@ TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
 
 TEST(SolverTrouble, TimeLimitReturnsTheBestFeasiblePlanSoFar) {
   PlannerOptions options;
-  options.time_limit_s = 0.3;
-  const SolveResult r = plan_relay(paper(1.0), options, PlanMode::kAlternating);
+  options.time_limit_s = 0.05;
+  const SolveResult r = plan_relay(paper(0.25), options, PlanMode::kAlternating);
   EXPECT_TRUE(r.status == SolveStatus::kTimeLimit || r.status == SolveStatus::kInfeasible) << to_string(r.status);
   EXPECT_LT(r.solve_time_s, 5.0) << "the time limit was not honoured";
   if (r.success()) {
-    EXPECT_TRUE(evaluate(paper(1.0), r.plan).feasible);
+    EXPECT_TRUE(evaluate(paper(0.25), r.plan).feasible);
   }
 }
 
