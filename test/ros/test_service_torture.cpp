@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <dirent.h>
 #include <fstream>
 #include <functional>
@@ -27,7 +29,7 @@ namespace rb = uav_relay_planner::ros_bridge;
 namespace {
 
 const char* kService = "/uav_relay_planner/plan";
-constexpr int kRequests = 300;
+constexpr int kDefaultRequests = 300;  // UAV_RELAY_TORTURE_REQUESTS overrides (longer soak runs)
 constexpr double kMemoryMarginMb = 16.0;
 
 // The planner_node process on this machine (rostest runs everything locally).
@@ -165,6 +167,8 @@ TEST(ServiceTorture, EveryAnswerIsAGoodPlanOrAClearRefusalAndMemoryStaysFlat) {
   const int pid = planner_pid();
   ASSERT_GT(pid, 0) << "planner_node not found in /proc";
 
+  const char* env = std::getenv("UAV_RELAY_TORTURE_REQUESTS");
+  const int kRequests = env ? std::max(101, std::atoi(env)) : kDefaultRequests;
   std::mt19937 rng(6);
   const auto muts = mutations();
   std::map<std::string, std::pair<int, int>> tally;  // mutation -> (successes, failures)
@@ -192,6 +196,7 @@ TEST(ServiceTorture, EveryAnswerIsAGoodPlanOrAClearRefusalAndMemoryStaysFlat) {
       EXPECT_FALSE(res.message.empty()) << "request " << i << " (" << muts[m].first << "): failure without a message";
     }
     if (i + 1 == 100) rss_after_100 = rss_mb(pid);
+    if ((i + 1) % 100 == 0) std::printf("torture: after %d requests planner_node RSS %.1f MB\n", i + 1, rss_mb(pid));
   }
   const double rss_end = rss_mb(pid);
   std::ostringstream summary;
