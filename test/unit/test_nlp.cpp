@@ -126,3 +126,34 @@ TEST(NlpSparsity, CausalityKeepsTheJacobianLinearInN) {
 
 }  // namespace
 }  // namespace uav_relay_planner
+
+namespace uav_relay_planner {
+namespace {
+
+// Our sparse LDL^T (served to Ipopt as its ma27) and Debian's MUMPS solve the same subproblems to
+// the same optimum: the trajectory step of the paper scenario (with a no-fly zone, so the keep-out
+// rows are in it) and the power step.
+TEST(LinearSolver, SparseLdlAndMumpsReachTheSameOptimum) {
+  Scenario s;
+  s.slot_s = 2.0;  // N = 50
+  s.no_fly_zones = {NoFlyZone::cylinder(Vec2(1000, -300), 80.0)};
+  const Plan start = initial_plan(s);
+  Plan feasible = start;
+  scale_relay_power_to_feasible(s, feasible);
+  const TrajectoryProblem trajectory(s, start);
+  const PowerProblem power(s, feasible);
+  for (const nlp::Problem* problem : {&trajectory.problem(), &power.problem()}) {
+    nlp::IpoptOptions ldl, mumps;
+    mumps.linear_solver = "mumps";
+    const nlp::NlpResult a = nlp::solve(*problem, ldl);
+    const nlp::NlpResult b = nlp::solve(*problem, mumps);
+    ASSERT_TRUE(a.usable()) << "ldl: " << nlp::to_string(a.status);
+    ASSERT_TRUE(b.usable()) << "mumps: " << nlp::to_string(b.status);
+    EXPECT_NEAR(a.objective, b.objective, 1e-6 * std::max(1.0, std::abs(b.objective)))
+        << "ldl " << a.iterations << " its, mumps " << b.iterations << " its";
+    EXPECT_LE(problem->max_violation(a.solution.x), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace uav_relay_planner
