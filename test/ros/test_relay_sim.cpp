@@ -1,5 +1,6 @@
 // rostest client for relay_sim_node (relay_sim.test): tf world -> uav in replay time, the static
-// frames of the ground nodes, RelayState, and a new plan replacing the running one.
+// frames of the ground nodes, RelayState, a new plan replacing the running one (also mid-replay),
+// and a planner restart.
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -162,6 +163,47 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
     const geometry_msgs::Point want = expected_position(res2.plan, s.t_s);
     EXPECT_NEAR(s.position.x, want.x, 1e-6);
   }
+}
+
+// A plan arriving mid-replay replaces the running one at once, and the simulator survives its
+// planner going away and a new one (another publisher, as after a planner restart) sending a plan.
+TEST(RelaySim, SurvivesAPlanMidReplayAndAPlannerRestart) {
+  ros::NodeHandle nh;
+  States states;
+  ros::Subscriber sub = nh.subscribe<urp::RelayState>("/relay_sim/state", 200, [&](const urp::RelayState::ConstPtr& s) {
+    states.add(s);
+  });
+  const urp::PlanRelay::Response first = plan({rb::to_point(1000, 100, 0)});
+  ASSERT_TRUE(first.success) << first.message;
+  const std::vector<urp::RelayState> early = wait_for_states(states, first.plan.header.stamp, 5, 10.0);
+  ASSERT_GE(early.size(), 5u);
+  ASSERT_FALSE(early.back().finished) << "the replay should still be running";
+
+  // A second planner publishes mid-replay.
+  urp::RelayPlan second = first.plan;
+  second.header.stamp = first.plan.header.stamp + ros::Duration(1.0);
+  for (auto& q : second.positions) q.y += 50.0;
+  {
+    ros::Publisher restarted = nh.advertise<urp::RelayPlan>("/uav_relay_planner/plan", 1, true);
+    restarted.publish(second);
+    const std::vector<urp::RelayState> got = wait_for_states(states, second.header.stamp, 5, 10.0);
+    ASSERT_GE(got.size(), 5u) << "the mid-replay plan was not taken";
+    EXPECT_LT(got.front().t_s, 0.5 * second.horizon_s) << "the new plan did not restart the replay";
+    for (const auto& st : got) EXPECT_NEAR(st.position.y, expected_position(second, st.t_s).y, 1e-6);
+  }  // that publisher is gone now, like a planner that died
+
+  // The simulator keeps replaying without it, then takes the restarted planner's plan.
+  const size_t before = states.of(second.header.stamp).size();
+  ros::WallDuration(0.5).sleep();
+  EXPECT_GT(states.of(second.header.stamp).size(), before) << "the replay stopped when its publisher left";
+  urp::RelayPlan third = first.plan;
+  third.header.stamp = first.plan.header.stamp + ros::Duration(2.0);
+  for (auto& q : third.positions) q.y -= 50.0;
+  ros::Publisher again = nh.advertise<urp::RelayPlan>("/uav_relay_planner/plan", 1, true);
+  again.publish(third);
+  const std::vector<urp::RelayState> got3 = wait_for_states(states, third.header.stamp, 5, 10.0);
+  ASSERT_GE(got3.size(), 5u) << "the plan from the restarted planner was not taken";
+  for (const auto& st : got3) EXPECT_NEAR(st.position.y, expected_position(third, st.t_s).y, 1e-6);
 }
 
 int main(int argc, char** argv) {
