@@ -1,8 +1,8 @@
 # The core unit tests (test/unit/*.cpp + src/core/*.cpp) under AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer, built by scripts/sanitize outside catkin.
 # Any sanitizer report aborts the test executable (-fno-sanitize-recover=undefined). System
-# libraries (Ipopt, MUMPS, yaml-cpp, OMPL, gtest) are not instrumented; lsan.supp lists the
-# leaks that are theirs.
+# libraries (Ipopt, MUMPS, yaml-cpp, OMPL, gtest) are not instrumented; lsan.supp would list the
+# leaks that are theirs (none so far).
 cmake_minimum_required(VERSION 3.13)
 project(uav_relay_planner_sanitize CXX)
 
