@@ -229,7 +229,8 @@ TEST(InitialPath, RoutesAroundAWallAndIsRepeatableWithASeed) {
   urp::Scenario s = coarse_paper();
   s.no_fly_zones = {NoFlyZone::polygon({Vec2(950, -400), Vec2(1050, -400), Vec2(1050, 300), Vec2(950, 300)})};
   s.clearance_m = 10.0;
-  const urp::InitialPathOptions options;
+  urp::InitialPathOptions options;
+  options.time_budget_s = 120.0;  // the iteration cap stops it, so the path is repeatable even on a slow (sanitizer) build
   const urp::PathResult a = urp::plan_obstacle_free_path(s, *s.start, *s.end, options);
   ASSERT_TRUE(a.found()) << a.message;
   EXPECT_GT(a.waypoints.size(), 2u) << "the straight line is blocked, so the path must turn";
