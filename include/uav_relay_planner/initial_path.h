@@ -18,7 +18,8 @@ struct InitialPathOptions {
   int max_iterations = 3000;        // planner iterations cap (~0.2 s); the usual stop, which with a
                                     // seed makes runs repeatable (a stop on time would not be)
   unsigned seed = 1;                // RNG seed of sampler, planner and simplifier; 0 = random
-  double simplify_time_s = 0.1;     // path simplification budget [s]
+  double simplify_time_s = 0.1;     // path simplification budget [s]; 0 = none; with a seed the
+                                    // simplification is a fixed amount of work (simplifyMax) instead
 };
 
 // Throws InputError naming the field ("initial_path.<name>") and the rule.

@@ -238,7 +238,11 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
                                            " iterations (is the end walled off by no-fly zones?)");
     }
     og::PathGeometric path = setup.getSolutionPath();
-    if (options.simplify_time_s > 0.0) SeededSimplifier(si, seed).simplify(path, options.simplify_time_s);
+    if (options.simplify_time_s > 0.0) {
+      // With a seed, a fixed amount of work (simplifyMax), so the path does not depend on the clock.
+      if (seed != 0) SeededSimplifier(si, seed).simplifyMax(path);
+      else SeededSimplifier(si, seed).simplify(path, options.simplify_time_s);
+    }
     for (std::size_t i = 0; i < path.getStateCount(); ++i) result.waypoints.push_back(to_vec(path.getState(i)));
     result.waypoints.front() = from;  // exact ends (the goal region has a tiny tolerance)
     result.waypoints.back() = to;
