@@ -210,6 +210,28 @@ TEST(SolverTrouble, AnIterationCapOfOneNeverYieldsAnInfeasibleSuccess) {
   }
 }
 
+// A tolerance no subproblem can meet (1e-30, with a small Ipopt cap): every step ends at the cap
+// or "acceptable"; whatever comes back as a success is feasible, with and without no-fly zones.
+TEST(SolverTrouble, AnUnreachableToleranceNeverYieldsAnInfeasibleSuccess) {
+  PlannerOptions options;
+  options.ipopt_tolerance = 1e-30;
+  options.ipopt_max_iterations = 40;
+  Scenario zoned = paper(4.0);
+  zoned.no_fly_zones = {NoFlyZone::cylinder(Vec2(700, -20), 120.0)};
+  for (const Scenario& s : {paper(4.0), zoned}) {
+    for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating, PlanMode::kJoint}) {
+      const SolveResult r = plan_relay(s, options, mode);
+      if (r.success()) {
+        const Evaluation e = evaluate(s, r.plan);
+        EXPECT_TRUE(e.feasible) << to_string(mode) << ": " << e.violations.worst();
+        EXPECT_EQ(e.no_fly_violation_m, 0.0) << to_string(mode);
+      } else {
+        EXPECT_FALSE(r.message.empty()) << to_string(mode);
+      }
+    }
+  }
+}
+
 TEST(SolverTrouble, TimeLimitReturnsTheBestFeasiblePlanSoFar) {
   PlannerOptions options;
   options.time_limit_s = 0.05;
