@@ -255,6 +255,13 @@ TEST(InitialPath, RoutesAroundAWallAndIsRepeatableWithASeed) {
     for (int n = 0; n < plan->slots(); ++n) nearest = std::min(nearest, (plan->position(n) - a.waypoints[i]).norm());
     EXPECT_LT(nearest, 1e-9) << "corner " << i << " is not a slot";
   }
+
+  // PRM* (the other asymptotically optimal planner on offer) routes around the wall as well.
+  options.planner = "prmstar";
+  const urp::PathResult prm = urp::plan_obstacle_free_path(s, *s.start, *s.end, options);
+  ASSERT_TRUE(prm.found()) << prm.message;
+  EXPECT_EQ(urp::path_incursion_m(s.no_fly_zones, s.clearance_m, {}, prm.waypoints), 0.0);
+  EXPECT_LT(prm.length_m, 1.6 * straight);
 }
 
 TEST(InitialPath, BlockedStartWalledOffEndAndTooLongPathGiveTheirErrors) {
