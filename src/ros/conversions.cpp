@@ -402,11 +402,17 @@ visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {
                          ? NoFlyZone::cylinder(Vec2(z.center.x, z.center.y), z.radius_m)
                          : NoFlyZone::polygon({});
     for (const auto& v : z.vertices) core.vertices.emplace_back(v.x, v.y);
-    const Vec2 c = zone_center(core);
+    // The inflated zone's boundary point facing u: its support point plus clearance along u.
     for (int k = 0; k <= 72 && (core.shape == NoFlyZone::Shape::kCylinder || core.vertices.size() >= 3); ++k) {
       const Vec2 u(std::cos(k * M_PI / 36.0), std::sin(k * M_PI / 36.0));
-      const double reach = support_m(core, u) - u.dot(c) + p.clearance_m;  // support of the inflated zone
-      ring.points.push_back(to_point(c.x() + reach * u.x(), c.y() + reach * u.y(), p.altitude_m));
+      Vec2 support = core.center + core.radius_m * u;
+      if (core.shape == NoFlyZone::Shape::kPolygon) {
+        support = core.vertices.front();
+        for (const Vec2& v : core.vertices)
+          if (u.dot(v) > u.dot(support)) support = v;
+      }
+      const Vec2 q = support + p.clearance_m * u;
+      ring.points.push_back(to_point(q.x(), q.y(), p.altitude_m));
     }
     if (ring.points.size() >= 2) out.markers.push_back(ring);
   }

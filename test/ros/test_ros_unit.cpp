@@ -315,6 +315,11 @@ TEST(Conversions, NoFlyZonesRoundTripThroughRequestPlanAndMarkers) {
   for (const auto& marker : rb::to_marker_array(m).markers) {
     zones += marker.ns == "no_fly_zones";
     rings += marker.ns == "no_fly_clearance";
+    if (marker.ns == "no_fly_clearance") {  // the ring is the inflated zone's boundary
+      const urp::NoFlyZone& zone = in.scenario.no_fly_zones.at(marker.id);
+      for (const auto& q : marker.points)
+        EXPECT_NEAR(urp::signed_distance_m(zone, urp::Vec2(q.x, q.y)), 15.0, 1e-6) << "zone " << marker.id;
+    }
     if (marker.ns == "no_fly_zones" && marker.type == visualization_msgs::Marker::CYLINDER) {
       EXPECT_DOUBLE_EQ(marker.scale.x, 100.0);
     }
