@@ -38,7 +38,7 @@ struct PlannerOptions {
   InitialPathOptions initial_path;      // OMPL initial path, used when no-fly zones exist
 };
 
-// Throws InputError naming the option and the rule.
+// Throws InputError naming the option and the rule (initial_path included).
 void validate(const PlannerOptions& options);
 
 // The scenario a mode's plan is planned and evaluated on: static and ferry ignore start and end

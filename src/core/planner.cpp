@@ -82,7 +82,6 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
                        const ProgressCallback& progress) {
   validate(scenario);
   validate(options);
-  validate(options.initial_path);
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.

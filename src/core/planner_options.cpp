@@ -48,6 +48,7 @@ void validate(const PlannerOptions& o) {
     throw InputError("solver.time_limit_s: must be a finite number >= 0, 0 = no limit (got " +
                      num(o.time_limit_s) + ")");
   }
+  validate(o.initial_path);
 }
 
 std::string to_string(PlanMode mode) {

@@ -272,7 +272,6 @@ void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
   }
   validate(s);
   validate(o);
-  validate(o.initial_path);
   scenario = s;
   options = o;
 }

@@ -99,7 +99,6 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
   validate(s);
   validate(o);
-  validate(o.initial_path);
   return in;
 }
 
