@@ -15,6 +15,8 @@ using Vec2 = Eigen::Vector2d;
 
 // Largest number of no-fly zones we accept (each adds 2 rows per slot per zone to every SCP step).
 constexpr int kMaxNoFlyZones = 32;
+// Vertices a polygon zone may have.
+constexpr int kMaxPolygonVertices = 64;
 
 struct NoFlyZone {
   enum class Shape { kCylinder, kPolygon };
@@ -51,8 +53,10 @@ double penetration_m(const NoFlyZone& zone, const Vec2& p, double clearance_m);
 // maximum is found by a bracketing search to 1e-9 of the length.
 double segment_penetration_m(const NoFlyZone& zone, const Vec2& a, const Vec2& b, double clearance_m);
 
-// Support function h(u) = max over the zone of u.z (u a unit vector): the zone inflated by c lies
-// in {z : u.z <= h(u) + c}.
+// Support point: a point of the zone maximising u.z (u a unit vector); the inflated zone's
+// boundary point facing u is support_point(zone, u) + c * u.
+Vec2 support_point(const NoFlyZone& zone, const Vec2& unit);
+// Support function h(u) = u.support_point(u): the zone inflated by c lies in {z : u.z <= h(u) + c}.
 double support_m(const NoFlyZone& zone, const Vec2& unit);
 
 // A half-plane {q : normal.q >= offset_m} that contains no point of the inflated zone.
@@ -68,8 +72,10 @@ struct HalfPlane {
 // points from the zone's centre towards the segment's middle.
 HalfPlane separating_half_plane(const NoFlyZone& zone, const Vec2& a, const Vec2& b, double clearance_m);
 
-// Centre of the zone (cylinder axis, polygon vertex mean).
+// Centre of the zone (cylinder axis, polygon vertex mean), and the radius of the smallest circle
+// about that centre holding the zone.
 Vec2 zone_center(const NoFlyZone& zone);
+double bounding_radius_m(const NoFlyZone& zone);
 
 // Deepest incursion of the path into any zone (inflated) or out of the area, over the points
 // and the segments between consecutive points; 0 when clear.

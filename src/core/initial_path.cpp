@@ -119,8 +119,7 @@ Eigen::AlignedBox2d planning_bounds(const Scenario& s, const Vec2& from, const V
   double largest = 0.0;
   for (const NoFlyZone& zone : s.no_fly_zones) {
     const Vec2 c = zone_center(zone);
-    double r = zone.radius_m;
-    for (const Vec2& v : zone.vertices) r = std::max(r, (v - c).norm());
+    const double r = bounding_radius_m(zone);
     box.extend(c - Vec2::Constant(r));
     box.extend(c + Vec2::Constant(r));
     largest = std::max(largest, r);

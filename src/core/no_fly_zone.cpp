@@ -11,8 +11,6 @@ namespace uav_relay_planner {
 
 namespace {
 
-constexpr int kMaxPolygonVertices = 64;
-
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Closest point to p on segment a-b.
@@ -74,7 +72,8 @@ bool nearest_pair(const NoFlyZone& zone, const Vec2& a, const Vec2& b, Vec2& on_
   return best > 0.0;
 }
 
-double bounding_radius_m(const NoFlyZone& zone, const Vec2& center) {
+// Radius of the smallest circle about `center` (the zone's centre) holding the zone.
+double radius_about(const NoFlyZone& zone, const Vec2& center) {
   if (zone.shape == NoFlyZone::Shape::kCylinder) return zone.radius_m;
   double r = 0.0;
   for (const Vec2& v : zone.vertices) r = std::max(r, (v - center).norm());
@@ -170,11 +169,11 @@ double penetration_m(const NoFlyZone& zone, const Vec2& p, double clearance_m) {
 
 double segment_penetration_m(const NoFlyZone& zone, const Vec2& a, const Vec2& b, double clearance_m) {
   const Vec2 center = zone_center(zone);
-  const double reach = bounding_radius_m(zone, center) + clearance_m;
+  const double reach = radius_about(zone, center) + clearance_m;
   const double miss = (closest_on_segment(a, b, center) - center).norm() - reach;
-  if (miss > 0.0) return -miss;  // far away: an upper bound of the (negative) exact value
-  if (zone.shape == NoFlyZone::Shape::kCylinder)
-    return clearance_m + zone.radius_m - (closest_on_segment(a, b, zone.center) - zone.center).norm();
+  // A cylinder is its bounding circle, so -miss is exact; for a polygon far away it is an upper
+  // bound of the (negative) exact value.
+  if (zone.shape == NoFlyZone::Shape::kCylinder || miss > 0.0) return -miss;
   Vec2 on_segment, on_zone;
   if (nearest_pair(zone, a, b, on_segment, on_zone)) return clearance_m - (on_segment - on_zone).norm();
   // The segment enters the polygon: maximise the concave penetration along it.
@@ -190,12 +189,15 @@ double segment_penetration_m(const NoFlyZone& zone, const Vec2& a, const Vec2& b
   return std::max({f1, f2, depth(0.0), depth(1.0)});
 }
 
-double support_m(const NoFlyZone& zone, const Vec2& unit) {
-  if (zone.shape == NoFlyZone::Shape::kCylinder) return unit.dot(zone.center) + zone.radius_m;
-  double h = -std::numeric_limits<double>::infinity();
-  for (const Vec2& v : zone.vertices) h = std::max(h, unit.dot(v));
-  return h;
+Vec2 support_point(const NoFlyZone& zone, const Vec2& unit) {
+  if (zone.shape == NoFlyZone::Shape::kCylinder) return zone.center + zone.radius_m * unit;
+  Vec2 best = zone.vertices.front();
+  for (const Vec2& v : zone.vertices)
+    if (unit.dot(v) > unit.dot(best)) best = v;
+  return best;
 }
+
+double support_m(const NoFlyZone& zone, const Vec2& unit) { return unit.dot(support_point(zone, unit)); }
 
 HalfPlane separating_half_plane(const NoFlyZone& zone, const Vec2& a, const Vec2& b, double clearance_m) {
   Vec2 on_segment, on_zone, normal;
@@ -221,6 +223,8 @@ Vec2 zone_center(const NoFlyZone& zone) {
   for (const Vec2& v : zone.vertices) c += v / double(zone.vertices.size());
   return c;
 }
+
+double bounding_radius_m(const NoFlyZone& zone) { return radius_about(zone, zone_center(zone)); }
 
 double path_incursion_m(const std::vector<NoFlyZone>& zones, double clearance_m,
                         const std::optional<FlightArea>& area, const std::vector<Vec2>& path) {

@@ -111,7 +111,9 @@ NoFlyZone read_zone(const YAML::Node& node, const std::string& field) {
   h["radius_m"] = [&](const YAML::Node& n) { zone.radius_m = read_double(n, field + ".radius_m"); radius = true; };
   h["vertices"] = [&](const YAML::Node& n) {
     if (!n.IsSequence()) fail(field + ".vertices", "must be a list of [x, y] points (got " + describe(n) + ")");
-    if (n.size() > 64) fail(field + ".vertices", "a polygon needs between 3 and 64 vertices (got " + std::to_string(n.size()) + ")");
+    if (n.size() > static_cast<std::size_t>(kMaxPolygonVertices))  // before reading them all
+      fail(field + ".vertices", "a polygon needs between 3 and " + std::to_string(kMaxPolygonVertices) +
+                                    " vertices (got " + std::to_string(n.size()) + ")");
     for (std::size_t i = 0; i < n.size(); ++i) zone.vertices.push_back(read_vec<2>(n[i], field + ".vertices[" + std::to_string(i) + "]"));
     vertices = true;
   };

@@ -8,35 +8,32 @@
 
 namespace uav_relay_planner {
 namespace ros_bridge {
-namespace {
-
-}  // namespace
 
 // The zone list is checked here for what the message allows but the core cannot express (a type
 // other than CYLINDER / POLYGON, too many zones or vertices); validate() checks the geometry.
+NoFlyZone zone_from_msg(const KeepOutZone& m, const std::string& where) {
+  if (m.type == KeepOutZone::CYLINDER) {
+    if (!m.vertices.empty()) throw InputError(where + ".vertices: must be empty for a CYLINDER");
+    return NoFlyZone::cylinder(Vec2(m.center.x, m.center.y), m.radius_m);
+  }
+  if (m.type == KeepOutZone::POLYGON) {
+    if (m.vertices.size() > static_cast<std::size_t>(kMaxPolygonVertices)) {
+      throw InputError(where + ".vertices: a polygon needs between 3 and " + std::to_string(kMaxPolygonVertices) +
+                       " vertices (got " + std::to_string(m.vertices.size()) + ")");
+    }
+    std::vector<Vec2> vertices;
+    for (const auto& v : m.vertices) vertices.emplace_back(v.x, v.y);
+    return NoFlyZone::polygon(std::move(vertices));
+  }
+  throw InputError(where + ".type: must be CYLINDER (0) or POLYGON (1) (got " + std::to_string(m.type) + ")");
+}
+
 std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, const std::string& field) {
   if (static_cast<int>(msgs.size()) > kMaxNoFlyZones) {
     throw InputError(field + ": at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(msgs.size()) + ")");
   }
   std::vector<NoFlyZone> zones;
-  for (std::size_t i = 0; i < msgs.size(); ++i) {
-    const auto& m = msgs[i];
-    const std::string where = field + "[" + std::to_string(i) + "]";
-    if (m.type == KeepOutZone::CYLINDER) {
-      if (!m.vertices.empty()) throw InputError(where + ".vertices: must be empty for a CYLINDER");
-      zones.push_back(NoFlyZone::cylinder(Vec2(m.center.x, m.center.y), m.radius_m));
-    } else if (m.type == KeepOutZone::POLYGON) {
-      if (m.vertices.size() > 64) {
-        throw InputError(where + ".vertices: a polygon needs between 3 and 64 vertices (got " +
-                         std::to_string(m.vertices.size()) + ")");
-      }
-      std::vector<Vec2> vertices;
-      for (const auto& v : m.vertices) vertices.emplace_back(v.x, v.y);
-      zones.push_back(NoFlyZone::polygon(std::move(vertices)));
-    } else {
-      throw InputError(where + ".type: must be CYLINDER (0) or POLYGON (1) (got " + std::to_string(m.type) + ")");
-    }
-  }
+  for (std::size_t i = 0; i < msgs.size(); ++i) zones.push_back(zone_from_msg(msgs[i], field + "[" + std::to_string(i) + "]"));
   return zones;
 }
 
@@ -397,20 +394,16 @@ visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {
     Marker ring = base_marker(p, "no_fly_clearance", id, Marker::LINE_STRIP);
     ring.scale.x = 3.0;
     ring.color = color(1.0f, 0.5f, 0.5f, 0.8f);
-    NoFlyZone core = z.type == KeepOutZone::CYLINDER
-                         ? NoFlyZone::cylinder(Vec2(z.center.x, z.center.y), z.radius_m)
-                         : NoFlyZone::polygon({});
-    for (const auto& v : z.vertices) core.vertices.emplace_back(v.x, v.y);
+    NoFlyZone core;
+    try {
+      core = zone_from_msg(z, "no_fly_zones[" + std::to_string(i) + "]");
+    } catch (const InputError&) {
+      continue;  // a zone the core cannot express gets no ring
+    }
     // The inflated zone's boundary point facing u: its support point plus clearance along u.
     for (int k = 0; k <= 72 && (core.shape == NoFlyZone::Shape::kCylinder || core.vertices.size() >= 3); ++k) {
       const Vec2 u(std::cos(k * M_PI / 36.0), std::sin(k * M_PI / 36.0));
-      Vec2 support = core.center + core.radius_m * u;
-      if (core.shape == NoFlyZone::Shape::kPolygon) {
-        support = core.vertices.front();
-        for (const Vec2& v : core.vertices)
-          if (u.dot(v) > u.dot(support)) support = v;
-      }
-      const Vec2 q = support + p.clearance_m * u;
+      const Vec2 q = support_point(core, u) + p.clearance_m * u;
       ring.points.push_back(to_point(q.x(), q.y(), p.altitude_m));
     }
     if (ring.points.size() >= 2) out.markers.push_back(ring);

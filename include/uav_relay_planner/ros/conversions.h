@@ -40,6 +40,7 @@ PlanInput plan_input_from_goal(const PlanRelayGoal& goal, const NodeDefaults& de
 // message can say but the core cannot (unknown type, more than kMaxNoFlyZones zones).
 std::vector<KeepOutZone> zones_to_msg(const std::vector<NoFlyZone>& zones);
 std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, const std::string& field);
+NoFlyZone zone_from_msg(const KeepOutZone& msg, const std::string& where);
 
 geometry_msgs::Point to_point(const Vec3& v);
 geometry_msgs::Point to_point(double x, double y, double z);
