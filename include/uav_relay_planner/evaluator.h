@@ -48,4 +48,8 @@ struct Evaluation {
 // Throws InputError if the plan's shape does not match the scenario or holds non-finite values.
 Evaluation evaluate(const Scenario& scenario, const Plan& plan);
 
+// The path the UAV flies: the fixed start (if any), every slot, the fixed end (if any); N+1 points
+// joined by scenario.moves() straight flights. The no-fly check covers all of them.
+std::vector<Vec2> flown_path(const Scenario& scenario, const Plan& plan);
+
 }  // namespace uav_relay_planner

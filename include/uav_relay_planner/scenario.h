@@ -44,6 +44,8 @@ struct Scenario {
 
   int slots() const;                     // N
   double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
+  // Straight flights of a plan: N-1 between slots, plus one from a fixed start and one to a fixed end.
+  int moves() const { return slots() - 1 + (start ? 1 : 0) + (end ? 1 : 0); }
   double ref_snr() const;                // g0 (linear)
   double source_budget_w() const;        // Ps [W]
   double relay_budget_w() const;         // Pr [W]

@@ -108,10 +108,11 @@ SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, 
   validate(free_scenario);
   validate(options);
   const FerryTimeline t = best_ferry_timeline(free_scenario);
+  const Plan initial = ferry_initial_plan(free_scenario, t);
   if (free_scenario.has_airspace_limits()) {
     // The baseline's route is fixed (hover over Alice, straight to Bob): no-fly zones on it or a
     // flight area that excludes it make the baseline undefined, which is said, not hidden.
-    const Evaluation ev = evaluate(free_scenario, ferry_initial_plan(free_scenario, t));
+    const Evaluation ev = evaluate(free_scenario, initial);
     if (ev.violations.no_fly > 0.0 || ev.violations.flight_area > 0.0) {
       SolveResult r;
       r.status = SolveStatus::kInfeasible;
@@ -135,15 +136,14 @@ SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, 
                   distance / s.max_speed_mps, distance, s.max_speed_mps, t.transit_slots + 2, s.slot_s, s.horizon_s,
                   s.slots());
     PlanSearch search(free_scenario, options, progress);
-    search.start(ferry_initial_plan(free_scenario, t));
+    search.start(initial);
     return search.finish(SolveStatus::kConverged, what);
   }
   std::snprintf(what, sizeof what,
                 "data ferrying: receive %d slots above Alice, fly %d slots, transmit %d slots above Bob, "
                 "closed-form rate %.6g bits/s/Hz",
                 t.receive_slots, t.transit_slots, t.transmit_slots, ferry_secrecy_rate(free_scenario, t));
-  return detail::run_power_stage(free_scenario, options, progress, ferry_initial_plan(free_scenario, t),
-                                 ferry_power_mask(t), what);
+  return detail::run_power_stage(free_scenario, options, progress, initial, ferry_power_mask(t), what);
 }
 
 }  // namespace uav_relay_planner

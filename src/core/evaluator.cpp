@@ -60,6 +60,14 @@ std::string Violations::worst() const {
   return best->first;
 }
 
+std::vector<Vec2> flown_path(const Scenario& scenario, const Plan& plan) {
+  std::vector<Vec2> path;
+  if (scenario.start) path.push_back(*scenario.start);
+  for (int n = 0; n < plan.slots(); ++n) path.push_back(plan.position(n));
+  if (scenario.end) path.push_back(*scenario.end);
+  return path;
+}
+
 Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   check_shape(scenario, plan);
   const int slots = scenario.slots();
@@ -121,11 +129,7 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
     v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, eve_rates, scale));
 
   if (scenario.has_airspace_limits()) {
-    // The flown path: from the fixed start through every slot to the fixed end.
-    std::vector<Vec2> path;
-    if (scenario.start) path.push_back(*scenario.start);
-    for (int n = 0; n < slots; ++n) path.push_back(plan.position(n));
-    if (scenario.end) path.push_back(*scenario.end);
+    const std::vector<Vec2> path = flown_path(scenario, plan);
     ev.no_fly_violation_m = positive_part(path_incursion_m(scenario.no_fly_zones, scenario.clearance_m, {}, path));
     v.no_fly = ev.no_fly_violation_m / step;
     if (scenario.flight_area) v.flight_area = path_incursion_m({}, 0.0, scenario.flight_area, path) / step;

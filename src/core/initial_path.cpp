@@ -134,9 +134,6 @@ double path_length_m(const std::vector<Vec2>& path) {
   return length;
 }
 
-// Moves the UAV can make: N-1 between slots, plus one from a fixed start and one to a fixed end.
-int available_moves(const Scenario& s) { return s.slots() - 1 + (s.start ? 1 : 0) + (s.end ? 1 : 0); }
-
 // A free endpoint that falls in a zone is moved to the nearest clear point on rings around it.
 std::optional<Vec2> nearest_clear_point(const Airspace& airspace, const Vec2& p, double step_m) {
   if (airspace.point_clear(p)) return p;
@@ -251,7 +248,7 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
     }
   }
   result.length_m = path_length_m(result.waypoints);
-  const double reach = available_moves(scenario) * scenario.step_m();
+  const double reach = scenario.moves() * scenario.step_m();
   if (result.length_m > reach) {
     return done(PathStatus::kTooLong, "initial path: the shortest obstacle-free path found is " +
                                           format_number(result.length_m) + " m, longer than the " +
@@ -265,7 +262,7 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
 std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>& path) {
   if (path.empty()) return std::nullopt;
   const int slots = scenario.slots();
-  const int moves = available_moves(scenario);
+  const int moves = scenario.moves();
   const double step = scenario.step_m() * (1.0 - 1e-9);
   std::vector<Vec2> corners{path.front()};
   for (size_t i = 1; i < path.size(); ++i)

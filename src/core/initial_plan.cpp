@@ -11,7 +11,7 @@ namespace uav_relay_planner {
 Plan straight_line_trajectory(const Scenario& scenario) {
   const int slots = scenario.slots();
   const int fixed_ends = (scenario.start ? 1 : 0) + (scenario.end ? 1 : 0);
-  const int moves = slots - 1 + fixed_ends;
+  const int moves = scenario.moves();
   Vec2 from = scenario.start.value_or(Vec2(scenario.alice.x(), scenario.alice.y()));
   Vec2 to = scenario.end.value_or(Vec2(scenario.bob.x(), scenario.bob.y()));
   const double reach = moves * scenario.step_m();
@@ -49,7 +49,7 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
   if (scenario.end) path.push_back(*scenario.end);
   if (path.empty()) return std::nullopt;
   const int slots = scenario.slots();
-  const int moves = slots - 1 + (scenario.start ? 1 : 0) + (scenario.end ? 1 : 0);
+  const int moves = scenario.moves();
   std::vector<double> at(path.size(), 0.0);  // arc length at each vertex
   for (size_t i = 1; i < path.size(); ++i) at[i] = at[i - 1] + (path[i] - path[i - 1]).norm();
   const double length = at.back();

@@ -50,10 +50,7 @@ urp::Scenario coarse_paper() {
 
 // Independent check of a plan against the zones: every slot and every straight flight, sampled.
 double sampled_incursion(const urp::Scenario& s, const urp::Plan& plan) {
-  std::vector<Vec2> path;
-  if (s.start) path.push_back(*s.start);
-  for (int n = 0; n < plan.slots(); ++n) path.push_back(plan.position(n));
-  if (s.end) path.push_back(*s.end);
+  const std::vector<Vec2> path = urp::flown_path(s, plan);
   double worst = 0.0;
   for (size_t i = 0; i + 1 < path.size(); ++i)
     for (const NoFlyZone& z : s.no_fly_zones)

@@ -218,10 +218,12 @@ TEST(SolverTrouble, AnUnreachableToleranceNeverYieldsAnInfeasibleSuccess) {
   options.ipopt_max_iterations = 40;
   Scenario zoned = paper(4.0);
   zoned.no_fly_zones = {NoFlyZone::cylinder(Vec2(700, -20), 120.0)};
+  int successes = 0;
   for (const Scenario& s : {paper(4.0), zoned}) {
     for (PlanMode mode : {PlanMode::kTrajectory, PlanMode::kPower, PlanMode::kAlternating, PlanMode::kJoint}) {
       const SolveResult r = plan_relay(s, options, mode);
       if (r.success()) {
+        ++successes;
         const Evaluation e = evaluate(s, r.plan);
         EXPECT_TRUE(e.feasible) << to_string(mode) << ": " << e.violations.worst();
         EXPECT_EQ(e.no_fly_violation_m, 0.0) << to_string(mode);
@@ -230,6 +232,8 @@ TEST(SolverTrouble, AnUnreachableToleranceNeverYieldsAnInfeasibleSuccess) {
       }
     }
   }
+  // The feasible iterates reached before the caps are returned, not thrown away.
+  EXPECT_GT(successes, 0);
 }
 
 TEST(SolverTrouble, TimeLimitReturnsTheBestFeasiblePlanSoFar) {
