@@ -13,7 +13,8 @@ namespace uav_relay_planner {
 // replaced by Alice's or Bob's ground point, shrunk about its middle if out of reach.
 Plan straight_line_trajectory(const Scenario& scenario);
 
-// Each budget spread evenly over its active slots (ps over 1..N-1, pr over 2..N).
+// Each budget spread evenly over its active slots (ps over 1..N-1, pr over 2..N, or 1..N when
+// the relay carries a buffer in).
 void set_equal_power(const Scenario& scenario, Plan& plan);
 
 Plan initial_plan(const Scenario& scenario);

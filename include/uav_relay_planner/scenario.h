@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/initial_state.h"
 #include "uav_relay_planner/no_fly_zone.h"
 
 namespace uav_relay_planner {
@@ -41,14 +42,19 @@ struct Scenario {
   std::vector<NoFlyZone> no_fly_zones;   // airspace the UAV must not enter; none by default
   std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
+  std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
 
   int slots() const;                     // N
   double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
   // Straight flights of a plan: N-1 between slots, plus one from a fixed start and one to a fixed end.
   int moves() const { return slots() - 1 + (start ? 1 : 0) + (end ? 1 : 0); }
   double ref_snr() const;                // g0 (linear)
-  double source_budget_w() const;        // Ps [W]
-  double relay_budget_w() const;         // Pr [W]
+  // Average power the horizon's slots may use [W]: Ps (Pr) itself, or with an initial state what
+  // the mission's budget Ps * (elapsed_s + horizon_s) leaves after the energy spent, per second.
+  double source_budget_w() const;
+  double relay_budget_w() const;
+  // First slot the relay may send in: 0 when it carries a buffer in, else 1 (paper: nothing to forward).
+  int first_relay_slot() const { return initial_state ? 0 : 1; }
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 
@@ -56,6 +62,10 @@ struct Scenario {
 void validate(const Scenario& scenario);
 // The no-fly zones, clearance and flight area part of validate(); fixed endpoints must be clear.
 void validate_airspace(const Scenario& scenario);
+
+// The initial_state part of validate(): a fixed start, finite values, buffers within what the
+// relay received, one eve information per eve, budget left for the horizon.
+void validate_initial_state(const Scenario& scenario);
 
 // True when p is inside the flight area (if any) and at least margin_m outside every zone
 // inflated by clearance_m.

@@ -29,12 +29,14 @@ void check_shape(const Scenario& scenario, const Plan& plan) {
   check(plan.relay_power_w, "relay_power_w");
 }
 
-// Worst scaled excess of the cumulative outflow over the relay's cumulative reception.
+// Worst scaled excess of the cumulative outflow over the relay's cumulative reception plus the
+// headroom carried in (initial_state.h). The outflow counts from `first` (the first slot the relay
+// may send in); a fresh mission's slot 0 is the nonnegativity family's.
 double causality_violation(const std::vector<double>& rate_relay, const std::vector<double>& rate_out,
-                           double scale) {
-  double received = 0.0, sent = 0.0, worst = 0.0;
-  for (size_t n = 1; n < rate_out.size(); ++n) {
-    received += rate_relay[n - 1];
+                           double headroom, int first, double scale) {
+  double received = headroom, sent = 0.0, worst = 0.0;
+  for (size_t n = first; n < rate_out.size(); ++n) {
+    if (n > 0) received += rate_relay[n - 1];
     sent += rate_out[n];
     worst = std::max(worst, sent - received);
   }
@@ -115,18 +117,26 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
     negative = std::max({negative, -plan.source_power_w[n] / ps_budget, -plan.relay_power_w[n] / pr_budget});
   }
   // The source cannot usefully send in the last slot nor the relay in the first: both must be 0.
-  negative = std::max({negative, std::abs(plan.source_power_w[slots - 1]) / ps_budget,
-                       std::abs(plan.relay_power_w[0]) / pr_budget});
+  // With a buffer carried in (initial_state) the relay may send in slot 0.
+  negative = std::max(negative, std::abs(plan.source_power_w[slots - 1]) / ps_budget);
+  if (scenario.first_relay_slot() > 0) negative = std::max(negative, std::abs(plan.relay_power_w[0]) / pr_budget);
   v.nonnegativity = positive_part(negative);
   v.source_budget = positive_part(ps_sum - slots * ps_budget) / (slots * ps_budget);
   v.relay_budget = positive_part(pr_sum - slots * pr_budget) / (slots * pr_budget);
 
-  double received_total = 0.0;
+  // The scale counts what the relay received before the horizon too, so a resumed horizon's
+  // violations equal those of the whole mission's chains (splice.h).
+  const InitialState* state = scenario.initial_state ? &*scenario.initial_state : nullptr;
+  double received_total = state ? state->relay_received_bits_per_hz : 0.0;
   for (int n = 0; n + 1 < slots; ++n) received_total += ev.rate_relay[n];
   const double scale = std::max(1.0, received_total);
-  v.causality_bob = causality_violation(ev.rate_relay, ev.rate_bob, scale);
-  for (const auto& eve_rates : ev.rate_eve_each)
-    v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, eve_rates, scale));
+  const int first = scenario.first_relay_slot();
+  v.causality_bob =
+      causality_violation(ev.rate_relay, ev.rate_bob, state ? state->bob_headroom_bits_per_hz() : 0.0, first, scale);
+  for (size_t k = 0; k < ev.rate_eve_each.size(); ++k) {
+    const double headroom = state ? state->eve_headroom_bits_per_hz(k) : 0.0;
+    v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, ev.rate_eve_each[k], headroom, first, scale));
+  }
 
   if (scenario.has_airspace_limits()) {
     const std::vector<Vec2> path = flown_path(scenario, plan);

@@ -29,10 +29,11 @@ Plan straight_line_trajectory(const Scenario& scenario) {
 
 void set_equal_power(const Scenario& scenario, Plan& plan) {
   const int slots = plan.slots();
-  const double share = double(slots) / (slots - 1);
+  const int first_relay = scenario.first_relay_slot();
+  const double source_share = double(slots) / (slots - 1), relay_share = double(slots) / (slots - first_relay);
   for (int n = 0; n < slots; ++n) {
-    plan.source_power_w[n] = n + 1 < slots ? share * scenario.source_budget_w() : 0.0;
-    plan.relay_power_w[n] = n > 0 ? share * scenario.relay_budget_w() : 0.0;
+    plan.source_power_w[n] = n + 1 < slots ? source_share * scenario.source_budget_w() : 0.0;
+    plan.relay_power_w[n] = n >= first_relay ? relay_share * scenario.relay_budget_w() : 0.0;
   }
 }
 

@@ -22,12 +22,12 @@ nlp::Term rate_term(int x, int y, int u, double weight, const Vec3& node, const 
 }  // namespace
 
 JointProblem::JointProblem(const Scenario& scenario, const Plan& start)
-    : scenario_(scenario), start_(start), slots_(start.slots()) {
+    : scenario_(scenario), start_(start), slots_(start.slots()), first_relay_(scenario.first_relay_slot()) {
   add_variables();
   add_mobility();
   add_keep_out_rows(problem_, scenario_, start_, x_, y_);
   add_budget_chain(problem_, "source_budget", source_, slots_ - 1, slots_);
-  add_budget_chain(problem_, "relay_budget", relay_, slots_ - 1, slots_);
+  add_budget_chain(problem_, "relay_budget", relay_, slots_ - first_relay_, slots_);
   add_objective_and_rates();
 }
 
@@ -35,11 +35,11 @@ void JointProblem::add_variables() {
   add_position_variables(problem_, scenario_, start_, x_, y_);
   const double cap = slots_;
   source_ = problem_.add_variables("source_power", slots_ - 1, 0.0, cap, 0.0);
-  relay_ = problem_.add_variables("relay_power", slots_ - 1, 0.0, cap, 0.0);
+  relay_ = problem_.add_variables("relay_power", slots_ - first_relay_, 0.0, cap, 0.0);
   for (int n = 0; n + 1 < slots_; ++n)
     problem_.start()[source_ + n] = std::clamp(start_.source_power_w[n] / scenario_.source_budget_w(), 0.0, cap);
-  for (int n = 1; n < slots_; ++n)
-    problem_.start()[relay_ + n - 1] = std::clamp(start_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, cap);
+  for (int n = first_relay_; n < slots_; ++n)
+    problem_.start()[relay_index(n)] = std::clamp(start_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, cap);
 }
 
 void JointProblem::add_mobility() { add_mobility_rows(problem_, scenario_, x_, y_, slots_); }
@@ -57,32 +57,33 @@ void JointProblem::add_objective_and_rates() {
     inflow_rate[n] = link_rate(start_.source_power_w[n], s.ref_snr(),
                                GroundLink(s.alice, s.altitude_m).distance_sq_m2(start_.position(n)));
   }
-  auto receiver_rates = [&](const std::string& name, const Vec3& node, std::vector<double>& start_rate) {
+  auto receiver_rates = [&](const std::string& name, const Vec3& node, std::vector<double>& start_rate,
+                            const ChainStart& chain_start) {
     std::vector<int> rate(slots_, -1);
     start_rate.assign(slots_, 0.0);
     problem_.begin_constraints(name + ".rate");
-    for (int n = 1; n < slots_; ++n) {
-      start_rate[n] = link_rate(x0[relay_ + n - 1] * pr, s.ref_snr(),
+    for (int n = first_relay_; n < slots_; ++n) {
+      start_rate[n] = link_rate(x0[relay_index(n)] * pr, s.ref_snr(),
                                 GroundLink(node, s.altitude_m).distance_sq_m2(start_.position(n)));
       rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf, start_rate[n]);
       nlp::Row row;
-      row.terms.push_back(rate_term(x_ + n, y_ + n, relay_ + n - 1, 1.0, node, s, pr));
+      row.terms.push_back(rate_term(x_ + n, y_ + n, relay_index(n), 1.0, node, s, pr));
       row.terms.push_back(nlp::linear(rate[n], -1.0));
       row.upper = 0.0;
       problem_.add_row(std::move(row));
     }
-    add_causality_chain(problem_, name, inflow, rate, running_buffer(inflow_rate, start_rate));
+    add_causality_chain(problem_, name, inflow, rate, running_buffer(inflow_rate, start_rate, chain_start), chain_start);
     return rate;
   };
   std::vector<double> ignored;
-  receiver_rates("bob", s.bob, ignored);
+  receiver_rates("bob", s.bob, ignored, bob_chain_start(s));
   std::vector<std::vector<int>> eve_rate;
   std::vector<std::vector<double>> eve_start(s.eves.size());
-  for (size_t k = 0; k < s.eves.size(); ++k) eve_rate.push_back(receiver_rates("eve" + std::to_string(k), s.eves[k], eve_start[k]));
+  for (size_t k = 0; k < s.eves.size(); ++k) eve_rate.push_back(receiver_rates("eve" + std::to_string(k), s.eves[k], eve_start[k], eve_chain_start(s, k)));
 
   if (s.eves.size() > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
-    problem_.add_objective(rate_term(x_ + n, y_ + n, relay_ + n - 1, weight, s.bob, s, pr));
+  for (int n = first_relay_; n < slots_; ++n) {
+    problem_.add_objective(rate_term(x_ + n, y_ + n, relay_index(n), weight, s.bob, s, pr));
     if (s.eves.size() == 1) {
       problem_.add_objective(nlp::linear(eve_rate[0][n], -weight));
       continue;
@@ -107,7 +108,7 @@ Plan JointProblem::to_plan(const std::vector<double>& x) const {
     plan.x_m[n] = x[x_ + n] * kMetresPerUnit;
     plan.y_m[n] = x[y_ + n] * kMetresPerUnit;
     plan.source_power_w[n] = n + 1 < slots_ ? std::max(0.0, x[source_ + n]) * scenario_.source_budget_w() : 0.0;
-    plan.relay_power_w[n] = n > 0 ? std::max(0.0, x[relay_ + n - 1]) * scenario_.relay_budget_w() : 0.0;
+    plan.relay_power_w[n] = n >= first_relay_ ? std::max(0.0, x[relay_index(n)]) * scenario_.relay_budget_w() : 0.0;
   }
   return plan;
 }

@@ -76,12 +76,22 @@ SolveResult no_plan_result(const std::string& reason) {
   return r;
 }
 
+// The baselines plan their own route and ignore the start: from a mission under way they would
+// jump away from where the UAV is.
+void refuse_resume_for_baselines(const Scenario& scenario, PlanMode mode) {
+  if (scenario.initial_state && (mode == PlanMode::kStatic || mode == PlanMode::kFerry))
+    throw InputError("mode: " + to_string(mode) +
+                     " ignores the start, so it cannot plan a mission under way (initial_state); use ao, trajectory, "
+                     "power or joint");
+}
+
 }  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
   validate(scenario);
   validate(options);
+  refuse_resume_for_baselines(scenario, mode);
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.

@@ -30,7 +30,8 @@ std::vector<double> unit_snr(const Scenario& s, const Plan& plan, const Vec3& no
 }  // namespace
 
 PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current, const PowerMask& mask)
-    : scenario_(scenario), current_(current), mask_(mask), slots_(current.slots()) {
+    : scenario_(scenario), current_(current), mask_(mask), slots_(current.slots()),
+      first_relay_(scenario.first_relay_slot()) {
   relay_snr_ = unit_snr(scenario, current, scenario.alice, scenario.source_budget_w());
   bob_snr_ = unit_snr(scenario, current, scenario.bob, scenario.relay_budget_w());
   for (const Vec3& eve : scenario.eves) eve_snr_.push_back(unit_snr(scenario, current, eve, scenario.relay_budget_w()));
@@ -43,16 +44,16 @@ PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current, const 
 void PowerProblem::add_powers() {
   const double cap = slots_;  // no slot can use more than the whole budget
   source_ = problem_.add_variables("source_power", slots_ - 1, 0.0, cap, 0.0);
-  relay_ = problem_.add_variables("relay_power", slots_ - 1, 0.0, cap, 0.0);
+  relay_ = problem_.add_variables("relay_power", slots_ - first_relay_, 0.0, cap, 0.0);
   auto allowed = [](const std::vector<bool>& may_send, int n) { return may_send.empty() || may_send[n]; };
   for (int n = 0; n + 1 < slots_; ++n) {
     const double upper = allowed(mask_.source_may_send, n) ? cap : 0.0;
     problem_.set_variable(source_ + n, 0.0, upper,
                           std::clamp(current_.source_power_w[n] / scenario_.source_budget_w(), 0.0, upper));
   }
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = first_relay_; n < slots_; ++n) {
     const double upper = allowed(mask_.relay_may_send, n) ? cap : 0.0;
-    problem_.set_variable(relay_ + n - 1, 0.0, upper,
+    problem_.set_variable(relay_index(n), 0.0, upper,
                           std::clamp(current_.relay_power_w[n] / scenario_.relay_budget_w(), 0.0, upper));
   }
 }
@@ -60,15 +61,15 @@ void PowerProblem::add_powers() {
 // Paper (P1c), one running-sum chain per transmitter.
 void PowerProblem::add_budgets() {
   add_budget_chain(problem_, "source_budget", source_, slots_ - 1, slots_);
-  add_budget_chain(problem_, "relay_budget", relay_, slots_ - 1, slots_);
+  add_budget_chain(problem_, "relay_budget", relay_, slots_ - first_relay_, slots_);
 }
 
 void PowerProblem::add_objective() {
   const double weight = 1.0 / slots_;
   const size_t eves = scenario_.eves.size();
   if (eves > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
-    const int u = relay_ + n - 1;
+  for (int n = first_relay_; n < slots_; ++n) {
+    const int u = relay_index(n);
     const double u0 = problem_.start()[u];
     problem_.add_objective(nlp::power_rate(u, weight, bob_snr_[n]));
     if (eves == 1) {
@@ -100,12 +101,12 @@ void PowerProblem::add_causality() {
     inflow_rate[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
     inflow[n].terms.push_back(nlp::power_rate(source_ + n, 1.0, relay_snr_[n]));
   }
-  auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {
+  auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr, const ChainStart& chain_start) {
     std::vector<double> outflow_rate(slots_, 0.0);
     std::vector<int> outflow(slots_, -1);
     problem_.begin_constraints(name + ".rate");
-    for (int n = 1; n < slots_; ++n) {
-      const int u = relay_ + n - 1;
+    for (int n = first_relay_; n < slots_; ++n) {
+      const int u = relay_index(n);
       const Linearised lin = linearise(out_snr[n], start[u]);
       outflow_rate[n] = lin.intercept + lin.slope * start[u];
       outflow[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf, outflow_rate[n]);
@@ -115,10 +116,12 @@ void PowerProblem::add_causality() {
       row.upper = -lin.intercept;
       problem_.add_row(std::move(row));
     }
-    add_causality_chain(problem_, name, inflow, outflow, running_buffer(inflow_rate, outflow_rate));
+    add_causality_chain(problem_, name, inflow, outflow, running_buffer(inflow_rate, outflow_rate, chain_start),
+                        chain_start);
   };
-  add_chain("bob", bob_snr_);
-  for (size_t k = 0; k < eve_snr_.size(); ++k) add_chain("eve" + std::to_string(k), eve_snr_[k]);
+  add_chain("bob", bob_snr_, bob_chain_start(scenario_));
+  for (size_t k = 0; k < eve_snr_.size(); ++k)
+    add_chain("eve" + std::to_string(k), eve_snr_[k], eve_chain_start(scenario_, k));
 }
 
 Plan PowerProblem::to_plan(const std::vector<double>& x) const {
@@ -126,7 +129,7 @@ Plan PowerProblem::to_plan(const std::vector<double>& x) const {
   std::fill(plan.source_power_w.begin(), plan.source_power_w.end(), 0.0);
   std::fill(plan.relay_power_w.begin(), plan.relay_power_w.end(), 0.0);
   for (int n = 0; n + 1 < slots_; ++n) plan.source_power_w[n] = std::max(0.0, x[source_ + n]) * scenario_.source_budget_w();
-  for (int n = 1; n < slots_; ++n) plan.relay_power_w[n] = std::max(0.0, x[relay_ + n - 1]) * scenario_.relay_budget_w();
+  for (int n = first_relay_; n < slots_; ++n) plan.relay_power_w[n] = std::max(0.0, x[relay_index(n)]) * scenario_.relay_budget_w();
   return plan;
 }
 

@@ -1,6 +1,7 @@
 // Scenario helpers and validation (scenario.h).
 #include "uav_relay_planner/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -51,8 +52,20 @@ int Scenario::slots() const {
 }
 
 double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
-double Scenario::source_budget_w() const { return dbm_to_w(source_power_dbm); }
-double Scenario::relay_budget_w() const { return dbm_to_w(relay_power_dbm); }
+namespace {
+// Mission budget left per second of the horizon after `spent_j` in the slots flown.
+double remaining_budget_w(double budget_w, const Scenario& s, double spent_j) {
+  if (!s.initial_state) return budget_w;
+  return (budget_w * (s.initial_state->elapsed_s + s.horizon_s) - spent_j) / s.horizon_s;
+}
+}  // namespace
+
+double Scenario::source_budget_w() const {
+  return remaining_budget_w(dbm_to_w(source_power_dbm), *this, initial_state ? initial_state->source_energy_j : 0.0);
+}
+double Scenario::relay_budget_w() const {
+  return remaining_budget_w(dbm_to_w(relay_power_dbm), *this, initial_state ? initial_state->relay_energy_j : 0.0);
+}
 
 bool point_clear(const Scenario& s, const Vec2& p, double margin_m) {
   if (s.flight_area && !s.flight_area->contains(p)) return false;
@@ -125,6 +138,47 @@ void validate(const Scenario& s) {
   if (s.bandwidth_hz) require_positive("bandwidth_hz", *s.bandwidth_hz);
 
   validate_airspace(s);
+  if (s.initial_state) validate_initial_state(s);
+}
+
+void validate_initial_state(const Scenario& s) {
+  const InitialState& st = *s.initial_state;
+  const std::string f = "initial_state.";
+  if (!s.start) fail("start", "must be fixed (the UAV's position) when an initial_state is given");
+  if (!std::isfinite(st.elapsed_s) || st.elapsed_s < 0.0)
+    fail(f + "elapsed_s", "must be a finite number >= 0 (got " + num(st.elapsed_s) + ")");
+  require_finite(f + "velocity_mps", st.velocity_mps);
+  if (st.velocity_mps.norm() > s.max_speed_mps * (1.0 + 1e-9))
+    fail(f + "velocity_mps", "speed " + num(st.velocity_mps.norm()) + " m/s exceeds max_speed_mps " + num(s.max_speed_mps));
+  auto nonnegative = [&](const std::string& field, double v) {
+    if (!std::isfinite(v) || v < 0.0) fail(f + field, "must be a finite number >= 0 (got " + num(v) + ")");
+  };
+  nonnegative("relay_received_bits_per_hz", st.relay_received_bits_per_hz);
+  nonnegative("relay_buffer_bits_per_hz", st.relay_buffer_bits_per_hz);
+  if (st.relay_buffer_bits_per_hz > st.relay_received_bits_per_hz * (1.0 + 1e-12))
+    fail(f + "relay_buffer_bits_per_hz", "must not exceed relay_received_bits_per_hz " +
+                                             num(st.relay_received_bits_per_hz) + " (got " +
+                                             num(st.relay_buffer_bits_per_hz) + ")");
+  if (st.eve_information_bits_per_hz.size() != s.eves.size())
+    fail(f + "eve_information_bits_per_hz", "must list one value per eve (" + std::to_string(s.eves.size()) +
+                                                ", got " + std::to_string(st.eve_information_bits_per_hz.size()) + ")");
+  for (size_t k = 0; k < s.eves.size(); ++k) {
+    const std::string field = "eve_information_bits_per_hz[" + std::to_string(k) + "]";
+    nonnegative(field, st.eve_information_bits_per_hz[k]);
+    // Eve cannot have overheard more than the relay received: the flown part broke her chain.
+    if (st.eve_headroom_bits_per_hz(k) < -1e-9 * std::max(1.0, st.relay_received_bits_per_hz))
+      fail(f + field, "must not exceed relay_received_bits_per_hz " + num(st.relay_received_bits_per_hz) + " (got " +
+                          num(st.eve_information_bits_per_hz[k]) + ")");
+  }
+  nonnegative("source_energy_j", st.source_energy_j);
+  nonnegative("relay_energy_j", st.relay_energy_j);
+  auto budget_left = [&](const std::string& field, double spent_j, double left_w, double budget_w) {
+    if (!(left_w > 0.0))
+      fail(f + field, "the slots flown spent " + num(spent_j) + " J, which leaves nothing of the mission budget " +
+                          num(budget_w * (st.elapsed_s + s.horizon_s)) + " J for the remaining horizon");
+  };
+  budget_left("source_energy_j", st.source_energy_j, s.source_budget_w(), dbm_to_w(s.source_power_dbm));
+  budget_left("relay_energy_j", st.relay_energy_j, s.relay_budget_w(), dbm_to_w(s.relay_power_dbm));
 }
 
 void validate_airspace(const Scenario& s) {

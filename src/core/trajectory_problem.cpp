@@ -55,7 +55,7 @@ void TrajectoryProblem::add_slacks() {
     const LinkKm node(link);
     slack.assign(slots_, -1);
     problem_.begin_constraints(name + ".slack");
-    for (int n = 1; n < slots_; ++n) {
+    for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
       if (current_.relay_power_w[n] <= 0.0) continue;
       const Vec2 ql = current_.position(n) / kMetresPerUnit;
       const Vec2 diff = ql - node.xy;
@@ -97,7 +97,7 @@ std::vector<int> TrajectoryProblem::add_receiver_rates(const std::string& name, 
   const LinkKm rx(GroundLink(receiver, scenario_.altitude_m));
   std::vector<int> rate(slots_, -1);
   problem_.begin_constraints(name + ".rate");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
     if (slack[n] < 0) continue;
     const double g = snr_km2(current_.relay_power_w[n], g0);
     rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf,
@@ -118,7 +118,7 @@ void TrajectoryProblem::add_objective() {
   const LinkKm bob(GroundLink(scenario_.bob, scenario_.altitude_m));
   const size_t eves = scenario_.eves.size();
   if (eves > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
     if (bob_slack_[n] < 0) continue;
     const double g = snr_km2(current_.relay_power_w[n], g0);
     const Vec2 ql = current_.position(n) / kMetresPerUnit;
@@ -148,16 +148,17 @@ void TrajectoryProblem::add_causality() {
   std::vector<double> inflow(slots_, 0.0);
   for (int n = 0; n < slots_; ++n)
     inflow[n] = link_rate(current_.source_power_w[n], g0, source.distance_sq_m2(current_.position(n)));
-  auto add_chain = [&](const std::string& name, const Vec3& receiver, const std::vector<int>& rate) {
+  auto add_chain = [&](const std::string& name, const Vec3& receiver, const std::vector<int>& rate,
+                       const ChainStart& chain_start) {
     const GroundLink link(receiver, scenario_.altitude_m);
     std::vector<double> outflow(slots_, 0.0);
     for (int n = 0; n < slots_; ++n)
       outflow[n] = link_rate(current_.relay_power_w[n], g0, link.distance_sq_m2(current_.position(n)));
-    add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow));
+    add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow, chain_start), chain_start);
   };
-  add_chain("bob", scenario_.bob, bob_rate_);
+  add_chain("bob", scenario_.bob, bob_rate_, bob_chain_start(scenario_));
   for (size_t k = 0; k < scenario_.eves.size(); ++k)
-    add_chain("eve" + std::to_string(k), scenario_.eves[k], eve_rate_[k]);
+    add_chain("eve" + std::to_string(k), scenario_.eves[k], eve_rate_[k], eve_chain_start(scenario_, k));
 }
 
 Plan TrajectoryProblem::to_plan(const std::vector<double>& x) const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
+#include "uav_relay_planner/scenario.h"
 
 namespace uav_relay_planner {
 
@@ -20,13 +21,25 @@ struct Expression {
   double constant = 0.0;
 };
 
+// With a carried headroom h (a mission under way, initial_state.h) the chain starts from it
+// instead of from zero, and slot 0 may send too: beta[0] <= h - outflow[0].
+struct ChainStart {
+  bool carried = false;   // false: beta[0] = 0 and slot 0 sends nothing (a fresh mission)
+  double headroom = 0.0;  // h [bits/Hz] when carried
+};
+// Bob's and eve k's chain start in `scenario`.
+ChainStart bob_chain_start(const Scenario& scenario);
+ChainStart eve_chain_start(const Scenario& scenario, size_t k);
+
 // inflow[n]: the relay's reception rate in slot n (concave); outflow[n]: variable index of the
 // receiver's rate in slot n, or -1 where it is identically 0. start_buffer[n] (n = 0..N-1) is the
-// initial guess for beta[n]. Returns the index of beta[1].
+// initial guess for beta[n]. Returns the index of the first buffer variable.
 int add_causality_chain(nlp::Problem& problem, const std::string& name, const std::vector<Expression>& inflow,
-                        const std::vector<int>& outflow, const std::vector<double>& start_buffer);
+                        const std::vector<int>& outflow, const std::vector<double>& start_buffer,
+                        const ChainStart& chain_start = {});
 
 // True running buffer of a plan's rates, clipped at 0 (the start guess for beta).
-std::vector<double> running_buffer(const std::vector<double>& inflow, const std::vector<double>& outflow);
+std::vector<double> running_buffer(const std::vector<double>& inflow, const std::vector<double>& outflow,
+                                   const ChainStart& chain_start = {});
 
 }  // namespace uav_relay_planner

@@ -26,8 +26,10 @@ class JointProblem {
   const Scenario& scenario_;
   const Plan& start_;
   int slots_;
+  int first_relay_;  // first slot the relay may send in (Scenario::first_relay_slot)
   nlp::Problem problem_;
-  int x_ = 0, y_ = 0, source_ = 0, relay_ = 0;  // source_ + n (n < N-1), relay_ + n - 1 (n >= 1)
+  int x_ = 0, y_ = 0, source_ = 0, relay_ = 0;  // source_ + n (n < N-1), relay_index(n) (n >= first_relay_)
+  int relay_index(int n) const { return relay_ + n - first_relay_; }
 };
 
 }  // namespace uav_relay_planner

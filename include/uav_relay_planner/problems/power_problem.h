@@ -37,11 +37,13 @@ class PowerProblem {
   const Plan& current_;
   const PowerMask& mask_;
   int slots_;
+  int first_relay_;  // first slot the relay may send in (Scenario::first_relay_slot)
   std::vector<double> relay_snr_, bob_snr_;   // per unit budget: P g0 / d^2
   std::vector<std::vector<double>> eve_snr_;  // [k][n]
   nlp::Problem problem_;
   int source_ = 0;  // u_s[n] = source_ + n, n = 0..N-2
-  int relay_ = 0;   // u_r[n] = relay_ + n - 1, n = 1..N-1
+  int relay_ = 0;   // u_r[n] = relay_index(n), n = first_relay_..N-1
+  int relay_index(int n) const { return relay_ + n - first_relay_; }
 };
 
 }  // namespace uav_relay_planner

@@ -1,0 +1,147 @@
+// Replanning at a splice (splice.h).
+#include "uav_relay_planner/splice.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "uav_relay_planner/format.h"
+#include "uav_relay_planner/initial_plan.h"
+
+namespace uav_relay_planner {
+
+int kept_slots_at(const Scenario& mission, double at_s, const std::string& field) {
+  const int slots = mission.slots();
+  if (!std::isfinite(at_s)) throw InputError(field + ": must be a finite number of seconds (got " + format_number(at_s) + ")");
+  const double flown = std::floor(at_s / mission.slot_s + 1e-9);
+  if (flown < 1.0 || flown > slots - 2) {
+    throw InputError(field + ": must keep at least one flown slot and leave at least two to plan, i.e. lie in [" +
+                     format_number(mission.slot_s) + ", " + format_number((slots - 2) * mission.slot_s) +
+                     "] s for N = " + std::to_string(slots) + " slots of " + format_number(mission.slot_s) +
+                     " s (got " + format_number(at_s) + ")");
+  }
+  return static_cast<int>(flown);
+}
+
+InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
+  const Evaluation ev = evaluate(mission, plan);  // checks the shape
+  if (kept < 1 || kept > plan.slots() - 2)
+    throw InputError("kept: must be in [1, N - 2] (got " + std::to_string(kept) + " of N = " + std::to_string(plan.slots()) + ")");
+  InitialState st;
+  st.elapsed_s = kept * mission.slot_s;
+  const Vec2 last = plan.position(kept - 1);
+  const std::optional<Vec2> before = kept >= 2 ? std::optional<Vec2>(plan.position(kept - 2)) : mission.start;
+  if (before) st.velocity_mps = (last - *before) / mission.slot_s;
+  double delivered = 0.0;
+  st.eve_information_bits_per_hz.assign(mission.eves.size(), 0.0);
+  for (int n = 0; n < kept; ++n) {
+    st.relay_received_bits_per_hz += ev.rate_relay[n];
+    delivered += ev.rate_bob[n];
+    for (size_t k = 0; k < mission.eves.size(); ++k) st.eve_information_bits_per_hz[k] += ev.rate_eve_each[k][n];
+    st.source_energy_j += plan.source_power_w[n] * mission.slot_s;
+    st.relay_energy_j += plan.relay_power_w[n] * mission.slot_s;
+  }
+  st.relay_buffer_bits_per_hz = std::max(0.0, st.relay_received_bits_per_hz - delivered);
+  return st;
+}
+
+Scenario remaining_scenario(const Scenario& mission, const Plan& plan, int kept) {
+  Scenario rest = mission;
+  rest.initial_state = state_after(mission, plan, kept);
+  rest.horizon_s = (mission.slots() - kept) * mission.slot_s;
+  rest.start = plan.position(kept - 1);
+  return rest;
+}
+
+Plan slice(const Plan& plan, int from, int count) {
+  Plan part;
+  auto cut = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + from, v.begin() + from + count); };
+  part.x_m = cut(plan.x_m);
+  part.y_m = cut(plan.y_m);
+  part.source_power_w = cut(plan.source_power_w);
+  part.relay_power_w = cut(plan.relay_power_w);
+  return part;
+}
+
+Plan join(const Plan& flown, int kept, const Plan& rest) {
+  Plan whole = slice(flown, 0, kept);
+  auto append = [](std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); };
+  append(whole.x_m, rest.x_m);
+  append(whole.y_m, rest.y_m);
+  append(whole.source_power_w, rest.source_power_w);
+  append(whole.relay_power_w, rest.relay_power_w);
+  return whole;
+}
+
+namespace {
+
+// The old plan's remaining slots, unchanged if the new picture still allows them, else with the
+// relay power scaled down to the largest feasible factor (the power stage's own restore step).
+SolveResult kept_candidate(const Scenario& rest, const Plan& old_rest) {
+  SolveResult r;
+  r.plan = old_rest;
+  r.evaluation = evaluate(rest, r.plan);
+  std::string how = "old plan kept unchanged";
+  if (!r.evaluation.feasible) {
+    const double factor = scale_relay_power_to_feasible(rest, r.plan);
+    r.evaluation = evaluate(rest, r.plan);
+    how = "old plan kept, relay power scaled by " + format_number(factor, 6);
+  }
+  r.status = r.evaluation.feasible ? SolveStatus::kConverged : SolveStatus::kInfeasible;
+  r.message = how;
+  return r;
+}
+
+bool better(const SolveResult& a, const SolveResult& b) {
+  return a.success() && (!b.success() || a.evaluation.secrecy_rate_bits_per_hz > b.evaluation.secrecy_rate_bits_per_hz);
+}
+
+}  // namespace
+
+ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, const PlannerOptions& options,
+                    PlanMode mode, const ProgressCallback& progress) {
+  validate(mission);
+  const auto began = std::chrono::steady_clock::now();
+  ReplanResult out;
+  out.kept_slots = kept;
+  out.old_plan = evaluate(mission, old_plan);  // checks the shape
+  const Scenario rest = remaining_scenario(mission, old_plan, kept);
+  validate(rest);
+  const Plan old_rest = slice(old_plan, kept, rest.slots());
+
+  SolveResult best = kept_candidate(rest, old_rest);
+  out.chosen = "kept";
+  SolveResult warm = plan_relay_from(rest, options, mode, old_rest, progress);
+  if (better(warm, best) || !best.success()) {
+    best = std::move(warm);
+    out.chosen = "warm";
+  }
+  PlannerOptions fresh_options = options;
+  const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
+  if (best.status != SolveStatus::kCancelled && time_left) {
+    if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
+    SolveResult fresh = plan_relay(rest, fresh_options, mode, progress);
+    if (better(fresh, best)) {
+      best = std::move(fresh);
+      out.chosen = "fresh";
+    }
+  }
+
+  SolveResult& whole = out.mission;
+  whole = best;
+  whole.plan = join(old_plan, kept, best.plan);
+  whole.evaluation = evaluate(mission, whole.plan);
+  if (!whole.evaluation.feasible) whole.status = SolveStatus::kInfeasible;
+  char head[200];
+  std::snprintf(head, sizeof head, "resumed at slot %d (t = %g s) with the %s plan (old plan: %.6g bits/Hz%s); ",
+                kept + 1, kept * mission.slot_s, out.chosen.c_str(), out.old_plan.secrecy_rate_bits_per_hz,
+                out.old_plan.feasible ? "" : ", infeasible now");
+  whole.message = head + best.message;
+  if (!whole.evaluation.feasible && best.success())
+    whole.message += "; the slots flown already break " + whole.evaluation.violations.worst() + " in this scenario";
+  whole.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return out;
+}
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,242 @@
+// Replanning a mission under way (splice.h, initial_state.h): the carried state starts every
+// causality chain, the spliced mission is judged as a whole, and a replan never ends below
+// keeping the old plan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/splice.h"
+
+namespace uav_relay_planner {
+namespace {
+
+Scenario paper(PlannerOptions& options, const std::vector<std::string>& overrides = {}) {
+  Scenario s;
+  load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/paper.yaml", s, options, overrides);
+  return s;
+}
+
+// Eve moved `distance_m` toward the nearest slot of `plan` from slot `from` on.
+Vec3 moved_toward(const Vec3& eve, const Plan& plan, int from, double distance_m) {
+  const Vec2 e(eve.x(), eve.y());
+  Vec2 nearest = plan.position(from);
+  for (int n = from; n < plan.slots(); ++n)
+    if ((plan.position(n) - e).norm() < (nearest - e).norm()) nearest = plan.position(n);
+  const Vec2 to = e + distance_m * (nearest - e).normalized();
+  return Vec3(to.x(), to.y(), eve.z());
+}
+
+double sum(const std::vector<double>& v, int from, int to) {
+  double s = 0.0;
+  for (int n = from; n < to; ++n) s += v[n];
+  return s;
+}
+
+// The paper mission, flown half way; then Eve moves 300 m toward the rest of the path and the
+// rest is replanned. Claims: the new plan starts within one slot's move of the UAV at the splice,
+// the whole mission passes the evaluator across the splice (causality chains included), and its
+// secrecy against the new Eve is at least that of keeping the old plan.
+TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
+  PlannerOptions options;
+  Scenario mission = paper(options);
+  const SolveResult old = plan_relay(mission, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  const int kept = kept_slots_at(mission, 0.5 * mission.horizon_s);
+  ASSERT_EQ(kept, mission.slots() / 2);
+
+  const Vec3 eve_before = mission.eves[0];
+  mission.eves[0] = moved_toward(eve_before, old.plan, kept, 300.0);
+  ASSERT_NEAR((mission.eves[0] - eve_before).norm(), 300.0, 1e-9);
+  const ReplanResult r = replan(mission, old.plan, kept, options, PlanMode::kAlternating);
+  const Evaluation& whole = r.mission.evaluation;
+
+  const Vec2 splice_position = old.plan.position(kept - 1);
+  const double first_move_m = (r.mission.plan.position(kept) - splice_position).norm();
+  std::printf("[ replan ] Eve (%.1f, %.1f) -> (%.1f, %.1f); splice after slot %d at (%.1f, %.1f); first move %.3f m "
+              "(V = %.1f m)\n"
+              "[ replan ] against the new Eve: old plan kept %.6f bps/Hz (%s), replanned %.6f bps/Hz (%s, %s, max "
+              "violation %.2e); before the move the old plan had %.6f\n",
+              eve_before.x(), eve_before.y(), mission.eves[0].x(), mission.eves[0].y(), kept, splice_position.x(),
+              splice_position.y(), first_move_m, mission.step_m(), r.old_plan.avg_secrecy_rate_bps_hz,
+              r.old_plan.feasible ? "feasible" : "infeasible", whole.avg_secrecy_rate_bps_hz, r.chosen.c_str(),
+              whole.feasible ? "feasible" : "infeasible", whole.max_violation, old.evaluation.avg_secrecy_rate_bps_hz);
+
+  ASSERT_TRUE(r.mission.success()) << r.mission.message;
+  for (int n = 0; n < kept; ++n) {
+    ASSERT_EQ(r.mission.plan.position(n), old.plan.position(n)) << "flown slot " << n << " changed";
+    ASSERT_EQ(r.mission.plan.source_power_w[n], old.plan.source_power_w[n]) << "flown slot " << n;
+    ASSERT_EQ(r.mission.plan.relay_power_w[n], old.plan.relay_power_w[n]) << "flown slot " << n;
+  }
+  EXPECT_LE(first_move_m, mission.step_m() * (1.0 + 1e-6)) << "the new plan jumps away from the UAV";
+  EXPECT_TRUE(whole.feasible) << "whole mission violates " << whole.violations.worst() << " by " << whole.max_violation;
+  EXPECT_GE(whole.secrecy_rate_bits_per_hz, r.old_plan.secrecy_rate_bits_per_hz - 1e-9)
+      << "replanning lost against keeping the old plan";
+  // Eve moved toward the path: the old plan is worth less now, and the replan recovers part of it.
+  EXPECT_LT(r.old_plan.secrecy_rate_bits_per_hz, old.evaluation.secrecy_rate_bits_per_hz);
+  EXPECT_GT(whole.secrecy_rate_bits_per_hz, r.old_plan.secrecy_rate_bits_per_hz + 1e-3) << "the replan changed nothing";
+}
+
+// The spliced mission judged by one evaluator equals the flown part plus the remaining horizon
+// judged from the carried state: the same secrecy sum and the same causality violations.
+TEST(Replan, RemainingScenarioAgreesWithTheWholeMission) {
+  PlannerOptions options;
+  const Scenario mission = paper(options, {"slot_s=1.0"});
+  const SolveResult old = plan_relay(mission, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  for (int kept : {1, 30, 61, 98}) {
+    const Scenario rest = remaining_scenario(mission, old.plan, kept);
+    ASSERT_EQ(rest.slots(), mission.slots() - kept);
+    Plan tail = slice(old.plan, kept, rest.slots());
+    const Evaluation whole = evaluate(mission, old.plan), part = evaluate(rest, tail);
+    EXPECT_NEAR(sum(whole.rate_bob, 0, kept) - sum(whole.rate_eve, 0, kept) + part.secrecy_rate_bits_per_hz,
+                whole.secrecy_rate_bits_per_hz, 1e-9)
+        << "kept " << kept;
+    EXPECT_TRUE(part.feasible) << "kept " << kept << ": " << part.violations.worst() << " " << part.max_violation;
+    // Overspend the relay after the splice: both judge the same chains, with the same scale.
+    for (double& p : tail.relay_power_w) p *= 4.0;
+    const Evaluation whole_over = evaluate(mission, join(old.plan, kept, tail)), part_over = evaluate(rest, tail);
+    EXPECT_GT(part_over.violations.causality_bob, 1e-3) << "kept " << kept;
+    EXPECT_NEAR(part_over.violations.causality_bob, whole_over.violations.causality_bob, 1e-12) << "kept " << kept;
+    EXPECT_NEAR(part_over.violations.causality_eve, whole_over.violations.causality_eve, 1e-12) << "kept " << kept;
+  }
+}
+
+// A short horizon starting near Bob: whatever the relay carries in, it can forward at once.
+Scenario near_bob(double buffer_bits_per_hz, double eve_information_bits_per_hz) {
+  Scenario s;
+  s.horizon_s = 10.0;
+  s.slot_s = 0.5;  // N = 20
+  s.start = Vec2(1900.0, 0.0);
+  s.end.reset();
+  InitialState st;
+  st.elapsed_s = 50.0;
+  st.relay_received_bits_per_hz = 200.0;
+  st.relay_buffer_bits_per_hz = buffer_bits_per_hz;
+  st.eve_information_bits_per_hz = {eve_information_bits_per_hz};
+  s.initial_state = st;
+  return s;
+}
+
+// Paper: causality chains start empty. Carried in, a nonzero buffer lets Bob receive from the
+// first slot on, and more over the first slots than an empty one allows.
+TEST(InitialState, CarriedBufferLetsBobReceiveMoreEarly) {
+  PlannerOptions options;
+  const SolveResult empty = plan_relay(near_bob(0.0, 0.0), options, PlanMode::kAlternating);
+  const SolveResult full = plan_relay(near_bob(40.0, 0.0), options, PlanMode::kAlternating);
+  ASSERT_TRUE(empty.success()) << empty.message;
+  ASSERT_TRUE(full.success()) << full.message;
+  const double early_empty = sum(empty.evaluation.rate_bob, 0, 3), early_full = sum(full.evaluation.rate_bob, 0, 3);
+  std::printf("[ state ] Bob over the first 3 slots: %.4f bits/Hz with an empty buffer, %.4f with 40 carried in; "
+              "secrecy %.4f -> %.4f bits/Hz\n",
+              early_empty, early_full, empty.evaluation.secrecy_rate_bits_per_hz, full.evaluation.secrecy_rate_bits_per_hz);
+  EXPECT_LE(empty.evaluation.rate_bob[0], 1e-6) << "Bob received in slot 1 with nothing buffered";
+  EXPECT_GT(full.evaluation.rate_bob[0], 0.1) << "the carried buffer was not forwarded in slot 1";
+  EXPECT_GT(early_full, early_empty + 0.1);
+  EXPECT_GT(full.evaluation.secrecy_rate_bits_per_hz, empty.evaluation.secrecy_rate_bits_per_hz);
+}
+
+// What Eve already overheard counts against her chain. With all the relay ever received already
+// hers, she may overhear nothing in the first slot: the relay, free to forward Bob's buffer there
+// for a fresh Eve, must stay silent, and the plan made for that state does.
+TEST(InitialState, EveInformationTightensTheEveChain) {
+  PlannerOptions options;
+  const Scenario loose = near_bob(40.0, 0.0), tight = near_bob(40.0, 200.0);
+  const SolveResult planned_loose = plan_relay(loose, options, PlanMode::kAlternating);
+  ASSERT_TRUE(planned_loose.success()) << planned_loose.message;
+  const Evaluation loose_plan_tight_state = evaluate(tight, planned_loose.plan);
+  const SolveResult planned_tight = plan_relay(tight, options, PlanMode::kAlternating);
+  std::printf("[ state ] eve information 0 -> 200 of 200 bits/Hz received: the loose plan's causality_eve %.3g; "
+              "relay power in slot 1 %.3g -> %.3g W; secrecy %.4f -> %.4f bits/Hz\n",
+              loose_plan_tight_state.violations.causality_eve, planned_loose.plan.relay_power_w[0],
+              planned_tight.plan.relay_power_w[0], planned_loose.evaluation.secrecy_rate_bits_per_hz,
+              planned_tight.evaluation.secrecy_rate_bits_per_hz);
+  ASSERT_GT(planned_loose.plan.relay_power_w[0], 0.0) << "the loose plan does not use slot 1: nothing to tighten";
+  EXPECT_GT(loose_plan_tight_state.violations.causality_eve, kFeasibilityTolerance)
+      << "Eve's carried information did not tighten her chain";
+  ASSERT_TRUE(planned_tight.success()) << planned_tight.message;
+  EXPECT_LE(planned_tight.evaluation.violations.causality_eve, kFeasibilityTolerance);
+  EXPECT_LE(planned_tight.evaluation.rate_eve[0], 1e-6 * 200.0) << "Eve overheard more than the relay holds";
+  EXPECT_LT(planned_tight.evaluation.rate_bob[0], planned_loose.evaluation.rate_bob[0]);
+}
+
+// Property over seeded random plans and states: more carried buffer (or less eve information)
+// can only help, so no causality violation grows.
+TEST(InitialState, MoreHeadroomNeverAddsACausalityViolation) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int tightened = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Scenario s = near_bob(0.0, 0.0);
+    s.eves = {Vec3(2000 * u(rng), 400 * u(rng) - 200, 0), Vec3(2000 * u(rng), 400 * u(rng) - 200, 0)};
+    Plan p = initial_plan(s);
+    for (int n = 0; n < p.slots(); ++n) {
+      p.set_position(n, *s.start + Vec2(10 * u(rng), 10 * u(rng)));
+      p.relay_power_w[n] *= 2.0 * u(rng);
+    }
+    InitialState& st = *s.initial_state;
+    st.relay_received_bits_per_hz = 50.0 * u(rng);
+    st.relay_buffer_bits_per_hz = st.relay_received_bits_per_hz * u(rng);
+    st.eve_information_bits_per_hz = {st.relay_received_bits_per_hz * u(rng), st.relay_received_bits_per_hz * u(rng)};
+    const Evaluation before = evaluate(s, p);
+    st.relay_buffer_bits_per_hz += (st.relay_received_bits_per_hz - st.relay_buffer_bits_per_hz) * u(rng);
+    for (double& e : st.eve_information_bits_per_hz) e *= u(rng);
+    const Evaluation after = evaluate(s, p);
+    ASSERT_LE(after.violations.causality_bob, before.violations.causality_bob + 1e-15) << "trial " << trial;
+    ASSERT_LE(after.violations.causality_eve, before.violations.causality_eve + 1e-15) << "trial " << trial;
+    if (after.violations.causality_bob + after.violations.causality_eve <
+        before.violations.causality_bob + before.violations.causality_eve)
+      ++tightened;
+  }
+  EXPECT_GT(tightened, 20) << "the random states hardly ever touched a chain: the property was not exercised";
+}
+
+TEST(InitialState, BadStatesAreRefusedNamingTheField) {
+  auto refused = [](Scenario s, const std::string& field) {
+    try {
+      validate(s);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted a bad " << field;
+  };
+  Scenario s = near_bob(10.0, 5.0);
+  EXPECT_NO_THROW(validate(s));
+  Scenario free_start = s;
+  free_start.start.reset();
+  refused(free_start, "start");
+  Scenario bad = s;
+  bad.initial_state->relay_buffer_bits_per_hz = 300.0;
+  refused(bad, "initial_state.relay_buffer_bits_per_hz");
+  bad = s;
+  bad.initial_state->eve_information_bits_per_hz = {1.0, 2.0};
+  refused(bad, "initial_state.eve_information_bits_per_hz");
+  bad = s;
+  bad.initial_state->eve_information_bits_per_hz = {250.0};
+  refused(bad, "initial_state.eve_information_bits_per_hz[0]");
+  bad = s;
+  bad.initial_state->velocity_mps = Vec2(60.0, 0.0);
+  refused(bad, "initial_state.velocity_mps");
+  bad = s;
+  bad.initial_state->source_energy_j = 1e3;
+  refused(bad, "initial_state.source_energy_j");
+  bad = s;
+  bad.initial_state->elapsed_s = std::nan("");
+  refused(bad, "initial_state.elapsed_s");
+  PlannerOptions options;
+  EXPECT_THROW(plan_relay(s, options, PlanMode::kStatic), InputError);
+  const Scenario mission = paper(options, {"slot_s=1.0"});
+  for (double at : {0.5, 99.0, -1.0, std::nan("")}) EXPECT_THROW(kept_slots_at(mission, at, "--at"), InputError) << at;
+  EXPECT_EQ(kept_slots_at(mission, 1.0), 1);
+  EXPECT_EQ(kept_slots_at(mission, 50.999), 50);
+}
+
+}  // namespace
+}  // namespace uav_relay_planner
