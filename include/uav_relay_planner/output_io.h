@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "uav_relay_planner/scenario.h"
 #include "uav_relay_planner/solve_result.h"
@@ -31,12 +33,15 @@ std::string format_history_csv(const SolveResult& result);
 // summary.json: a flat JSON object (plus a "violations" object) with the result, the status and
 // the scenario size. Non-finite numbers are written as null; secrecy_bits is null without a
 // bandwidth; initial_* are null without history.
-std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name);
+// `extra` adds fields at the end: key and JSON value text (e.g. a resumed mission's resumed_at_slot).
+using JsonFields = std::vector<std::pair<std::string, std::string>>;
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
+                                const JsonFields& extra = {});
 
 // Writes DIR/plan.csv, DIR/history.csv and DIR/summary.json, creating DIR if missing. Each file
 // goes to a temporary name in DIR first and all are renamed into place only once every one has
 // been written, so a failure leaves no partial output files. Throws OutputError.
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name);
+                   const std::string& mode_name, const JsonFields& extra_summary = {});
 
 }  // namespace uav_relay_planner

@@ -99,7 +99,8 @@ std::string format_history_csv(const SolveResult& result) {
   return out.str();
 }
 
-std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name) {
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
+                                const JsonFields& extra) {
   const Evaluation& e = result.evaluation;
   const Violations& v = e.violations;
   std::vector<std::pair<std::string, std::string>> kv;
@@ -148,6 +149,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   add("eves", std::to_string(scenario.eves.size()));
   add("free_start", boolean(!scenario.start.has_value()));
   add("free_end", boolean(!scenario.end.has_value()));
+  kv.insert(kv.end(), extra.begin(), extra.end());
 
   std::string out = "{\n";
   for (std::size_t i = 0; i < kv.size(); ++i) {
@@ -157,7 +159,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
 }
 
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name) {
+                   const std::string& mode_name, const JsonFields& extra_summary) {
   const fs::path root(dir.empty() ? "." : dir);
   std::error_code ec;
   fs::create_directories(root, ec);
@@ -170,7 +172,7 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
   std::vector<std::pair<std::string, std::string>> files = {
       {"plan.csv", format_plan_csv(scenario, result)},
       {"history.csv", format_history_csv(result)},
-      {"summary.json", format_summary_json(scenario, result, mode_name)},
+      {"summary.json", format_summary_json(scenario, result, mode_name, extra_summary)},
   };
   if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
 

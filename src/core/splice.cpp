@@ -101,6 +101,8 @@ bool better(const SolveResult& a, const SolveResult& b) {
 ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, const PlannerOptions& options,
                     PlanMode mode, const ProgressCallback& progress) {
   validate(mission);
+  if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
+    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
   const auto began = std::chrono::steady_clock::now();
   ReplanResult out;
   out.kept_slots = kept;

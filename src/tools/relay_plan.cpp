@@ -1,9 +1,11 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
 //   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
+//              [--resume OLD_OUT_DIR --at T_S]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -13,10 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/format.h"
 #include "uav_relay_planner/output_io.h"
+#include "uav_relay_planner/plan_csv.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/scenario.h"
 #include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/splice.h"
 
 namespace urp = uav_relay_planner;
 
@@ -28,6 +33,7 @@ void on_sigint(int) { g_interrupted = 1; }
 const char* kUsage =
     "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
     "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
+    "                  [--resume OLD_OUT_DIR --at T_S]\n"
     "\n"
     "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
     "\n"
@@ -41,6 +47,10 @@ const char* kUsage =
     "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
     "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
     "                  with both endpoints free, else 1)\n"
+    "  --resume DIR    replan a mission under way: the slots of DIR/plan.csv that end at or\n"
+    "                  before --at T_S seconds are kept, the rest is planned on --config from\n"
+    "                  the state there; the outputs hold the whole mission\n"
+    "  --at T_S        the splice time [s] (with --resume)\n"
     "  -h, --help      this help\n"
     "\n"
     "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
@@ -53,6 +63,8 @@ struct Args {
   bool quiet = false;
   bool save_iterates = false;
   bool out_given = false;
+  std::string resume;  // old output directory, empty = a fresh plan
+  std::string at;      // splice time [s], as given
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
@@ -93,6 +105,11 @@ Args parse_args(int argc, char** argv) {
       a.overrides.push_back(take());
     } else if (arg == "--starts") {
       a.overrides.push_back("solver.starts=" + take());
+    } else if (arg == "--resume") {
+      a.resume = take();
+      if (a.resume.empty()) usage_error("--resume needs a non-empty directory");
+    } else if (arg == "--at") {
+      a.at = take();
     } else if (arg == "--quiet" && !has_inline) {
       a.quiet = true;
     } else if (arg == "--save-iterates" && !has_inline) {
@@ -103,6 +120,8 @@ Args parse_args(int argc, char** argv) {
   }
   if (a.config.empty()) usage_error("--config FILE.yaml is required");
   if (a.out_given && a.out.empty()) usage_error("--out needs a non-empty directory");
+  if (!a.resume.empty() && a.at.empty()) usage_error("--resume needs --at T_S");
+  if (a.resume.empty() && !a.at.empty()) usage_error("--at needs --resume OLD_OUT_DIR");
   return a;
 }
 
@@ -147,6 +166,32 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
   }
 }
 
+// --resume DIR --at T_S: DIR/plan.csv is the old plan of the whole mission (--config's slots).
+urp::ReplanResult resume(const Args& args, const urp::Scenario& scenario, const urp::PlannerOptions& options,
+                         urp::PlanMode mode, const urp::ProgressCallback& progress) {
+  char* end = nullptr;
+  const double at_s = std::strtod(args.at.c_str(), &end);
+  if (args.at.empty() || end != args.at.c_str() + args.at.size())
+    throw urp::InputError("--at: must be a number of seconds (got '" + args.at + "')");
+  const std::string path = (std::filesystem::path(args.resume) / "plan.csv").string();
+  const urp::Plan old = urp::read_plan_csv(path, scenario.slot_s, "--resume");
+  if (old.slots() != scenario.slots())
+    throw urp::InputError("--resume: " + path + " has " + std::to_string(old.slots()) +
+                          " slots, but --config plans N = " + std::to_string(scenario.slots()) +
+                          " (the whole mission must keep horizon_s and slot_s)");
+  const int kept = urp::kept_slots_at(scenario, at_s, "--at");
+  return urp::replan(scenario, old, kept, options, mode, progress);
+}
+
+urp::JsonFields resume_summary(const urp::Scenario& scenario, const urp::ReplanResult& r) {
+  auto num = [](double v) { return std::isfinite(v) ? urp::format_number(v, 17) : std::string("null"); };
+  return {{"resumed_at_slot", std::to_string(r.kept_slots + 1)},
+          {"resumed_at_s", num(r.kept_slots * scenario.slot_s)},
+          {"replan_candidate", "\"" + r.chosen + "\""},
+          {"old_plan_avg_secrecy_rate_bps_hz", num(r.old_plan.avg_secrecy_rate_bps_hz)},
+          {"old_plan_feasible", r.old_plan.feasible ? "true" : "false"}};
+}
+
 int run(int argc, char** argv) {
   const Args args = parse_args(argc, argv);
 
@@ -179,15 +224,23 @@ int run(int argc, char** argv) {
   };
 
   urp::SolveResult result;
+  urp::JsonFields resume_fields;
   try {
-    result = urp::plan_relay(scenario, options, mode, progress);
+    if (args.resume.empty()) {
+      result = urp::plan_relay(scenario, options, mode, progress);
+    } else {
+      const urp::ReplanResult r = resume(args, scenario, options, mode, progress);
+      result = r.mission;
+      resume_fields = resume_summary(scenario, r);
+    }
   } catch (const urp::InputError& e) {
     std::cerr << "relay_plan: error: " << e.what() << "\n";
     return 2;
   }
 
   const std::string mode_name = urp::to_string(mode);
-  if (!args.out.empty()) urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name);
+  if (!args.out.empty())
+    urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name, resume_fields);
   print_summary(urp::scenario_for_mode(scenario, mode), result, mode_name, args.out);
   return result.success() ? 0 : 1;
 }

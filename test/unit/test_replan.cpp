@@ -10,6 +10,8 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/output_io.h"
+#include "uav_relay_planner/plan_csv.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/scenario_io.h"
 #include "uav_relay_planner/splice.h"
@@ -236,6 +238,44 @@ TEST(InitialState, BadStatesAreRefusedNamingTheField) {
   for (double at : {0.5, 99.0, -1.0, std::nan("")}) EXPECT_THROW(kept_slots_at(mission, at, "--at"), InputError) << at;
   EXPECT_EQ(kept_slots_at(mission, 1.0), 1);
   EXPECT_EQ(kept_slots_at(mission, 50.999), 50);
+}
+
+// relay_plan --resume reads the old plan back from its plan.csv: every digit survives, and a file
+// that is not one, or was made with another slot_s, is refused naming the field and the line.
+TEST(PlanCsv, RoundTripsAndRefusesBadFilesNamingTheLine) {
+  PlannerOptions options;
+  const Scenario s = paper(options, {"slot_s=4.0"});
+  SolveResult r;
+  r.plan = initial_plan(s);
+  r.plan.x_m[3] = 1.0 / 3.0;
+  r.evaluation = evaluate(s, r.plan);
+  const std::string text = format_plan_csv(s, r);
+  const Plan back = parse_plan_csv(text, s.slot_s, "--resume", "plan.csv");
+  EXPECT_EQ(back.x_m, r.plan.x_m);
+  EXPECT_EQ(back.y_m, r.plan.y_m);
+  EXPECT_EQ(back.source_power_w, r.plan.source_power_w);
+  EXPECT_EQ(back.relay_power_w, r.plan.relay_power_w);
+  auto refused = [&](const std::string& bad, double slot_s, const std::string& says) {
+    try {
+      parse_plan_csv(bad, slot_s, "--resume", "plan.csv");
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--resume: plan.csv line ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << says;
+  };
+  std::string swapped = text;
+  swapped.replace(swapped.find("\n2,"), 3, "\n7,");
+  refused(swapped, s.slot_s, "n must be 2");
+  refused(text, 2.0, "another slot_s");
+  refused("n,t_s,x\n", s.slot_s, "header");
+  std::string nan_row = text;  // slot 1's x_m (third field) -> nan
+  const size_t x_at = nan_row.find(',', nan_row.find(',', nan_row.find('\n') + 1) + 1) + 1;
+  nan_row.replace(x_at, nan_row.find(',', x_at) - x_at, "nan");
+  refused(nan_row, s.slot_s, "x_m must be a finite number");
+  refused(text.substr(0, text.find('\n') + 1), s.slot_s, "no slots");
+  EXPECT_THROW(read_plan_csv("/nonexistent/plan.csv", s.slot_s, "--resume"), InputError);
 }
 
 }  // namespace
