@@ -36,8 +36,8 @@ list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 # ---------------------------------------------------------------------------------------------
 # ROS interfaces
 # ---------------------------------------------------------------------------------------------
-add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
-add_service_files(DIRECTORY srv FILES PlanRelay.srv)
+add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg RelayPlan.msg RelayState.msg EveEstimates.msg)
+add_service_files(DIRECTORY srv FILES PlanRelay.srv Replan.srv)
 add_action_files(DIRECTORY action FILES PlanRelay.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
@@ -103,7 +103,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
-add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp)
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/replanner.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${UAV_RELAY_MSG_INCLUDE_DIR}>)

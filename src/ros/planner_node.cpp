@@ -29,6 +29,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "uav_relay_planner/PlanRelay.h"
@@ -37,6 +38,7 @@
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
+#include "uav_relay_planner/ros/replanner.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -53,7 +55,7 @@ struct Outcome {
 
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& pnh, rb::NodeDefaults defaults, std::string world_frame)
+  PlannerNode(ros::NodeHandle& pnh, rb::NodeDefaults defaults, std::string world_frame, rb::ReplanSettings replan)
       : defaults_(std::move(defaults)),
         world_frame_(std::move(world_frame)),
         plan_pub_(pnh.advertise<urp::RelayPlan>("plan", 1, true)),
@@ -61,6 +63,8 @@ class PlannerNode {
         markers_pub_(pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)),
         action_(pnh, "plan_action", [this](const urp::PlanRelayGoalConstPtr& goal) { on_goal(goal); }, false) {
     service_ = pnh.advertiseService("plan", &PlannerNode::on_plan, this);
+    replanner_.emplace(pnh, replan, world_frame_, [this] { return defaults_.options; },
+                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_mutex_);
     action_.start();
   }
 
@@ -186,6 +190,7 @@ class PlannerNode {
     plan_pub_.publish(plan);
     path_pub_.publish(path);
     markers_pub_.publish(markers);
+    if (replanner_) replanner_->set_running(plan);  // what ~replan resumes
   }
 
   const rb::NodeDefaults defaults_;  // read-only after construction
@@ -195,6 +200,7 @@ class PlannerNode {
   ros::Publisher plan_pub_, path_pub_, markers_pub_;
   ros::ServiceServer service_;
   actionlib::SimpleActionServer<urp::PlanRelayAction> action_;
+  std::optional<rb::Replanner> replanner_;  // ~replan, ~eves: the running mission, replanned
 };
 
 }  // namespace
@@ -204,8 +210,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
 
   rb::NodeDefaults defaults;
+  rb::ReplanSettings replan;
   try {
     defaults = rb::load_node_defaults(pnh);
+    replan = rb::load_replan_settings(pnh);
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("invalid parameters, not starting: " << e.what());
     return 1;
@@ -222,7 +230,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    PlannerNode node(pnh, defaults, world_frame);
+    PlannerNode node(pnh, defaults, world_frame, replan);
     ROS_INFO("planner ready: service %s, action %s; defaults: mode %s, N %d, %zu eve(s), start %s, end %s; %d threads",
              pnh.resolveName("plan").c_str(), pnh.resolveName("plan_action").c_str(), defaults.mode.c_str(),
              defaults.scenario.slots(), defaults.scenario.eves.size(), defaults.scenario.start ? "fixed" : "free",
