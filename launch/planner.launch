@@ -14,8 +14,11 @@
   <arg name="world_frame" default="world"/>
   <arg name="threads" default="4"/>
   <arg name="output" default="screen"/>
+  <!-- the relay's RelayState: the mission time a replan starts from -->
+  <arg name="relay_state" default="/relay_sim/state"/>
 
   <node name="uav_relay_planner" pkg="uav_relay_planner" type="planner_node" output="$(arg output)" required="true">
+    <remap from="~relay_state" to="$(arg relay_state)"/>
     <rosparam command="load" file="$(arg scenario)" ns="scenario"/>
     <param name="scenario/start" value="free" if="$(arg free_endpoints)"/>
     <param name="scenario/end" value="free" if="$(arg free_endpoints)"/>

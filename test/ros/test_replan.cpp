@@ -1,0 +1,169 @@
+// rostest client for replanning on planner_node (replan.test): the paper mission replayed half
+// way, then Eve moves 300 m toward the remaining path. Claims, checked on the published messages
+// with the core's evaluator: the new plan starts within one slot's move of the UAV at the splice,
+// the whole mission (flown part + new plan) satisfies every constraint across the splice, and its
+// secrecy against the new Eve is at least that of keeping the old plan.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/EveEstimates.h"
+#include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/RelayPlan.h"
+#include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/Replan.h"
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/ros/conversions.h"
+
+namespace urp = uav_relay_planner;
+namespace rb = uav_relay_planner::ros_bridge;
+
+namespace {
+
+template <typename Msg>
+struct Latest {
+  std::mutex mutex;
+  std::vector<Msg> all;
+  void add(const typename Msg::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    all.push_back(*m);
+  }
+  std::vector<Msg> get() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return all;
+  }
+};
+
+bool is_replan(const urp::RelayPlan& p) { return p.status_message.find("resumed at slot") != std::string::npos; }
+
+urp::PlanRelay::Response plan_paper() {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::PlanRelay srv;
+  srv.request.alice = rb::to_point(0, 0, 0);
+  srv.request.bob = rb::to_point(2000, 0, 0);
+  srv.request.eves = {rb::to_point(1000, 100, 0)};
+  EXPECT_TRUE(client.call(srv));
+  return srv.response;
+}
+
+urp::Replan::Response call_replan(const std::vector<geometry_msgs::Point>& eves) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::Replan>("/uav_relay_planner/replan");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::Replan srv;
+  srv.request.eves = eves;
+  EXPECT_TRUE(client.call(srv));
+  return srv.response;
+}
+
+// Eve moved `distance_m` toward the nearest slot of `plan` from slot `from` on.
+geometry_msgs::Point moved_toward(const geometry_msgs::Point& eve, const urp::RelayPlan& plan, int from,
+                                  double distance_m) {
+  geometry_msgs::Point nearest = plan.positions[from];
+  auto d = [&](const geometry_msgs::Point& q) { return std::hypot(q.x - eve.x, q.y - eve.y); };
+  for (size_t n = from; n < plan.positions.size(); ++n)
+    if (d(plan.positions[n]) < d(nearest)) nearest = plan.positions[n];
+  const double f = distance_m / d(nearest);
+  return rb::to_point(eve.x + f * (nearest.x - eve.x), eve.y + f * (nearest.y - eve.y), eve.z);
+}
+
+TEST(Replan, RefusedWithoutARunningMission) {
+  const urp::Replan::Response r = call_replan({});
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("no running mission"), std::string::npos) << r.message;
+}
+
+TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
+  ros::NodeHandle nh;
+  Latest<urp::RelayPlan> plans;
+  Latest<urp::RelayState> states;
+  ros::Subscriber plan_sub = nh.subscribe("/uav_relay_planner/plan", 10, &Latest<urp::RelayPlan>::add, &plans);
+  ros::Subscriber state_sub = nh.subscribe("/relay_sim/state", 100, &Latest<urp::RelayState>::add, &states);
+  ros::Publisher eves_pub = nh.advertise<urp::EveEstimates>("/uav_relay_planner/eves", 1, true);
+
+  const urp::PlanRelay::Response first = plan_paper();
+  ASSERT_TRUE(first.success) << first.message;
+  const urp::RelayPlan& old = first.plan;
+
+  // Fly to mission time 35 s (the splice is ~replan_lead_time_s = 15 s later: half time).
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  auto flown_s = [&] {
+    const auto got = states.get();
+    return got.empty() || got.back().plan_stamp != old.header.stamp ? -1.0 : got.back().t_s;
+  };
+  while (flown_s() < 35.0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  ASSERT_GE(flown_s(), 35.0) << "the replay did not reach 35 s";
+
+  // A bad estimate first: ignored, the node lives on.
+  urp::EveEstimates bad;
+  bad.positions = {rb::to_point(std::nan(""), 0, 0)};
+  eves_pub.publish(bad);
+  ros::WallDuration(0.2).sleep();
+
+  const int half = static_cast<int>(old.positions.size()) / 2;
+  urp::EveEstimates estimate;
+  estimate.header.stamp = ros::Time::now();
+  estimate.positions = {moved_toward(old.eves[0], old, half, 300.0)};
+  eves_pub.publish(estimate);
+
+  std::optional<urp::RelayPlan> replanned;
+  while (!replanned && ros::WallTime::now() < deadline) {
+    for (const auto& p : plans.get())
+      if (is_replan(p)) replanned = p;
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(replanned) << "no replanned mission was published";
+  const urp::RelayPlan& fresh = *replanned;
+  EXPECT_EQ(fresh.header.stamp, old.header.stamp) << "a replan continues the same mission";
+
+  // The message's own scenario has the new Eve; re-evaluate both plans on it.
+  const urp::Scenario mission = rb::scenario_from_msg(fresh);
+  ASSERT_EQ(mission.eves.size(), 1u);
+  EXPECT_NEAR(mission.eves[0].x(), estimate.positions[0].x, 1e-9);
+  const urp::Plan whole = rb::plan_from_msg(fresh), kept_old = rb::plan_from_msg(old);
+  ASSERT_EQ(whole.slots(), kept_old.slots());
+  int kept = 0;  // slots equal to the old plan's, from the start
+  while (kept < whole.slots() && whole.position(kept) == kept_old.position(kept) &&
+         whole.relay_power_w[kept] == kept_old.relay_power_w[kept] &&
+         whole.source_power_w[kept] == kept_old.source_power_w[kept])
+    ++kept;
+  ASSERT_GT(kept, 0);
+  ASSERT_LT(kept, whole.slots());
+  const urp::Evaluation ev = urp::evaluate(mission, whole), ev_old = urp::evaluate(mission, kept_old);
+  const double first_move_m = (whole.position(kept) - kept_old.position(kept - 1)).norm();
+  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept (splice at %.1f s); first move "
+              "%.3f m (V = %.1f m); against the new Eve: old plan kept %.6f bps/Hz (%s), replanned %.6f bps/Hz "
+              "(%s, max violation %.2e)\n",
+              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, kept * mission.slot_s,
+              first_move_m, mission.step_m(), ev_old.avg_secrecy_rate_bps_hz, ev_old.feasible ? "feasible" : "infeasible",
+              ev.avg_secrecy_rate_bps_hz, ev.feasible ? "feasible" : "infeasible", ev.max_violation);
+  EXPECT_NEAR(kept * mission.slot_s, 50.0, 5.0) << "the splice is not near half time";
+  EXPECT_LE(first_move_m, mission.step_m() * (1.0 + 1e-6)) << "the new plan jumps away from the UAV";
+  EXPECT_TRUE(ev.feasible) << "whole mission violates " << ev.violations.worst() << " by " << ev.max_violation;
+  EXPECT_TRUE(fresh.feasible);
+  EXPECT_GE(ev.secrecy_rate_bits_per_hz, ev_old.secrecy_rate_bits_per_hz - 1e-9);
+  EXPECT_NEAR(ev.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz, 1e-9);
+
+  // An explicit call on the same picture: the node answers and the mission stays feasible.
+  const urp::Replan::Response again = call_replan({});
+  EXPECT_TRUE(again.success || again.message.find("splice") != std::string::npos) << again.message;
+  if (again.success) EXPECT_GE(again.plan.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz - 1e-9);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "replan_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
