@@ -85,6 +85,33 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   EXPECT_GT(whole.secrecy_rate_bits_per_hz, r.old_plan.secrecy_rate_bits_per_hz + 1e-3) << "the replan changed nothing";
 }
 
+// Property over seeded random pictures: holding the old plan as a candidate, a replan never ends
+// below keeping it, and the spliced mission is always feasible and continuous at the splice.
+TEST(Replan, NeverWorseThanKeepingTheOldPlanOverSeededPictures) {
+  PlannerOptions options;
+  const Scenario base = paper(options, {"slot_s=2.0"});  // N = 50: quick
+  const SolveResult old = plan_relay(base, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int improved = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    Scenario mission = base;
+    const int kept = 5 + static_cast<int>(35 * u(rng));
+    const double angle = 2.0 * M_PI * u(rng), move_m = 100.0 + 400.0 * u(rng);
+    mission.eves[0] += Vec3(move_m * std::cos(angle), move_m * std::sin(angle), 0.0);
+    if (u(rng) < 0.5) mission.eves.push_back(Vec3(2000.0 * u(rng), 600.0 * u(rng) - 300.0, 0.0));
+    const ReplanResult r = replan(mission, old.plan, kept, options, PlanMode::kAlternating);
+    ASSERT_TRUE(r.mission.success()) << "trial " << trial << ": " << r.mission.message;
+    EXPECT_GE(r.mission.evaluation.secrecy_rate_bits_per_hz, r.old_plan.secrecy_rate_bits_per_hz - 1e-9)
+        << "trial " << trial << " (kept " << kept << ")";
+    EXPECT_LE((r.mission.plan.position(kept) - old.plan.position(kept - 1)).norm(), mission.step_m() * (1.0 + 1e-6))
+        << "trial " << trial;
+    if (r.mission.evaluation.secrecy_rate_bits_per_hz > r.old_plan.secrecy_rate_bits_per_hz + 1e-6) ++improved;
+  }
+  EXPECT_GE(improved, 4) << "replanning hardly ever helped: the candidates are not being planned";
+}
+
 // The spliced mission judged by one evaluator equals the flown part plus the remaining horizon
 // judged from the carried state: the same secrecy sum and the same causality violations.
 TEST(Replan, RemainingScenarioAgreesWithTheWholeMission) {
