@@ -122,6 +122,8 @@ void Replanner::on_eves(const EveEstimates& msg) {
 }
 
 Replan::Response Replanner::replan(std::vector<Vec3> eves, const char* via) {
+  // One replan at a time, each from the newest running plan (a second trigger waits for the first).
+  std::lock_guard<std::mutex> one_at_a_time(replan_mutex_);
   Replan::Response res;
   std::optional<RelayPlan> running;
   {

@@ -64,6 +64,7 @@ class Replanner {
   Options options_;
   Publish publish_;
   std::timed_mutex& solver_;
+  std::mutex replan_mutex_;   // one replan at a time
   mutable std::mutex mutex_;  // guards the three below
   std::optional<RelayPlan> running_;
   std::optional<RelayState> state_;
