@@ -135,6 +135,17 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endif()
 
+  # The relay_plan command line as a user runs it (exit codes, SIGINT, --out), in child processes.
+  catkin_add_gtest(cli_tests test/cli/test_relay_plan_cli.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET cli_tests)
+    target_link_libraries(cli_tests GTest::gtest_main)
+    add_dependencies(cli_tests relay_plan)
+    target_compile_definitions(cli_tests PRIVATE
+      UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>")
+  endif()
+
   # ROS unit tests without a master: conversions and the parameter loader.
   catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,8 @@
 # The paper's Sec. V scenario (Wang, Chen, Li, "Joint Power and Trajectory Design for
 # Physical-Layer Secrecy in the UAV-Aided Mobile Relaying System"), with slot_s = 0.5 s.
-# Units are in the key names. Every key is optional: a missing key keeps the built-in default
-# (this scenario), except start/end, which are free when missing.
+# Units are in the key names. alice, bob and eves are required (the scene is never defaulted);
+# every other key is optional and keeps the built-in default (this scenario's value), except
+# start/end, which are free when missing.
 
 alice: [0, 0, 0]            # source Alice [x, y, z] in m
 bob: [2000, 0, 0]           # legitimate receiver Bob [x, y, z] in m

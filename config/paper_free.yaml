@@ -1,7 +1,7 @@
 # The paper's Sec. V scenario with free endpoints (the paper's Remark): the UAV may start and
 # end anywhere. Otherwise identical to paper.yaml (Wang, Chen, Li, slot_s = 0.5 s).
-# Units are in the key names. A missing key keeps the built-in default (paper.yaml's values);
-# a missing start/end is free, like null.
+# Units are in the key names. alice, bob and eves are required; any other missing key keeps the
+# built-in default (paper.yaml's values); a missing start/end is free, like null.
 
 alice: [0, 0, 0]            # source Alice [x, y, z] in m
 bob: [2000, 0, 0]           # legitimate receiver Bob [x, y, z] in m

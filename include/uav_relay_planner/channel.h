@@ -18,8 +18,8 @@ struct GroundLink {
   double distance_sq_m2(const Vec2& q) const { return horizontal_sq_m2(q) + vertical_sq_m2; }
 };
 
-// log2(1 + snr)
-inline double rate_bps_hz(double snr) { return std::log2(1.0 + snr); }
+// log2(1 + snr), through log1p: 1 + snr rounds a tiny snr (< 1.1e-16) to a rate of 0.
+inline double rate_bps_hz(double snr) { return std::log1p(snr) / M_LN2; }
 
 // Rate of a link with transmit power p [W], reference SNR g0 and squared distance d2 [m^2].
 inline double link_rate(double power_w, double ref_snr, double distance_sq_m2) {

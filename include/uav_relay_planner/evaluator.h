@@ -12,9 +12,16 @@ namespace uav_relay_planner {
 // A plan is feasible when every scaled violation below is at most this.
 constexpr double kFeasibilityTolerance = 1e-6;
 
+// Causality is scaled by max(kCausalityScaleFloor_bits_per_hz, total relay reception): what the
+// relay forwards to Bob (and leaks to any eve) may exceed, at any slot, what it has received so
+// far by at most kFeasibilityTolerance * max(1e-6, received) bits/Hz, i.e. a relative 1e-6, and
+// never more than 1e-12 bits/Hz when the relay received (almost) nothing. So a feasible plan's
+// secrecy never exceeds the relay's reception beyond that.
+constexpr double kCausalityScaleFloor_bits_per_hz = 1e-6;
+
 // Each violation is scaled by its constraint's natural size so one tolerance fits all:
-// mobility/start/end/no_fly/flight_area by V, budgets by N*P, nonnegativity by P, causality by max(1, total
-// relay reception in bits/Hz).
+// mobility/start/end/no_fly/flight_area by V, budgets by N*P, nonnegativity by P, causality by
+// max(kCausalityScaleFloor_bits_per_hz, total relay reception in bits/Hz).
 struct Violations {
   double mobility = 0.0;       // max (|q[n+1]-q[n]| - V)+ / V
   double start = 0.0;          // (|q[0]-q0| - V)+ / V, 0 when free

@@ -3,6 +3,7 @@
 // time-parameterised into the N slots. Used as the starting plan whenever zones exist.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +32,11 @@ enum class PathStatus {
   kGoalBlocked,   // the path's end lies in a zone or outside the flight area
   kNoPath,        // no path found within the budget (e.g. the end is walled off)
   kTooLong,       // a path exists but the UAV cannot fly it in the horizon
+  kStopped,       // `should_stop` ended the search before a path was found (time limit, cancel)
 };
+
+// Polled by the OMPL planner while it searches; true = stop now.
+using StopCondition = std::function<bool()>;
 
 std::string to_string(PathStatus status);
 
@@ -45,8 +50,9 @@ struct PathResult {
 };
 
 // An obstacle-free path from `from` to `to` (the scenario's zones, clearance, flight area).
+// `should_stop` (if set) ends the search early, e.g. the caller's overall time limit or a cancel.
 PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, const Vec2& to,
-                                   const InitialPathOptions& options);
+                                   const InitialPathOptions& options, const StopCondition& should_stop = {});
 
 // Time-parameterises `path` (path.front() is the fixed start or, when free, slot 1; path.back()
 // the fixed end or slot N) into the scenario's slots with at most V per move: every path vertex
@@ -56,8 +62,10 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
 
 // The zone-aware initial plan: OMPL path between the scenario's start and end (a free end is
 // replaced by the default initial segment's end, moved out of any zone). `count` paths with seeds
-// seed, seed+1, ... On failure returns no plan and sets `failure` to the reason.
+// seed, seed+1, ... On failure returns no plan and sets `failure` to the reason. `should_stop`
+// is polled inside OMPL; once it is true no further path is planned.
 std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const InitialPathOptions& options, int count,
-                                            std::string& failure, std::vector<Vec2>* first_path = nullptr);
+                                            std::string& failure, std::vector<Vec2>* first_path = nullptr,
+                                            const StopCondition& should_stop = {});
 
 }  // namespace uav_relay_planner

@@ -33,10 +33,17 @@ std::string format_history_csv(const SolveResult& result);
 // bandwidth; initial_* are null without history.
 std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name);
 
-// Writes DIR/plan.csv, DIR/history.csv and DIR/summary.json, creating DIR if missing. Each file
-// goes to a temporary name in DIR first and all are renamed into place only once every one has
-// been written, so a failure leaves no partial output files. Throws OutputError.
+// Writes DIR/plan.csv, DIR/history.csv, DIR/summary.json (and DIR/iterates.csv when the result
+// kept iterate plans), creating DIR if missing. The set is written into a new sibling directory
+// and swapped with DIR in one renameat2(RENAME_EXCHANGE), so a reader sees the old set or the new
+// one, never a mix, and files of an earlier run that this one does not write are gone with the
+// old set. A failure leaves DIR as it was. DIR may hold only files of these names (it is replaced
+// whole): anything else is refused. Throws OutputError.
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
                    const std::string& mode_name);
+
+// The checks write_outputs() makes before writing (DIR is absent, or a directory holding only
+// output files), for callers that want to refuse a bad DIR before a long solve. Throws OutputError.
+void check_output_directory(const std::string& dir);
 
 }  // namespace uav_relay_planner

@@ -37,7 +37,7 @@ class PlanSearch {
   bool current_feasible() const { return evaluation_.feasible; }
   double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
   bool out_of_time() const;       // time limit reached or cancelled
-  bool cancelled() const { return cancelled_; }
+  bool cancelled() const;         // the progress callback or options.stop_requested asked to stop
   SolveResult finish(SolveStatus status, const std::string& message);
   // Maps a stage's last outcome to the run's status and message (`prefix`, if given, leads the
   // message); `hit_cap` = the iteration cap ended a run that was still improving.

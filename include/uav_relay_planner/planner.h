@@ -1,6 +1,7 @@
 // The one entry point the CLI and the ROS nodes call: scenario + options + mode -> SolveResult.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "uav_relay_planner/initial_path.h"
@@ -32,7 +33,10 @@ struct PlannerOptions {
   bool warm_start = true;               // seed Ipopt with the previous step's multipliers
   int starts = 0;                       // initial plans to try, best kept (multi_start_plans);
                                         // 0 = 2 with both endpoints free, else 1
-  double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
+  double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan; covers
+                                        // the whole plan_relay() run, OMPL path planning included
+  std::function<bool()> stop_requested; // polled inside OMPL and every Ipopt iteration; true =
+                                        // cancel (like a progress callback returning false); empty = never
   bool verbose = false;                 // progress line per iterate on stderr
   bool keep_iterate_plans = false;      // copy every iterate's plan into SolveResult (figures)
   InitialPathOptions initial_path;      // OMPL initial path, used when no-fly zones exist

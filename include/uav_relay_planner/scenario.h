@@ -52,9 +52,13 @@ struct Scenario {
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 
-// Throws InputError naming the first broken rule (finite, positive, slot cap, reachability, ...).
+// Throws InputError naming the first broken rule (ranges, slot cap, reachability, ...): validate_scene(),
+// then fixed endpoints must lie in the flight area and outside every inflated zone.
 void validate(const Scenario& scenario);
-// The no-fly zones, clearance and flight area part of validate(); fixed endpoints must be clear.
+// Everything validate() checks except where the fixed endpoints lie, which depends on the mode
+// (static and ferry ignore the endpoints): the loaders check this, plan_relay() the rest.
+void validate_scene(const Scenario& scenario);
+// The no-fly zones, clearance and flight area part of validate_scene().
 void validate_airspace(const Scenario& scenario);
 
 // True when p is inside the flight area (if any) and at least margin_m outside every zone

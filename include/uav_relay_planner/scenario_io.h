@@ -1,10 +1,11 @@
 // Loading a Scenario and PlannerOptions from YAML (yaml-cpp stays out of this header).
 //
-// Keys (units in the names; every key is optional and keeps the Scenario / PlannerOptions
-// default, which is the paper's Sec. V scenario, except start and end: an omitted endpoint is
-// free, like null):
-//   alice, bob: [x, y, z]            ground nodes [m]
-//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]
+// One YAML document. Keys (units in the names). The scene keys alice, bob and eves are required
+// (a missing one is an InputError naming it; `eves: []` is refused: this is a secrecy planner).
+// Every other key is optional and keeps the Scenario / PlannerOptions default (the paper's
+// Sec. V settings), except start and end: an omitted endpoint is free, like null:
+//   alice, bob: [x, y, z]            ground nodes [m]  (required)
+//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]  (required)
 //   altitude_m, horizon_s, slot_s, max_speed_mps
 //   start, end: [x, y] or null       UAV initial / final point [m]; null or omitted = free
 //   source_power_dbm, relay_power_dbm, ref_snr_db
@@ -17,8 +18,9 @@
 //   solver: {max_outer_iterations, max_inner_iterations, inner_iterations_per_outer,
 //            relative_tolerance, ipopt_max_iterations, ipopt_tolerance, ipopt_print_level,
 //            time_limit_s, verbose}
-// Unknown and duplicate keys are errors. After loading, validate(Scenario) and
-// validate(PlannerOptions) run, so a successful load is a valid input.
+// Numbers are plain scalars: quoted or tagged ones (`"100"`, `!!str 100`) are refused. Unknown
+// and duplicate keys and multi-document files are errors. After loading, validate_scene() and
+// validate(PlannerOptions) run; where fixed endpoints lie is checked per mode by plan_relay().
 #pragma once
 
 #include <string>
@@ -37,7 +39,8 @@ namespace uav_relay_planner {
 // (solver.max_outer_iterations=5) and value is parsed as YAML (start=null, eves=[[1000,100,0]]).
 // Overrides are applied in order to the parsed document before it is read.
 // Every problem throws InputError with a one-line message naming the field and the rule; the
-// file variant prefixes the message with the file path.
+// file variant prefixes the message with the file path, except for errors in an override or in a
+// key an override set, which start with "--set".
 void load_scenario_file(const std::string& path, Scenario& scenario, PlannerOptions& options,
                         const std::vector<std::string>& overrides = {});
 void load_scenario_string(const std::string& yaml, Scenario& scenario, PlannerOptions& options,

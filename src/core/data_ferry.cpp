@@ -11,6 +11,7 @@
 #include "uav_relay_planner/channel.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/format.h"
+#include "uav_relay_planner/limits.h"
 #include "uav_relay_planner/plan_search.h"
 
 namespace uav_relay_planner {
@@ -28,7 +29,9 @@ double unit_snr(const Scenario& s, const Vec3& node, const Vec2& q, double budge
 int ferry_trip_moves(const Scenario& s) {
   const double distance = (ground_xy(s.bob) - ground_xy(s.alice)).norm();
   const double moves = std::ceil(distance / s.step_m() - 1e-9);  // an exact multiple needs no extra move
-  return moves <= 0.0 ? 0 : int(std::min(moves, double(INT_MAX / 2)));
+  if (moves <= 0.0) return 0;
+  const int count = checked_count(moves, INT_MAX / 2);
+  return count < 0 ? INT_MAX / 2 : count;  // saturate: such a trip never fits the horizon
 }
 
 int ferry_max_receive_slots(const Scenario& s) {

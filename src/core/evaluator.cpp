@@ -123,7 +123,9 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
 
   double received_total = 0.0;
   for (int n = 0; n + 1 < slots; ++n) received_total += ev.rate_relay[n];
-  const double scale = std::max(1.0, received_total);
+  // Relative to what the relay received, with an absolute floor (evaluator.h): a relay that
+  // received almost nothing may forward almost nothing, not a fixed 1e-6 bits/Hz.
+  const double scale = std::max(kCausalityScaleFloor_bits_per_hz, received_total);
   v.causality_bob = causality_violation(ev.rate_relay, ev.rate_bob, scale);
   for (const auto& eve_rates : ev.rate_eve_each)
     v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, eve_rates, scale));

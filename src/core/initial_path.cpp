@@ -19,6 +19,7 @@
 
 #include "uav_relay_planner/format.h"
 #include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/limits.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace ob = ompl::base;
@@ -170,12 +171,13 @@ std::string to_string(PathStatus status) {
     case PathStatus::kGoalBlocked: return "goal_blocked";
     case PathStatus::kNoPath: return "no_path";
     case PathStatus::kTooLong: return "too_long";
+    case PathStatus::kStopped: return "stopped";
   }
   return "unknown";
 }
 
 PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, const Vec2& to,
-                                   const InitialPathOptions& options) {
+                                   const InitialPathOptions& options, const StopCondition& should_stop) {
   const auto began = std::chrono::steady_clock::now();
   const Airspace airspace{scenario};
   PathResult result;
@@ -223,10 +225,17 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
 
     int iterations = 0;
     const int cap = options.max_iterations;
+    // The caller's condition (overall time limit, cancel) ends the search too, not only OMPL's own budget.
     const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
-        ob::timedPlannerTerminationCondition(options.time_budget_s),
-        ob::PlannerTerminationCondition([&iterations, cap] { return ++iterations > cap; }));
+        ob::plannerOrTerminationCondition(
+            ob::timedPlannerTerminationCondition(options.time_budget_s),
+            ob::PlannerTerminationCondition([&iterations, cap] { return ++iterations > cap; })),
+        ob::PlannerTerminationCondition([&should_stop] { return should_stop && should_stop(); }));
     setup.solve(stop);
+    if (!setup.haveExactSolutionPath() && should_stop && should_stop()) {
+      return done(PathStatus::kStopped, "initial path: OMPL " + options.planner +
+                                            " stopped (time limit or cancel) before it found a path");
+    }
     if (!setup.haveExactSolutionPath()) {
       return done(PathStatus::kNoPath, "initial path: OMPL " + options.planner + " found no obstacle-free path from " +
                                            point(from) + " to " + point(to) + " within " +
@@ -274,10 +283,12 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   int used = 0;
   for (size_t e = 0; e < edges; ++e) {
     length[e] = (corners[e + 1] - corners[e]).norm();
-    count[e] = std::max(1, static_cast<int>(std::ceil(length[e] / step)));
+    const int needed = checked_count(std::ceil(length[e] / step), moves);  // -1: more than the horizon has
+    if (needed < 0) return std::nullopt;
+    count[e] = std::max(1, needed);
     used += count[e];
+    if (used > moves) return std::nullopt;
   }
-  if (used > moves) return std::nullopt;
   for (int spare = moves - used; spare > 0 && edges > 0; --spare) {
     size_t longest = 0;
     for (size_t e = 1; e < edges; ++e)
@@ -299,7 +310,8 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
 }
 
 std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const InitialPathOptions& options, int count,
-                                            std::string& failure, std::vector<Vec2>* first_path) {
+                                            std::string& failure, std::vector<Vec2>* first_path,
+                                            const StopCondition& should_stop) {
   const Airspace airspace{scenario};
   const Plan line = straight_line_trajectory(scenario);
   auto endpoint = [&](const std::optional<Vec2>& fixed, const Vec2& fallback) -> std::optional<Vec2> {
@@ -317,7 +329,8 @@ std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const Init
   for (int i = 0; i < std::max(1, count); ++i) {
     InitialPathOptions o = options;
     if (o.seed != 0) o.seed += static_cast<unsigned>(i);
-    const PathResult path = plan_obstacle_free_path(scenario, *from, *to, o);
+    if (i > 0 && should_stop && should_stop()) break;  // keep the paths found so far
+    const PathResult path = plan_obstacle_free_path(scenario, *from, *to, o, should_stop);
     if (!path.found()) {
       if (plans.empty()) failure = path.message;
       break;

@@ -41,13 +41,13 @@ double Term::eval(const double* x, double* grad, double* hess) const {
       const double low = c + x[0], high = c + x[0] + b;
       if (grad) grad[0] = a * kInvLn2 * (1.0 / high - 1.0 / low);
       if (hess) hess[0] = a * kInvLn2 * (1.0 / (low * low) - 1.0 / (high * high));
-      return a * kInvLn2 * std::log(high / low);
+      return a * kInvLn2 * std::log1p(b / low);  // log1p keeps tiny rates
     }
     case TermKind::kPowerRate: {
       const double u = 1.0 + b * x[0];
       if (grad) grad[0] = a * kInvLn2 * b / u;
       if (hess) hess[0] = -a * kInvLn2 * b * b / (u * u);
-      return a * kInvLn2 * std::log(u);
+      return a * kInvLn2 * std::log1p(b * x[0]);
     }
     case TermKind::kSqDist: {
       const double dx = x[0] - b, dy = x[1] - c;
@@ -79,7 +79,7 @@ double Term::eval(const double* x, double* grad, double* hess) const {
         hess[5] = hess[7] = s * (-2 * dy * b / (u * u));
         hess[8] = -s * b * b / (u * u);
       }
-      return s * std::log(u / den);
+      return s * std::log1p(b * p / den);
     }
   }
   return 0.0;

@@ -5,11 +5,16 @@
 #include <limits>
 
 #include "uav_relay_planner/format.h"
+#include "uav_relay_planner/limits.h"
 #include "uav_relay_planner/scenario.h"
 
 namespace uav_relay_planner {
 
 namespace {
+
+// Finite and inside the documented coordinate range (limits.h).
+bool in_range(const Vec2& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= kMaxCoordinate_m; }
+const std::string kRange = " in [-" + format_number(kMaxCoordinate_m) + ", " + format_number(kMaxCoordinate_m) + "] m";
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -108,9 +113,10 @@ double FlightArea::outside_m(const Vec2& p) const {
 
 void validate_zone(const NoFlyZone& zone, const std::string& field) {
   if (zone.shape == NoFlyZone::Shape::kCylinder) {
-    if (!zone.center.allFinite()) fail(field + ".center", "every coordinate must be a finite number");
-    if (!std::isfinite(zone.radius_m) || zone.radius_m <= 0.0)
-      fail(field + ".radius_m", "must be a finite number > 0 (got " + format_number(zone.radius_m) + ")");
+    if (!in_range(zone.center)) fail(field + ".center", "every coordinate must be a finite number" + kRange);
+    if (!std::isfinite(zone.radius_m) || zone.radius_m <= 0.0 || zone.radius_m > kMaxLength_m)
+      fail(field + ".radius_m", "must be a finite number in (0, " + format_number(kMaxLength_m) + "] m (got " +
+                                    format_number(zone.radius_m) + ")");
     return;
   }
   const std::vector<Vec2>& v = zone.vertices;
@@ -120,7 +126,7 @@ void validate_zone(const NoFlyZone& zone, const std::string& field) {
                     std::to_string(v.size()) + ")");
   double scale = 0.0;
   for (size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].allFinite()) fail(where + "[" + std::to_string(i) + "]", "every coordinate must be a finite number");
+    if (!in_range(v[i])) fail(where + "[" + std::to_string(i) + "]", "every coordinate must be a finite number" + kRange);
     scale = std::max(scale, (v[i] - v[0]).norm());
   }
   // Convex: every turn has the same sign (collinear turns allowed), and the area is not zero.
@@ -152,7 +158,7 @@ void validate_zone(const NoFlyZone& zone, const std::string& field) {
 }
 
 void validate_flight_area(const FlightArea& area, const std::string& field) {
-  if (!area.min_m.allFinite() || !area.max_m.allFinite()) fail(field, "every bound must be a finite number");
+  if (!in_range(area.min_m) || !in_range(area.max_m)) fail(field, "every bound must be a finite number" + kRange);
   if (!(area.min_m.x() < area.max_m.x()) || !(area.min_m.y() < area.max_m.y()))
     fail(field, "needs min_x < max_x and min_y < max_y");
 }

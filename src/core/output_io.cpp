@@ -1,10 +1,16 @@
 // plan.csv, history.csv and summary.json writers (output_io.h).
 #include "uav_relay_planner/output_io.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+
 #include <cmath>
-#include <cstdio>
+#include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -156,16 +162,88 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   return out + "}\n";
 }
 
+namespace {
+
+// Every name write_outputs() may write; a directory holding anything else is not replaced.
+const char* const kOutputNames[] = {"plan.csv", "history.csv", "summary.json", "iterates.csv"};
+
+bool is_output_name(const std::string& name) {
+  for (const char* n : kOutputNames)
+    if (name == n) return true;
+  return false;
+}
+
+// The directory as a path whose last component names it (no trailing "/" or "."), symlinks resolved.
+fs::path target_directory(const std::string& dir) {
+  std::error_code ec;
+  const fs::path given(dir.empty() ? "." : dir);
+  fs::path p = fs::exists(given, ec) ? fs::canonical(given, ec) : fs::absolute(given, ec).lexically_normal();
+  if (ec) throw OutputError("cannot resolve output directory '" + given.string() + "' (" + ec.message() + ")");
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// Refuses to replace a directory that holds anything but the outputs of an earlier run.
+void check_replaceable(const fs::path& root) {
+  std::error_code ec;
+  if (!fs::exists(root, ec)) return;
+  if (!fs::is_directory(root, ec)) throw OutputError("cannot create output directory '" + root.string() + "' (a file is in the way)");
+  for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!is_output_name(name) || !e.is_regular_file(ec))
+      throw OutputError("cannot write '" + root.string() + "': it holds '" + name +
+                        "', which is not an output of relay_plan; the whole directory is replaced on every run, "
+                        "so choose an empty directory or one relay_plan wrote");
+  }
+  if (ec) throw OutputError("cannot read output directory '" + root.string() + "' (" + ec.message() + ")");
+}
+
+// A new, empty sibling directory of `root` (same file system, so a rename can swap them).
+fs::path make_staging_directory(const fs::path& root) {
+  static std::atomic<unsigned> counter{0};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path p = root.parent_path() / ("." + root.filename().string() + ".tmp-" +
+                                             std::to_string(static_cast<long>(::getpid())) + "-" +
+                                             std::to_string(counter++));
+    if (::mkdir(p.c_str(), 0777) == 0) return p;  // the umask applies, as for create_directories
+    if (errno != EEXIST) throw OutputError("cannot create '" + p.string() + "' (" + std::strerror(errno) + ")");
+  }
+  throw OutputError("cannot create a staging directory beside '" + root.string() + "'");
+}
+
+// Removes a staging directory: only the output names (never anything else a user put there).
+void remove_staging(const fs::path& dir) {
+  std::error_code ignore;
+  for (const char* n : kOutputNames) fs::remove(dir / n, ignore);
+  fs::remove(dir, ignore);  // fails, harmlessly, if something else is inside
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.flush();
+  out.close();
+  if (!out) throw OutputError("cannot write '" + path.string() + "'");
+}
+
+// Puts `staged` in the place of `root` in one step: a plain rename when root does not exist,
+// else renameat2(RENAME_EXCHANGE), after which `staged` holds the old set. Returns false when
+// the file system cannot exchange (then nothing has changed).
+bool swap_in(const fs::path& staged, const fs::path& root) {
+  if (::rename(staged.c_str(), root.c_str()) == 0) return true;  // root absent or an empty directory
+  if (errno != EEXIST && errno != ENOTEMPTY && errno != EISDIR)
+    throw OutputError("cannot rename '" + staged.string() + "' to '" + root.string() + "' (" + std::strerror(errno) + ")");
+  if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, root.c_str(), RENAME_EXCHANGE) == 0) return true;
+  if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) return false;
+  throw OutputError("cannot swap '" + staged.string() + "' with '" + root.string() + "' (" + std::strerror(errno) + ")");
+}
+
+}  // namespace
+
+void check_output_directory(const std::string& dir) { check_replaceable(target_directory(dir)); }
+
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
                    const std::string& mode_name) {
-  const fs::path root(dir.empty() ? "." : dir);
-  std::error_code ec;
-  fs::create_directories(root, ec);
-  if (!fs::is_directory(root)) {
-    throw OutputError("cannot create output directory '" + root.string() + "'" +
-                      (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
-  }
-
   // Format everything first: a throw here writes nothing.
   std::vector<std::pair<std::string, std::string>> files = {
       {"plan.csv", format_plan_csv(scenario, result)},
@@ -174,52 +252,37 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
   };
   if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
 
-  // A final name taken by a directory would make a later rename fail after earlier ones had
-  // succeeded: refuse up front so the output set is all or nothing.
-  for (const auto& f : files) {
-    if (fs::is_directory(root / f.first)) {
-      throw OutputError("cannot write '" + (root / f.first).string() + "': a directory is in the way");
-    }
-  }
+  const fs::path root = target_directory(dir);
+  check_replaceable(root);
+  std::error_code ec;
+  fs::create_directories(root.parent_path(), ec);
+  if (!fs::is_directory(root.parent_path()))
+    throw OutputError("cannot create output directory '" + root.string() + "'" + (ec ? " (" + ec.message() + ")" : ""));
 
-  std::vector<std::pair<fs::path, fs::path>> staged;  // temp -> final
-  auto cleanup = [&]() {
-    for (const auto& s : staged) {
-      std::error_code ignore;
-      fs::remove(s.first, ignore);
-    }
-  };
-  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  for (const auto& f : files) {
-    const fs::path final_path = root / f.first;
-    const fs::path tmp_path = root / ("." + f.first + suffix);
-    staged.emplace_back(tmp_path, final_path);
-    std::ofstream out(tmp_path, std::ios::binary | std::ios::trunc);
-    if (out) out << f.second;
-    if (out) out.flush();
-    if (!out) {
-      out.close();
-      cleanup();
-      throw OutputError("cannot write '" + tmp_path.string() + "'");
-    }
-    out.close();
-    if (!out) {
-      cleanup();
-      throw OutputError("cannot write '" + tmp_path.string() + "'");
-    }
-  }
-  for (std::size_t i = 0; i < staged.size(); ++i) {
-    fs::rename(staged[i].first, staged[i].second, ec);
-    if (ec) {
-      const std::string msg = "cannot rename '" + staged[i].first.string() + "' to '" + staged[i].second.string() +
-                              "' (" + ec.message() + ")";
-      for (std::size_t j = i; j < staged.size(); ++j) {
-        std::error_code ignore;
-        fs::remove(staged[j].first, ignore);
+  // The whole set is written into a staging directory and swapped in at once: a reader of DIR
+  // sees the old set or the new one, never a mix, and files of earlier runs that this run does
+  // not write (iterates.csv) go with the old set.
+  const fs::path staged = make_staging_directory(root);
+  try {
+    for (const auto& f : files) write_file(staged / f.first, f.second);
+    if (!swap_in(staged, root)) {
+      // No RENAME_EXCHANGE on this file system: rename file by file (each file whole, the set
+      // not atomic), then drop the names this run did not write.
+      for (const auto& f : files) fs::rename(staged / f.first, root / f.first);
+      for (const char* n : kOutputNames) {
+        bool written = false;
+        for (const auto& f : files) written = written || f.first == n;
+        if (!written) fs::remove(root / n);
       }
-      throw OutputError(msg);
     }
+  } catch (const fs::filesystem_error& e) {
+    remove_staging(staged);
+    throw OutputError(std::string("cannot write outputs: ") + e.what());
+  } catch (...) {
+    remove_staging(staged);
+    throw;
   }
+  remove_staging(staged);  // the old set, after an exchange
 }
 
 }  // namespace uav_relay_planner

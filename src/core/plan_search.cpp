@@ -80,8 +80,12 @@ double PlanSearch::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
+bool PlanSearch::cancelled() const {
+  return cancelled_ || (options_.stop_requested && options_.stop_requested());
+}
+
 bool PlanSearch::out_of_time() const {
-  return cancelled_ || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
+  return cancelled() || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
 }
 
 nlp::IpoptOptions PlanSearch::ipopt_options() const {
@@ -90,7 +94,7 @@ nlp::IpoptOptions PlanSearch::ipopt_options() const {
   o.tolerance = options_.ipopt_tolerance;
   o.print_level = options_.ipopt_print_level;
   o.warm_start = options_.warm_start;
-  if (options_.time_limit_s > 0.0) {
+  if (options_.time_limit_s > 0.0 || options_.stop_requested) {
     o.should_stop = [this] { return out_of_time(); };
   }
   return o;
@@ -200,7 +204,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   plan_ = std::move(c.plan);
   evaluation_ = std::move(candidate_eval);
   record(stage_name(stage), outer, inner, c.nlp.iterations);
-  if (cancelled_) return StepOutcome::kStopped;
+  if (cancelled()) return StepOutcome::kStopped;
   const double gain = evaluation_.secrecy_rate_bits_per_hz - before;
   last_gain_[stage_index(stage)] = was_feasible ? gain / std::max(std::abs(before), 1e-9) : kInf;
   if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
@@ -221,7 +225,7 @@ SolveResult PlanSearch::finish(StepOutcome outcome, bool hit_cap, const std::str
   const std::string lead = prefix.empty() ? "" : prefix + "; ";
   switch (outcome) {
     case StepOutcome::kStopped:
-      return cancelled_ ? finish(SolveStatus::kCancelled, lead + "cancelled; best feasible plan returned")
+      return cancelled() ? finish(SolveStatus::kCancelled, lead + "cancelled; best feasible plan returned")
                         : finish(SolveStatus::kTimeLimit, lead + "time limit reached; best feasible plan returned");
     case StepOutcome::kFailed:
       return finish(SolveStatus::kSolverFailure, lead + "no feasible plan could be reached");

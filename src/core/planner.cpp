@@ -1,5 +1,6 @@
 #include "uav_relay_planner/planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -76,32 +77,53 @@ SolveResult no_plan_result(const std::string& reason) {
   return r;
 }
 
-}  // namespace
+// The run's clock: solver.time_limit_s counts from plan_relay()'s start and covers every phase.
+class RunClock {
+ public:
+  explicit RunClock(const PlannerOptions& options) : options_(options), began_(std::chrono::steady_clock::now()) {}
+  double elapsed_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count(); }
+  bool cancelled() const { return options_.stop_requested && options_.stop_requested(); }
+  bool expired() const { return options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s; }
+  bool should_stop() const { return cancelled() || expired(); }
+  // The options for the next phase: the time left (never 0, which would mean no limit).
+  PlannerOptions remaining(const PlannerOptions& options) const {
+    PlannerOptions o = options;
+    if (o.time_limit_s > 0.0) o.time_limit_s = std::max(1e-9, options_.time_limit_s - elapsed_s());
+    return o;
+  }
 
-SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                       const ProgressCallback& progress) {
-  validate(scenario);
-  validate(options);
+ private:
+  const PlannerOptions& options_;
+  std::chrono::steady_clock::time_point began_;
+};
+
+SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reason) {
+  SolveResult r = no_plan_result(reason);
+  r.status = clock.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
+  r.message = (clock.cancelled() ? "cancelled" : "time limit reached") + std::string(" before a starting plan existed (") +
+              reason + ")";
+  return r;
+}
+
+SolveResult plan_timed(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress, const RunClock& clock) {
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
+  const StopCondition stop = [&clock] { return clock.should_stop(); };
   const std::vector<Plan> starts = scenario.has_airspace_limits()
-                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start)
+                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start,
+                                                                   nullptr, stop)
                                        : multi_start_plans(scenario, wanted);
-  if (starts.empty()) return no_plan_result(no_start);
-  if (starts.size() == 1) return plan_relay_from(scenario, options, mode, starts.front(), progress);
-  const auto began = std::chrono::steady_clock::now();
+  if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
+  if (starts.size() == 1) return plan_relay_from(scenario, clock.remaining(options), mode, starts.front(), progress);
   SolveResult best;
   size_t best_index = 0, tried = 0;
   for (size_t i = 0; i < starts.size(); ++i) {
-    PlannerOptions remaining = options;
-    if (options.time_limit_s > 0.0) {
-      remaining.time_limit_s = options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-      if (remaining.time_limit_s <= 0.0) break;
-    }
-    SolveResult r = plan_relay_from(scenario, remaining, mode, starts[i], progress);
+    if (tried > 0 && clock.should_stop()) break;
+    SolveResult r = plan_relay_from(scenario, clock.remaining(options), mode, starts[i], progress);
     ++tried;
     const bool better = r.success() && (!best.success() || r.evaluation.secrecy_rate_bits_per_hz >
                                                                best.evaluation.secrecy_rate_bits_per_hz);
@@ -112,8 +134,19 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
     if (best.status == SolveStatus::kCancelled) break;
   }
   best.message += "; best of " + std::to_string(tried) + " starts (start " + std::to_string(best_index + 1) + ")";
-  best.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return best;
+}
+
+}  // namespace
+
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress) {
+  validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
+  validate(options);
+  const RunClock clock(options);
+  SolveResult result = plan_timed(scenario, options, mode, progress, clock);
+  result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
+  return result;
 }
 
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,

@@ -17,7 +17,7 @@ const double kLn2 = std::log(2.0);
 struct Linearised { double intercept, slope; };
 Linearised linearise(double snr_per_unit, double u0) {
   const double slope = snr_per_unit / ((1.0 + snr_per_unit * u0) * kLn2);
-  return {std::log2(1.0 + snr_per_unit * u0) - slope * u0, slope};
+  return {rate_bps_hz(snr_per_unit * u0) - slope * u0, slope};
 }
 
 std::vector<double> unit_snr(const Scenario& s, const Plan& plan, const Vec3& node, double budget_w) {
@@ -76,7 +76,7 @@ void PowerProblem::add_objective() {
       continue;
     }
     double worst = 0.0;
-    for (size_t k = 0; k < eves; ++k) worst = std::max(worst, std::log2(1.0 + eve_snr_[k][n] * u0));
+    for (size_t k = 0; k < eves; ++k) worst = std::max(worst, rate_bps_hz(eve_snr_[k][n] * u0));
     const int t = problem_.add_variables("eve_max", 1, 0.0, nlp::kInf, worst);
     problem_.add_objective(nlp::linear(t, -weight));
     for (size_t k = 0; k < eves; ++k) {
@@ -97,7 +97,7 @@ void PowerProblem::add_causality() {
   std::vector<double> inflow_rate(slots_, 0.0);
   std::vector<Expression> inflow(slots_);
   for (int n = 0; n + 1 < slots_; ++n) {
-    inflow_rate[n] = std::log2(1.0 + relay_snr_[n] * start[source_ + n]);
+    inflow_rate[n] = rate_bps_hz(relay_snr_[n] * start[source_ + n]);
     inflow[n].terms.push_back(nlp::power_rate(source_ + n, 1.0, relay_snr_[n]));
   }
   auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {

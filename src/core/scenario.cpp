@@ -8,6 +8,7 @@
 #include <string>
 
 #include "uav_relay_planner/format.h"
+#include "uav_relay_planner/limits.h"
 
 namespace uav_relay_planner {
 namespace {
@@ -32,12 +33,12 @@ void require_range(const std::string& field, double v, double lo, double hi, con
   }
 }
 
-void require_finite(const std::string& field, const Vec3& v) {
-  if (!v.allFinite()) fail(field, "every coordinate must be a finite number (got " + vec(v) + ")");
-}
-
-void require_finite(const std::string& field, const Vec2& v) {
-  if (!v.allFinite()) fail(field, "every coordinate must be a finite number (got " + vec(v) + ")");
+// Finite and within the documented coordinate range (limits.h).
+template <typename V>
+void require_coordinates(const std::string& field, const V& v) {
+  if (!v.allFinite() || v.cwiseAbs().maxCoeff() > kMaxCoordinate_m)
+    fail(field, "every coordinate must be a finite number in [-" + num(kMaxCoordinate_m) + ", " +
+                    num(kMaxCoordinate_m) + "] m (got " + vec(v) + ")");
 }
 
 }  // namespace
@@ -64,23 +65,43 @@ bool point_clear(const Scenario& s, const Vec2& p, double margin_m) {
 double dbm_to_w(double dbm) { return std::pow(10.0, (dbm - 30.0) / 10.0); }
 
 void validate(const Scenario& s) {
+  validate_scene(s);
+  // A fixed endpoint must be a place the UAV may be.
+  auto check_endpoint = [&](const char* name, const std::optional<Vec2>& point) {
+    if (!point) return;
+    if (s.flight_area && !s.flight_area->contains(*point))
+      fail(name, vec(*point) + " lies outside flight_area");
+    for (size_t i = 0; i < s.no_fly_zones.size(); ++i) {
+      if (penetration_m(s.no_fly_zones[i], *point, s.clearance_m) > 0.0)
+        fail(name, vec(*point) + " lies inside no_fly_zones[" + std::to_string(i) + "] (inflated by clearance_m " +
+                       num(s.clearance_m) + ")");
+    }
+  };
+  check_endpoint("start", s.start);
+  check_endpoint("end", s.end);
+}
+
+void validate_scene(const Scenario& s) {
   // Ground nodes.
-  require_finite("alice", s.alice);
-  require_finite("bob", s.bob);
+  require_coordinates("alice", s.alice);
+  require_coordinates("bob", s.bob);
   if (s.eves.empty() || static_cast<int>(s.eves.size()) > kMaxEves) {
     fail("eves", "must list between 1 and " + std::to_string(kMaxEves) + " eavesdroppers (got " +
                      std::to_string(s.eves.size()) + ")");
   }
   for (std::size_t k = 0; k < s.eves.size(); ++k) {
-    require_finite("eves[" + std::to_string(k) + "]", s.eves[k]);
+    require_coordinates("eves[" + std::to_string(k) + "]", s.eves[k]);
   }
 
-  // UAV altitude: positive and above every ground node (the UAV flies over them).
+  // UAV altitude: positive and at least kMinAltitudeClearance_m above every ground node.
   require_positive("altitude_m", s.altitude_m);
+  if (s.altitude_m > kMaxCoordinate_m)
+    fail("altitude_m", "must be at most " + num(kMaxCoordinate_m) + " m (got " + num(s.altitude_m) + ")");
   auto above = [&](const std::string& name, const Vec3& p) {
-    if (!(s.altitude_m > p.z())) {
-      fail("altitude_m", "must exceed the height of every ground node (got " + num(s.altitude_m) +
-                             ", but " + name + " z = " + num(p.z()) + ")");
+    if (!(s.altitude_m - p.z() >= kMinAltitudeClearance_m)) {
+      fail("altitude_m", "must be at least " + num(kMinAltitudeClearance_m) +
+                             " m above every ground node (got " + num(s.altitude_m) + ", but " + name +
+                             " z = " + num(p.z()) + ")");
     }
   };
   above("alice", s.alice);
@@ -89,8 +110,11 @@ void validate(const Scenario& s) {
 
   // Time and speed.
   require_positive("horizon_s", s.horizon_s);
+  if (s.horizon_s > kMaxHorizon_s) fail("horizon_s", "must be at most " + num(kMaxHorizon_s) + " s (got " + num(s.horizon_s) + ")");
   require_positive("slot_s", s.slot_s);
   require_positive("max_speed_mps", s.max_speed_mps);
+  if (s.max_speed_mps > kMaxSpeed_mps)
+    fail("max_speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s (got " + num(s.max_speed_mps) + ")");
   const double ratio = s.horizon_s / s.slot_s;
   if (!std::isfinite(ratio) || ratio >= static_cast<double>(kMaxSlots) + 0.5) {
     fail("slot_s", "N = round(horizon_s / slot_s) = " + num(std::round(ratio)) + " exceeds the cap of " +
@@ -107,8 +131,8 @@ void validate(const Scenario& s) {
 
   // Endpoints: finite, and reachable. The mobility chain start -> q1 .. qN -> end has N+1 moves of
   // at most V = max_speed_mps * slot_s each.
-  if (s.start) require_finite("start", *s.start);
-  if (s.end) require_finite("end", *s.end);
+  if (s.start) require_coordinates("start", *s.start);
+  if (s.end) require_coordinates("end", *s.end);
   if (s.start && s.end) {
     const double dist = (*s.end - *s.start).norm();
     const double reach = (n + 1) * s.step_m();
@@ -134,22 +158,8 @@ void validate_airspace(const Scenario& s) {
   }
   for (size_t i = 0; i < s.no_fly_zones.size(); ++i)
     validate_zone(s.no_fly_zones[i], "no_fly_zones[" + std::to_string(i) + "]");
-  if (!std::isfinite(s.clearance_m) || s.clearance_m < 0.0)
-    fail("clearance_m", "must be a finite number >= 0 (got " + num(s.clearance_m) + ")");
+  require_range("clearance_m", s.clearance_m, 0.0, kMaxLength_m, "m");
   if (s.flight_area) validate_flight_area(*s.flight_area, "flight_area");
-  // A fixed endpoint must be a place the UAV may be.
-  auto check_endpoint = [&](const char* name, const std::optional<Vec2>& point) {
-    if (!point) return;
-    if (s.flight_area && !s.flight_area->contains(*point))
-      fail(name, vec(*point) + " lies outside flight_area");
-    for (size_t i = 0; i < s.no_fly_zones.size(); ++i) {
-      if (penetration_m(s.no_fly_zones[i], *point, s.clearance_m) > 0.0)
-        fail(name, vec(*point) + " lies inside no_fly_zones[" + std::to_string(i) + "] (inflated by clearance_m " +
-                       num(s.clearance_m) + ")");
-    }
-  };
-  check_endpoint("start", s.start);
-  check_endpoint("end", s.end);
 }
 
 }  // namespace uav_relay_planner

@@ -26,11 +26,15 @@ std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a mapping";
   std::string text = node.Scalar();
   if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return node.Tag() == "!" ? "the string \"" + text + "\"" : "'" + text + "'";
+  if (node.Tag() == "!") return "the string \"" + text + "\"";
+  if (node.Tag() != "?") return "'" + text + "' tagged " + node.Tag();
+  return "'" + text + "'";
 }
 
-// A plain (unquoted) scalar: quoted scalars are strings, never numbers.
-bool plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+// A plain (unquoted, untagged) scalar: quoted scalars are strings, never numbers, and an explicit
+// tag (`!!str 100`, `!!float 1`) is refused rather than second-guessed. yaml-cpp tags a plain
+// scalar "?" and a quoted one "!".
+bool plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
 
 double read_double(const YAML::Node& node, const std::string& field, const std::string& expected = "a number") {
   double value = 0.0;
@@ -214,8 +218,19 @@ void read_solver(const YAML::Node& node, PlannerOptions& o) {
   read_mapping(node, "solver", h);
 }
 
+// The scene is never defaulted: a secrecy plan against a default Bob or a phantom eve would be a
+// silent wrong answer. Physical and solver settings keep their defaults.
+const char* const kRequiredKeys[] = {"alice", "bob", "eves"};
+
+void require_scene(const YAML::Node& root) {
+  for (const char* key : kRequiredKeys) {
+    if (!root.IsMap() || !root[key].IsDefined())
+      fail(key, "required key missing (every scenario names alice, bob and eves; the scene is never defaulted)");
+  }
+}
+
 void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
-  if (!root.IsDefined() || root.IsNull()) return;  // empty document: all defaults
+  if (!root.IsDefined() || root.IsNull()) require_scene(root);  // empty document
   if (!root.IsMap()) fail("top level", "must be a mapping of scenario keys (got " + describe(root) + ")");
   std::map<std::string, Handler> h;
   h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
@@ -243,11 +258,16 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);
+  require_scene(root);  // after the keys, so a misspelt or mistyped key is named first
 }
 
 YAML::Node parse(const std::string& text) {
   try {
-    return YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      fail("top level", "holds " + std::to_string(documents.size()) +
+                            " YAML documents (--- separators); a scenario is exactly one document");
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << "malformed YAML";
@@ -257,10 +277,7 @@ YAML::Node parse(const std::string& text) {
   }
 }
 
-void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
-          const std::vector<std::string>& overrides) {
-  YAML::Node root = parse(text);
-  for (const auto& ov : overrides) apply_override(root, ov);
+void read_and_validate(const YAML::Node& root, Scenario& scenario, PlannerOptions& options) {
   // Read into copies so a failed load leaves the caller's objects untouched.
   Scenario s = scenario;
   PlannerOptions o = options;
@@ -272,10 +289,44 @@ void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
   } catch (const YAML::Exception& e) {
     throw InputError(std::string("invalid YAML content: ") + e.msg);
   }
-  validate(s);
+  validate_scene(s);  // where fixed endpoints lie is checked per mode by plan_relay()
   validate(o);
   scenario = s;
   options = o;
+}
+
+// An error in a --set override or in a key it set: its message names the override, not the file.
+class OverrideError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// The key of "key=value" (the whole text when there is no '=').
+std::string override_key(const std::string& key_eq_value) { return key_eq_value.substr(0, key_eq_value.find('=')); }
+
+// True when `message` ("field: rule") is about `key` or a field below it.
+bool names_key(const std::string& message, const std::string& key) {
+  const std::string field = message.substr(0, message.find(": "));
+  return field == key || field.rfind(key + ".", 0) == 0 || field.rfind(key + "[", 0) == 0;
+}
+
+void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
+          const std::vector<std::string>& overrides) {
+  YAML::Node root = parse(text);
+  for (const auto& ov : overrides) {
+    try {
+      apply_override(root, ov);
+    } catch (const InputError& e) {
+      throw OverrideError(e.what());
+    }
+  }
+  try {
+    read_and_validate(root, scenario, options);
+  } catch (const InputError& e) {
+    for (const auto& ov : overrides)
+      if (names_key(e.what(), override_key(ov))) throw OverrideError("--set " + std::string(e.what()));
+    throw;
+  }
 }
 
 }  // namespace
@@ -336,6 +387,8 @@ void load_scenario_file(const std::string& path, Scenario& scenario, PlannerOpti
   if (in.bad()) throw InputError(path + ": cannot read file");
   try {
     load(buf.str(), scenario, options, overrides);
+  } catch (const OverrideError& e) {
+    throw InputError(e.what());  // about --set, not the file
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

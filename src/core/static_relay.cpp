@@ -11,6 +11,7 @@
 #include "uav_relay_planner/channel.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/limits.h"
 #include "uav_relay_planner/plan_search.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
@@ -78,7 +79,11 @@ StaticPoint find_static_point(const Scenario& s) {
   hi.array() += margin;
   constexpr int kCoarseCells = 400;  // along the longer side
   const double h = std::max(hi.x() - lo.x(), hi.y() - lo.y()) / kCoarseCells;
-  const int nx = int(std::ceil((hi.x() - lo.x()) / h)) + 1, ny = int(std::ceil((hi.y() - lo.y()) / h)) + 1;
+  // Inside the coordinate range (limits.h) h > 0 and both counts are at most kCoarseCells + 1.
+  const int nx = checked_count(std::ceil((hi.x() - lo.x()) / h), kCoarseCells + 1) + 1;
+  const int ny = checked_count(std::ceil((hi.y() - lo.y()) / h), kCoarseCells + 1) + 1;
+  if (nx < 1 || ny < 1)
+    throw InputError("static: the hover grid over the ground nodes has no finite cell size (coordinates out of range)");
   std::vector<double> grid(size_t(nx) * ny);
   auto at = [&](int i, int j) { return Vec2(lo.x() + i * h, lo.y() + j * h); };
   for (int i = 0; i < nx; ++i)

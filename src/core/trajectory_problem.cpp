@@ -17,7 +17,7 @@ const double kLn2 = std::log(2.0);
 // Returns {value at z0, slope}; the bound is value + slope * (z - z0).
 struct Tangent { double value, slope; };
 Tangent rate_tangent(double g, double a, double z0) {
-  return {std::log2(1.0 + g / (a + z0)), -g / ((a + z0 + g) * (a + z0) * kLn2)};
+  return {rate_bps_hz(g / (a + z0)), -g / ((a + z0 + g) * (a + z0) * kLn2)};
 }
 
 struct LinkKm {
@@ -101,7 +101,7 @@ std::vector<int> TrajectoryProblem::add_receiver_rates(const std::string& name, 
     if (slack[n] < 0) continue;
     const double g = snr_km2(current_.relay_power_w[n], g0);
     rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf,
-                                     std::log2(1.0 + g / (rx.a + problem_.start()[slack[n]])));
+                                     rate_bps_hz(g / (rx.a + problem_.start()[slack[n]])));
     nlp::Row row;
     row.terms.push_back(nlp::slack_rate(slack[n], 1.0, g, rx.a));
     row.terms.push_back(nlp::linear(rate[n], -1.0));

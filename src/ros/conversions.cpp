@@ -94,7 +94,7 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   o.verbose = false;  // the node logs through rosconsole, not stderr
 
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
-  validate(s);
+  validate(scenario_for_mode(s, in.mode));  // static and ferry ignore the endpoints
   validate(o);
   return in;
 }

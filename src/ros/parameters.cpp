@@ -118,7 +118,7 @@ NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& s
     load_scenario_xmlrpc(tree, d.scenario, d.options, "parameter " + scenario_name);
   }
   // else: the built-in defaults (the paper's scenario), already valid.
-  validate(d.scenario);
+  validate_scene(d.scenario);  // endpoints are checked per request and mode
   validate(d.options);
 
   XmlRpc::XmlRpcValue mode;

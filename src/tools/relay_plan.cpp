@@ -3,7 +3,8 @@
 //   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
-// 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
+// 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written),
+// 130 = interrupted by SIGINT (128 + 2, as a shell reports it; outputs untouched).
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -23,7 +24,12 @@ namespace urp = uav_relay_planner;
 namespace {
 
 volatile std::sig_atomic_t g_interrupted = 0;
-void on_sigint(int) { g_interrupted = 1; }
+// The first SIGINT asks the solve to stop (OMPL and Ipopt poll it); a second one kills at once.
+void on_sigint(int) {
+  g_interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
+constexpr int kExitInterrupted = 130;
 
 const char* kUsage =
     "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
@@ -43,7 +49,8 @@ const char* kUsage =
     "                  with both endpoints free, else 1)\n"
     "  -h, --help      this help\n"
     "\n"
-    "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
+    "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error,\n"
+    "130 interrupted (SIGINT; the files in DIR are left as they were).\n";
 
 struct Args {
   std::string config;
@@ -55,8 +62,9 @@ struct Args {
   bool out_given = false;
 };
 
+// One line and a pointer to --help: the whole usage text would bury the message.
 [[noreturn]] void usage_error(const std::string& msg) {
-  std::cerr << "relay_plan: " << msg << "\n\n" << kUsage;
+  std::cerr << "relay_plan: " << msg << " (see relay_plan --help)\n";
   std::exit(2);
 }
 
@@ -162,13 +170,18 @@ int run(int argc, char** argv) {
       if (std::filesystem::exists(args.out, ec) && !std::filesystem::is_directory(args.out, ec)) {
         throw urp::InputError("--out: '" + args.out + "' exists and is not a directory");
       }
+      urp::check_output_directory(args.out);  // before the solve, not after it
     }
+  } catch (const urp::OutputError& e) {
+    std::cerr << "relay_plan: error: --out: " << e.what() << "\n";
+    return 2;
   } catch (const urp::InputError& e) {
     std::cerr << "relay_plan: error: " << e.what() << "\n";
     return 2;
   }
 
   std::signal(SIGINT, on_sigint);
+  options.stop_requested = [] { return g_interrupted != 0; };
   urp::ProgressCallback progress = [&](const urp::IterateRecord& rec) {
     if (!args.quiet) {
       std::fprintf(stderr, "[outer %3d inner %3d] %-10s avg %.6f bps/Hz  feasible %-3s  viol %.2e  %.3f s\n",
@@ -186,6 +199,12 @@ int run(int argc, char** argv) {
     return 2;
   }
 
+  if (g_interrupted) {
+    // An interrupted run writes nothing: the files of an earlier (maybe converged) run stay.
+    std::cerr << "relay_plan: interrupted (" << urp::to_string(result.status) << " after "
+              << fmt("%.3f", result.solve_time_s) << " s); outputs left untouched\n";
+    return kExitInterrupted;
+  }
   const std::string mode_name = urp::to_string(mode);
   if (!args.out.empty()) urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name);
   print_summary(urp::scenario_for_mode(scenario, mode), result, mode_name, args.out);

@@ -103,7 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // Accepted: the result must be valid.
   try {
-    urp::validate(scenario);
+    urp::validate_scene(scenario);  // the loader's promise; endpoints are checked per mode
     urp::validate(options);
   } catch (const std::exception& e) {
     finding("an accepted scenario fails validate()", e.what());

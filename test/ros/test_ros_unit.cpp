@@ -248,7 +248,7 @@ TEST(Conversions, BadRequestsNameTheField) {
 TEST(Conversions, PlanMessageRoundTrip) {
   urp::Scenario s;
   urp::PlannerOptions o;
-  urp::load_scenario_string("slot_s: 4.0\nbandwidth_hz: 1.0e+6", s, o);
+  urp::load_scenario_string("alice: [0, 0, 0]\nbob: [2000, 0, 0]\neves: [[1000, 100, 0]]\nslot_s: 4.0\nbandwidth_hz: 1.0e+6", s, o);
   urp::SolveResult r;
   r.plan = urp::hover_plan(s.slots(), urp::Vec2(1000, 0));
   for (int n = 0; n + 1 < s.slots(); ++n) r.plan.source_power_w[n] = 0.01;

@@ -127,8 +127,8 @@ TEST(NoFlyValidation, BadZonesAreRejectedNamingTheFieldAndTheRule) {
       EXPECT_NE(std::string(e.what()).find("no_fly_zones[1]"), std::string::npos) << e.what();
     }
   };
-  rejects(NoFlyZone::cylinder(Vec2(0, 0), 0.0), "radius_m: must be a finite number > 0");
-  rejects(NoFlyZone::cylinder(Vec2(0, 0), -5.0), "radius_m: must be a finite number > 0");
+  rejects(NoFlyZone::cylinder(Vec2(0, 0), 0.0), "radius_m: must be a finite number in (0, ");
+  rejects(NoFlyZone::cylinder(Vec2(0, 0), -5.0), "radius_m: must be a finite number in (0, ");
   rejects(NoFlyZone::cylinder(Vec2(NAN, 0), 5.0), "center: every coordinate must be a finite number");
   rejects(NoFlyZone::polygon({Vec2(0, 0), Vec2(1, 1)}), "between 3 and 64 vertices");
   rejects(NoFlyZone::polygon({Vec2(0, 0), Vec2(1, 1), Vec2(2, 2)}), "must not be collinear");
@@ -155,8 +155,9 @@ TEST(NoFlyValidation, FixedEndpointInsideAZoneIsAnInputErrorNamingTheEndpointAnd
 TEST(NoFlyValidation, YamlReadsZonesAreaAndClearanceAndRejectsMalformedZones) {
   urp::Scenario s;
   urp::PlannerOptions o;
+  const std::string scene = "alice: [0, 0, 0]\nbob: [2000, 0, 0]\neves: [[1000, 100, 0]]\n";
   urp::load_scenario_string(
-      "start: [200, -100]\nend: [1800, -100]\n"
+      scene + "start: [200, -100]\nend: [1800, -100]\n"
       "no_fly_zones:\n  - {center: [700, -20], radius_m: 120}\n  - {vertices: [[1200, -200], [1400, -200], [1400, 60]]}\n"
       "clearance_m: 20\nflight_area: {min_x: -500, max_x: 2500, min_y: -1000, max_y: 1000}\n"
       "initial_path: {planner: prmstar, seed: 4, time_budget_s: 0.5}\n",
@@ -176,9 +177,9 @@ TEST(NoFlyValidation, YamlReadsZonesAreaAndClearanceAndRejectsMalformedZones) {
       {"no_fly_zones: [{center: [1, 2]}]", "no_fly_zones[0]: a cylinder needs both center and radius_m"},
       {"no_fly_zones: [{center: [1, 2], radius_m: 3, vertices: [[0,0],[1,0],[0,1]]}]", "not both"},
       {"no_fly_zones: [{centre: [1, 2], radius_m: 3}]", "no_fly_zones[0].centre: unknown key"},
-      {"no_fly_zones: [{center: [1, 2], radius_m: -3}]", "no_fly_zones[0].radius_m: must be a finite number > 0"},
+      {"no_fly_zones: [{center: [1, 2], radius_m: -3}]", "no_fly_zones[0].radius_m: must be a finite number in (0, "},
       {"no_fly_zones: 5", "no_fly_zones: must be a list of zones"},
-      {"clearance_m: -1", "clearance_m: must be a finite number >= 0"},
+      {"clearance_m: -1", "clearance_m: must be a finite number in [0, "},
       {"flight_area: {min_x: 0, max_x: 10, min_y: 0}", "flight_area.max_y: missing"},
       {"flight_area: {min_x: 10, max_x: 0, min_y: 0, max_y: 5}", "flight_area: needs min_x < max_x"},
       {"initial_path: {planner: astar}", "initial_path.planner: must be rrtstar or prmstar"},
@@ -187,7 +188,7 @@ TEST(NoFlyValidation, YamlReadsZonesAreaAndClearanceAndRejectsMalformedZones) {
   };
   for (const auto& [yaml, expected] : bad) {
     try {
-      urp::load_scenario_string(yaml, s, o);
+      urp::load_scenario_string(scene + yaml, s, o);
       ADD_FAILURE() << "accepted: " << yaml;
     } catch (const urp::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << yaml << " -> " << e.what();

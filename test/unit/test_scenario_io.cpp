@@ -1,5 +1,7 @@
 // Scenario YAML loading, validation rules, overrides and output writing. Core library only.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -25,12 +27,27 @@ namespace {
 
 std::string source_path(const std::string& rel) { return std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/" + rel; }
 
-// Loads a YAML string onto the defaults; returns the InputError message ("" if it loaded).
+// The required scene keys (the paper's nodes), for documents about something else.
+const char* const kScene[][2] = {{"alice", "[0, 0, 0]"}, {"bob", "[2000, 0, 0]"}, {"eves", "[[1000, 100, 0]]"}};
+
+// `yaml` with each scene key it does not set (at the top level) prepended; a top-level list is
+// left as it is.
+std::string with_scene(const std::string& yaml) {
+  if (yaml.rfind("- ", 0) == 0) return yaml;
+  std::string out;
+  for (const auto& kv : kScene) {
+    const std::string key = std::string(kv[0]) + ":";
+    if (yaml.rfind(key, 0) != 0 && yaml.find("\n" + key) == std::string::npos) out += key + " " + kv[1] + "\n";
+  }
+  return out + yaml;
+}
+
+// Loads a YAML string (with_scene) onto the defaults; returns the InputError message ("" if it loaded).
 std::string load_error(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   urp::Scenario s;
   urp::PlannerOptions o;
   try {
-    urp::load_scenario_string(yaml, s, o, overrides);
+    urp::load_scenario_string(with_scene(yaml), s, o, overrides);
   } catch (const urp::InputError& e) {
     return e.what();
   }
@@ -144,20 +161,48 @@ TEST(ScenarioIo, PaperFreeYamlHasFreeEndpoints) {
   EXPECT_EQ(s.bob, urp::Vec3(2000, 0, 0));
 }
 
-TEST(ScenarioIo, EmptyDocumentKeepsDefaultsWithFreeEndpoints) {
+TEST(ScenarioIo, TheSceneAloneKeepsDefaultsWithFreeEndpoints) {
   urp::Scenario s;
   urp::PlannerOptions o;
-  urp::load_scenario_string("", s, o);
+  urp::load_scenario_string(with_scene(""), s, o);
   EXPECT_EQ(s.slots(), 200);
   EXPECT_EQ(s.eves, urp::Scenario{}.eves);
   EXPECT_FALSE(s.start.has_value());  // an omitted endpoint is free
   EXPECT_FALSE(s.end.has_value());
-  urp::load_scenario_string("start: [200, -100]", s, o);
+  urp::load_scenario_string(with_scene("start: [200, -100]"), s, o);
   EXPECT_TRUE(s.start.has_value());
   EXPECT_FALSE(s.end.has_value());
-  urp::load_scenario_string("# only a comment\n", s, o);
+  urp::load_scenario_string(with_scene("# only a comment\n"), s, o);
   EXPECT_EQ(s.slots(), 200);
   EXPECT_FALSE(s.bandwidth_hz.has_value());
+}
+
+// Issue 14 item 9: a secrecy plan against a default Bob or a phantom eve is a silent wrong
+// answer, so every scenario names alice, bob and eves; the error names the missing key.
+TEST(ScenarioIo, TheSceneIsNeverDefaulted) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"", "alice: required"},
+      {"# only a comment\n", "alice: required"},
+      {"alice: [0, 0, 0]\neves: [[1000, 100, 0]]", "bob: required"},
+      {"alice: [0, 0, 0]\nbob: [2000, 0, 0]", "eves: required"},
+      {"bob: [2000, 0, 0]\neves: [[1000, 100, 0]]\nslot_s: 4", "alice: required"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    urp::Scenario s;
+    urp::PlannerOptions o;
+    try {
+      urp::load_scenario_string(yaml, s, o);
+      ADD_FAILURE() << "accepted a scenario without its scene: " << yaml;
+    } catch (const urp::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << yaml << " -> " << e.what();
+    }
+  }
+  // eves: [] is refused (this is a secrecy planner), naming eves.
+  EXPECT_NE(load_error("eves: []").find("eves: must list between 1 and"), std::string::npos);
+  // An override can supply a missing key.
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  EXPECT_NO_THROW(urp::load_scenario_string("alice: [0, 0, 0]\nbob: [2000, 0, 0]", s, o, {"eves=[[1000, 100, 0]]"}));
 }
 
 TEST(ScenarioIo, ModelHelpers) {
@@ -280,7 +325,8 @@ TEST(ScenarioIo, EveryBadInputRuleNamesTheField) {
       {"slot_s: 80", {"slot_s", ">= 2"}},
       {"horizon_s: 0.6\nslot_s: 0.5", {"slot_s", ">= 2", "N = 1"}},
       {"slot_s: 0.001", {"slot_s", "cap", std::to_string(urp::kMaxSlots), "increase slot_s"}},
-      {"horizon_s: 1e300\nslot_s: 1e-300", {"slot_s", "cap"}},
+      {"horizon_s: 1e300\nslot_s: 1e-300", {"horizon_s", "at most"}},
+      {"horizon_s: 1e6\nslot_s: 1e-300", {"slot_s", "cap"}},
       // endpoints farther apart than the UAV can fly
       {"start: [0, 0]\nend: [100000, 0]", {"start/end", "reach", "100000"}},
       {"horizon_s: 10\nslot_s: 0.5\nstart: [200, -100]\nend: [1800, -100]", {"start/end", "reach"}},
@@ -341,7 +387,7 @@ TEST(ScenarioIo, GoodInputsAreAccepted) {
 TEST(ScenarioIo, FailedLoadLeavesTheOutputsUntouched) {
   urp::Scenario s;
   urp::PlannerOptions o;
-  EXPECT_THROW(urp::load_scenario_string("horizon_s: 50\nslot_s: -1\n", s, o), urp::InputError);
+  EXPECT_THROW(urp::load_scenario_string(with_scene("horizon_s: 50\nslot_s: -1\n"), s, o), urp::InputError);
   EXPECT_DOUBLE_EQ(s.horizon_s, 100.0);
   EXPECT_DOUBLE_EQ(s.slot_s, 0.5);
 }
@@ -367,7 +413,7 @@ TEST(ScenarioIo, FileErrorsNameTheFileAndTheLine) {
   const fs::path neg = tmp.path() / "neg.yaml";
   {
     std::ofstream out(neg);
-    out << "horizon_s: -5\n";
+    out << with_scene("horizon_s: -5\n");
   }
   try {
     urp::load_scenario_file(neg.string(), s, o);
@@ -412,10 +458,10 @@ TEST(ScenarioIo, OverridesApplyToTheFile) {
 TEST(ScenarioIo, OverridesCreateMissingBlocksAndApplyInOrder) {
   urp::Scenario s;
   urp::PlannerOptions o;
-  urp::load_scenario_string("", s, o, {"solver.ipopt_print_level=3", "slot_s=1", "slot_s=0.25"});
+  urp::load_scenario_string(with_scene(""), s, o, {"solver.ipopt_print_level=3", "slot_s=1", "slot_s=0.25"});
   EXPECT_EQ(o.ipopt_print_level, 3);
   EXPECT_EQ(s.slots(), 400);
-  urp::load_scenario_string("solver:\n", s, o, {"solver.relative_tolerance=1e-3"});
+  urp::load_scenario_string(with_scene("solver:\n"), s, o, {"solver.relative_tolerance=1e-3"});
   EXPECT_DOUBLE_EQ(o.relative_tolerance, 1e-3);
 }
 
@@ -572,4 +618,143 @@ TEST(OutputIo, AFailedWriteLeavesNoFiles) {
   fs::create_directories(out / "summary.json");
   EXPECT_THROW(urp::write_outputs(out.string(), s, r, "ao"), urp::OutputError);
   EXPECT_EQ(dir_entries(out), std::vector<std::string>{"summary.json"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 14 item 10: small things the adversarial run found in the loader
+// ---------------------------------------------------------------------------------------------
+
+// A tagged scalar is not a number, whatever its text: `!!str 100` is a string.
+TEST(ScenarioIo, TaggedScalarsAreNotNumbers) {
+  for (const std::string yaml : {"horizon_s: !!str 100", "horizon_s: !!float 100", "slot_s: !custom 0.5",
+                                 "solver: {max_outer_iterations: !!int 5}", "alice: [0, !!str 0, 0]"}) {
+    const std::string msg = load_error(yaml);
+    EXPECT_NE(msg.find("must be"), std::string::npos) << "accepted or odd message for " << yaml << ": " << msg;
+    EXPECT_NE(msg.find("tagged"), std::string::npos) << yaml << " -> " << msg;
+  }
+  EXPECT_EQ(load_error("horizon_s: 100"), "");  // the untagged scalar still reads
+  EXPECT_EQ(load_error("horizon_s: &h 100\nslot_s: 0.5\nsolver: {time_limit_s: *h}"), "") << "an alias is plain";
+}
+
+TEST(ScenarioIo, MultiDocumentFilesAreRefused) {
+  const std::string msg = load_error("slot_s: 0.5\n---\nslot_s: 4\n");
+  EXPECT_NE(msg.find("top level: holds 2 YAML documents"), std::string::npos) << msg;
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  EXPECT_NO_THROW(urp::load_scenario_string("---\n" + with_scene("slot_s: 0.5\n") + "...\n", s, o))
+      << "one document with explicit markers is fine";
+}
+
+// --set errors are about the command line, not the file: no "paper.yaml:" prefix.
+TEST(ScenarioIo, OverrideErrorsAreNotPrefixedWithTheFile) {
+  const std::string paper = source_path("config/paper.yaml");
+  auto error = [&](const std::vector<std::string>& overrides) {
+    urp::Scenario s;
+    urp::PlannerOptions o;
+    try {
+      urp::load_scenario_file(paper, s, o, overrides);
+    } catch (const urp::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const auto& [ov, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"horizon_s", "--set: expected key=value"},
+           {"alice=[0, 0", "--set alice: value"},
+           {"alice=[1e200,0,0]", "--set alice: every coordinate"},
+           {"solver.time_limit_s=-1", "--set solver.time_limit_s: must be"},
+           {"eves=[]", "--set eves: must list between 1 and"},
+       }) {
+    const std::string msg = error({ov});
+    EXPECT_EQ(msg.rfind(expected, 0), 0u) << ov << " -> " << msg;
+    EXPECT_EQ(msg.find(paper), std::string::npos) << ov << " -> " << msg;
+  }
+  // An error in the file itself still names the file, even with overrides given.
+  TempDir tmp;
+  const fs::path bad = tmp.path() / "bad.yaml";
+  { std::ofstream(bad) << with_scene("horizon_s: -5\n"); }
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  try {
+    urp::load_scenario_file(bad.string(), s, o, {"slot_s=0.5"});
+    ADD_FAILURE() << "accepted horizon_s -5";
+  } catch (const urp::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(bad.string() + ": horizon_s", 0), 0u) << e.what();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 14 item 4: the output set is replaced as a set
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+// Reads `name` through a directory descriptor (openat), as a reader that opened DIR once does.
+std::string read_at(int dir_fd, const char* name) {
+  const int fd = ::openat(dir_fd, name, O_RDONLY);
+  if (fd < 0) return "<missing>";
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(n));
+  ::close(fd);
+  return text;
+}
+
+}  // namespace
+
+// A reader holding the directory open sees the old set, or (once the old set is deleted) no file,
+// but never a file of the new run: the new set arrives as a different directory. With
+// file-by-file renames into DIR it read the new plan.csv beside the old summary.json.
+TEST(OutputIo, AReaderNeverSeesAMixOfTwoRuns) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  urp::Scenario small, large;
+  small.horizon_s = 2.0;  // N = 4
+  large.horizon_s = 4.0;  // N = 8
+  urp::write_outputs(dir.string(), small, fake_result(small), "ao");
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(fd, 0);
+  const std::string old_plan = read_at(fd, "plan.csv"), old_summary = read_at(fd, "summary.json");
+
+  urp::write_outputs(dir.string(), large, fake_result(large), "ao");
+  for (const auto& [name, old_text] : {std::pair<const char*, std::string>{"plan.csv", old_plan}, {"summary.json", old_summary}}) {
+    const std::string seen = read_at(fd, name);
+    EXPECT_TRUE(seen == old_text || seen == "<missing>") << "the open directory now holds the new " << name << ":\n" << seen;
+  }
+  ::close(fd);
+  EXPECT_NE(read_text(dir / "summary.json").find("\"N\": 8,"), std::string::npos) << "DIR now holds the new set";
+  const std::string plan = read_text(dir / "plan.csv");
+  EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 1 + 8);
+  EXPECT_EQ(dir_entries(tmp.path()), std::vector<std::string>{"out"}) << "no staging directory left behind";
+}
+
+TEST(OutputIo, FilesOfAnEarlierRunThatThisRunDoesNotWriteAreRemoved) {
+  TempDir tmp;
+  urp::Scenario s;
+  s.horizon_s = 2.0;
+  urp::SolveResult with_iterates = fake_result(s);
+  with_iterates.iterate_plans.assign(with_iterates.history.size(), with_iterates.plan);
+  urp::write_outputs(tmp.path().string(), s, with_iterates, "ao");
+  EXPECT_TRUE(fs::exists(tmp.path() / "iterates.csv"));
+  urp::write_outputs(tmp.path().string(), s, fake_result(s), "ao");
+  EXPECT_EQ(dir_entries(tmp.path()), (std::vector<std::string>{"history.csv", "plan.csv", "summary.json"}))
+      << "a stale iterates.csv would sit beside a newer plan";
+}
+
+// The directory is replaced whole, so one holding anything else is refused, untouched.
+TEST(OutputIo, ADirectoryWithOtherFilesIsNotReplaced) {
+  TempDir tmp;
+  urp::Scenario s;
+  s.horizon_s = 2.0;
+  { std::ofstream(tmp.path() / "notes.txt") << "mine"; }
+  { std::ofstream(tmp.path() / "plan.csv") << "old"; }
+  try {
+    urp::write_outputs(tmp.path().string(), s, fake_result(s), "ao");
+    ADD_FAILURE() << "replaced a directory holding notes.txt";
+  } catch (const urp::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(urp::check_output_directory(tmp.path().string()), urp::OutputError);
+  EXPECT_EQ(dir_entries(tmp.path()), (std::vector<std::string>{"notes.txt", "plan.csv"}));
+  EXPECT_EQ(read_text(tmp.path() / "plan.csv"), "old");
 }

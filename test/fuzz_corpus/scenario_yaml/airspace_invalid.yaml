@@ -1,3 +1,6 @@
+alice: [0, 0, 0]
+bob: [2000, 0, 0]
+eves: [[1000, 100, 0]]
 no_fly_zones:
   - {center: [700, .nan], radius_m: -1}
   - {vertices: [[0, 0], [1, 1]]}

@@ -1,3 +1,6 @@
+alice: [0, 0, 0]
+bob: [2000, 0, 0]
+eves: [[1000, 100, 0]]
 start: [200, -100]
 end: [1800, -100]
 no_fly_zones: [{center: [200, -100], radius_m: 50}]
