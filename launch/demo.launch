@@ -10,7 +10,7 @@
   <arg name="no_fly_zones" default="false"/>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper_obstacles.yaml" if="$(arg no_fly_zones)"/>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml" unless="$(arg no_fly_zones)"/>
-  <arg name="mode" default="ao"/>
+  <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="slot_s" default="0"/>          <!-- 0 = the scenario's slot_s -->
   <arg name="time_scale" default="10"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The planner alone: service /uav_relay_planner/plan, action /uav_relay_planner/plan_action,
      latched topics /uav_relay_planner/{plan,path,markers}.
-       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=ao|trajectory|power]
+       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=best|ao|trajectory|power|static|ferry|joint]
                                                   [free_endpoints:=true] [world_frame:=world]
      The scenario file holds the defaults for every request field left at 0 (the keys of
      config/paper.yaml). The parameter server cannot hold YAML null: leave a key out, or use the
@@ -9,7 +9,7 @@
      and end. -->
 <launch>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml"/>
-  <arg name="mode" default="ao"/>
+  <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="world_frame" default="world"/>
   <arg name="threads" default="4"/>

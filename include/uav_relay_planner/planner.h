@@ -16,6 +16,7 @@ enum class PlanMode {
   kStatic,       // "static": best fixed hover point, DC power there (baseline; ignores start/end)
   kFerry,        // "ferry": hover over Alice, fly to Bob, hover over Bob (baseline; ignores start/end)
   kJoint,        // "joint": AO, then the full nonconvex problem (Ipopt) from the AO plan; the better wins
+  kBest,         // "best" (default): the best feasible plan of a portfolio of all of these (best_plan.h)
 };
 
 std::string to_string(PlanMode mode);

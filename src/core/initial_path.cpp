@@ -28,6 +28,12 @@ namespace uav_relay_planner {
 
 namespace {
 
+// Relative slack on the reach: a path of exactly moves * V (a free segment shrunk to the reach,
+// fixed endpoints at the reach) fits; each move then exceeds V by at most this, far inside the
+// evaluator's kFeasibilityTolerance.
+constexpr double kReachSlack = 1e-9;
+
+
 std::string point(const Vec2& p) { return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")"; }
 
 // OMPL keeps its random generators inside the sampler, the planner and the simplifier; these
@@ -249,7 +255,7 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
   }
   result.length_m = path_length_m(result.waypoints);
   const double reach = scenario.moves() * scenario.step_m();
-  if (result.length_m > reach) {
+  if (result.length_m > reach * (1.0 + kReachSlack)) {
     return done(PathStatus::kTooLong, "initial path: the shortest obstacle-free path found is " +
                                           format_number(result.length_m) + " m, longer than the " +
                                           format_number(reach) +
@@ -263,7 +269,7 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   if (path.empty()) return std::nullopt;
   const int slots = scenario.slots();
   const int moves = scenario.moves();
-  const double step = scenario.step_m() * (1.0 - 1e-9);
+  const double step = scenario.step_m();
   std::vector<Vec2> corners{path.front()};
   for (size_t i = 1; i < path.size(); ++i)
     if ((path[i] - corners.back()).norm() > 0.0) corners.push_back(path[i]);
@@ -274,7 +280,8 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   int used = 0;
   for (size_t e = 0; e < edges; ++e) {
     length[e] = (corners[e + 1] - corners[e]).norm();
-    count[e] = std::max(1, static_cast<int>(std::ceil(length[e] / step)));
+    // An edge of exactly k moves (a straight line shrunk to the reach) needs k, not k + 1.
+    count[e] = std::max(1, static_cast<int>(std::ceil(length[e] / step * (1.0 - kReachSlack))));
     used += count[e];
   }
   if (used > moves) return std::nullopt;
@@ -333,6 +340,12 @@ std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const Init
     if (plans.empty() && first_path) *first_path = path.waypoints;
     plans.push_back(std::move(*plan));
     if (path.waypoints.size() == 2) break;  // the straight line is clear: other seeds give the same
+  }
+  // With a free endpoint, hovering at a clear point (the fixed one, if any) is always feasible.
+  if (plans.empty() && (!scenario.start || !scenario.end)) {
+    Plan hover = hover_plan(scenario.slots(), scenario.start ? *from : *to);
+    set_equal_power(scenario, hover);
+    plans.push_back(std::move(hover));
   }
   return plans;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "uav_relay_planner/baselines.h"
+#include "uav_relay_planner/best_plan.h"
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/plan_search.h"
 
@@ -84,6 +85,7 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   validate(options);
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
+  if (mode == PlanMode::kBest) return plan_best(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
@@ -127,6 +129,7 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
     case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
     case PlanMode::kAlternating: break;
     case PlanMode::kJoint: return run_joint(search, options);
+    case PlanMode::kBest: return plan_best(scenario, options, progress, &initial);
     case PlanMode::kStatic:
     case PlanMode::kFerry: throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
   }

@@ -59,6 +59,7 @@ std::string to_string(PlanMode mode) {
     case PlanMode::kStatic: return "static";
     case PlanMode::kFerry: return "ferry";
     case PlanMode::kJoint: return "joint";
+    case PlanMode::kBest: return "best";
   }
   return "unknown";
 }
@@ -70,7 +71,8 @@ PlanMode parse_plan_mode(const std::string& name) {
   if (name == "static") return PlanMode::kStatic;
   if (name == "ferry") return PlanMode::kFerry;
   if (name == "joint") return PlanMode::kJoint;
-  throw InputError("mode: unknown plan mode '" + name + "' (valid: ao, trajectory, power, static, ferry, joint)");
+  if (name == "best") return PlanMode::kBest;
+  throw InputError("mode: unknown plan mode '" + name + "' (valid: best, ao, trajectory, power, static, ferry, joint)");
 }
 
 }  // namespace uav_relay_planner

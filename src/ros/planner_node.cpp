@@ -5,7 +5,7 @@
 //   latched ~plan (RelayPlan), ~path (nav_msgs/Path), ~markers (visualization_msgs/MarkerArray):
 //           the last feasible plan
 //   params  ~scenario/* (the keys of config/paper.yaml: the defaults for request fields left at 0),
-//           ~mode (default plan mode, "ao"), ~world_frame ("world"), ~threads (4)
+//           ~mode (default plan mode, "best"), ~world_frame ("world"), ~threads (4)
 //
 // Requests are served concurrently (a multi-threaded spinner). Every request builds its own
 // Scenario / PlannerOptions and the core keeps its solver state per plan_relay() call; the node's

@@ -1,6 +1,6 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
-//   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
+//   relay_plan --config FILE.yaml [--out DIR] [--mode best|ao|joint|trajectory|power|static|ferry] [--set key=value ...] [--quiet]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
@@ -26,15 +26,17 @@ volatile std::sig_atomic_t g_interrupted = 0;
 void on_sigint(int) { g_interrupted = 1; }
 
 const char* kUsage =
-    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
+    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode best|ao|joint|trajectory|power|static|ferry]\n"
     "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
     "\n"
     "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
     "\n"
     "  --config FILE   scenario YAML (see config/paper.yaml)\n"
     "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
-    "  --mode MODE     ao (joint, default) | trajectory (equal power kept) | power (initial\n"
-    "                  trajectory kept) | static (best hover point) | ferry (data ferrying)\n"
+    "  --mode MODE     best (default: the best plan of a portfolio of all modes) | ao (paper\n"
+    "                  Algorithm 1) | joint (AO, then the joint NLP) | trajectory (equal power\n"
+    "                  kept) | power (initial trajectory kept) | static (best hover point) |\n"
+    "                  ferry (data ferrying)\n"
     "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
     "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
     "  --quiet         no progress lines on stderr\n"
@@ -48,7 +50,7 @@ const char* kUsage =
 struct Args {
   std::string config;
   std::string out;
-  std::string mode = "ao";
+  std::string mode = "best";
   std::vector<std::string> overrides;
   bool quiet = false;
   bool save_iterates = false;

@@ -26,7 +26,7 @@ namespace ros_bridge {
 struct PlanInput {
   Scenario scenario;
   PlannerOptions options;
-  PlanMode mode = PlanMode::kAlternating;
+  PlanMode mode = PlanMode::kBest;
 };
 
 // Service request / action goal (same fields) -> a planning job. Node positions come from the

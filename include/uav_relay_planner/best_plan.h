@@ -1,0 +1,47 @@
+// The default mode "best": a portfolio that returns the best feasible plan among everything it
+// evaluated. Every candidate is judged by evaluate() on the scenario itself, and the result is
+// never below any of them:
+// - the silent relay (its own trajectory with zero power: rate 0, always feasible);
+// - the static relay and the data ferry, when both endpoints are free (else their plans do not
+//   start/end where the scenario says);
+// - AO (mode "ao", the paper's Algorithm 1) from the usual starting plans;
+// - continuation: AO at a lower effective SNR (every budget and ref_snr_db lowered by the same
+//   dB, which is the same problem in budget units), its plan carried upward with the powers scaled
+//   so every rate stays equal (feasible, same secrecy), then AO again at the next rung;
+// - the joint NLP (Ipopt on the full nonconvex problem) from the best plan so far (N <= 400);
+// - the exact improvements on the final plan: the relay silenced wherever the strongest eve hears
+//   it at least as well as Bob (the slot's secrecy term becomes 0 and both causality chains only
+//   loosen), then a DC power re-solve at that trajectory with those slots kept silent.
+// Above kMeshSlots slots the same portfolio runs on a coarse mesh of kCoarseSlots slots, its plan
+// is interpolated onto the fine slots (feasibility restored by scaling the relay power) and
+// polished there by AO; AO from the usual starts and the exact improvements run on the fine mesh.
+#pragma once
+
+#include "uav_relay_planner/planner.h"
+
+namespace uav_relay_planner {
+
+// Above this many slots the joint NLP stops converging in its iteration cap (issue 11: N = 800
+// hit 1500 Ipopt iterations): the portfolio runs on a coarse mesh instead.
+constexpr int kMeshSlots = 400;
+// Slots of the coarse mesh (the joint NLP converges there in about a second).
+constexpr int kCoarseSlots = 200;
+// Continuation rungs below the scenario's own SNR, and their spacing.
+constexpr int kContinuationRungs = 2;
+constexpr double kContinuationStepDb = 10.0;
+
+// `initial`, if given, is one more AO starting plan. Validates the inputs (InputError).
+SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress = {},
+                      const Plan* initial = nullptr);
+
+// The plan with the relay silent in every slot where the strongest eavesdropper's channel gain
+// from the UAV is at least Bob's. Never lowers the secrecy rate and keeps a feasible plan feasible.
+Plan silence_overheard_relay(const Scenario& scenario, const Plan& plan);
+
+// Linear interpolation in flight fraction of `coarse` (planned on `coarse_scenario`) onto the slots
+// of `fine_scenario`, powers piecewise constant in time, the budgets and the idle first relay /
+// last source slot enforced. Mobility holds when coarse max_speed_mps * slot_s * moves() is at most
+// the fine one's; causality may need a relay power scaling afterwards.
+Plan interpolate_plan(const Scenario& coarse_scenario, const Plan& coarse, const Scenario& fine_scenario);
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,287 @@
+// The "best" mode (best_plan.h): a portfolio of the package's strategies, the best feasible plan kept.
+#include "uav_relay_planner/best_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "uav_relay_planner/baselines.h"
+#include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/plan_search.h"
+
+namespace uav_relay_planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The best feasible plan seen so far and a log of what each candidate gave.
+class Portfolio {
+ public:
+  Portfolio(const Scenario& scenario, const PlannerOptions& options)
+      : scenario_(scenario), options_(options), began_(Clock::now()) {}
+
+  // Options for the next member: the time left of the portfolio's limit.
+  PlannerOptions remaining() const {
+    PlannerOptions o = options_;
+    if (options_.time_limit_s > 0.0) o.time_limit_s = std::max(1e-3, options_.time_limit_s - elapsed_s());
+    return o;
+  }
+  bool stopped() const {
+    return cancelled_ || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
+  }
+  bool have() const { return best_.success(); }
+  const SolveResult& best() const { return best_; }
+  double best_rate() const { return best_.evaluation.secrecy_rate_bits_per_hz; }
+
+  // Keeps `r` if it is feasible on the scenario itself and strictly better than the best so far.
+  void offer(const std::string& name, SolveResult r) {
+    ipopt_iterations_ += r.ipopt_iterations;
+    if (r.status == SolveStatus::kCancelled) cancelled_ = true;
+    if (r.status == SolveStatus::kTimeLimit) timed_out_ = true;
+    if (r.plan.slots() != scenario_.slots()) {
+      log_ += " " + name + " none;";
+      if (!have() && best_.message.empty()) best_ = std::move(r);  // keep the reason for "no plan"
+      return;
+    }
+    r.evaluation = evaluate(scenario_, r.plan);  // the judge is the scenario itself
+    char line[96];
+    std::snprintf(line, sizeof line, " %s %.6g%s;", name.c_str(), r.evaluation.avg_secrecy_rate_bps_hz,
+                  r.evaluation.feasible ? "" : " (infeasible)");
+    log_ += line;
+    if (!r.evaluation.feasible) return;
+    if (r.status == SolveStatus::kInfeasible) r.status = SolveStatus::kConverged;
+    if (!have() || r.evaluation.secrecy_rate_bits_per_hz > best_rate()) {
+      best_ = std::move(r);
+      winner_ = name;
+    }
+  }
+  // Offers a plan that no solver produced (a candidate built in closed form).
+  void offer_plan(const std::string& name, const Plan& plan) {
+    SolveResult r;
+    r.plan = plan;
+    r.status = SolveStatus::kConverged;
+    r.message = name;
+    offer(name, std::move(r));
+  }
+
+  SolveResult finish() {
+    SolveResult r = best_;
+    r.ipopt_iterations = ipopt_iterations_;
+    r.solve_time_s = elapsed_s();
+    if (!have()) return r;
+    if (cancelled_) r.status = SolveStatus::kCancelled;
+    else if (timed_out_) r.status = SolveStatus::kTimeLimit;
+    else if (r.status == SolveStatus::kTimeLimit || r.status == SolveStatus::kCancelled) r.status = SolveStatus::kConverged;
+    r.message = "best of the portfolio: " + winner_ + " (" + r.message + ");" + log_;
+    if (!r.message.empty() && r.message.back() == ';') r.message.pop_back();
+    return r;
+  }
+
+ private:
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
+
+  const Scenario& scenario_;
+  PlannerOptions options_;
+  Clock::time_point began_;
+  SolveResult best_;
+  std::string winner_, log_;
+  int ipopt_iterations_ = 0;
+  bool cancelled_ = false, timed_out_ = false;
+};
+
+Plan silent(Plan plan) {
+  std::fill(plan.source_power_w.begin(), plan.source_power_w.end(), 0.0);
+  std::fill(plan.relay_power_w.begin(), plan.relay_power_w.end(), 0.0);
+  return plan;
+}
+
+// Slots where the strongest eve's gain from the UAV is at least Bob's.
+std::vector<bool> overheard_slots(const Scenario& scenario, const Plan& plan) {
+  const GroundLink bob(scenario.bob, scenario.altitude_m);
+  std::vector<GroundLink> eves;
+  for (const Vec3& e : scenario.eves) eves.emplace_back(e, scenario.altitude_m);
+  std::vector<bool> overheard(plan.slots(), false);
+  for (int n = 0; n < plan.slots(); ++n) {
+    const Vec2 q = plan.position(n);
+    for (const GroundLink& eve : eves)
+      if (eve.distance_sq_m2(q) <= bob.distance_sq_m2(q)) overheard[n] = true;
+  }
+  return overheard;
+}
+
+// The scenario with every budget and the reference SNR lowered by `db`: in budget units (the
+// variables of every subproblem) the same problem at an SNR lower by `db`.
+Scenario lowered(const Scenario& scenario, double db) {
+  Scenario s = scenario;
+  s.ref_snr_db -= db;
+  return s;
+}
+
+// A plan of a scenario with ref_snr_db lowered by `db`, as a plan of the scenario itself with the
+// same rates: every power scaled down by 10^(-db/10) (so budgets still hold and causality is unchanged).
+Plan raised(Plan plan, double db) {
+  const double factor = std::pow(10.0, -db / 10.0);
+  for (double& p : plan.source_power_w) p *= factor;
+  for (double& p : plan.relay_power_w) p *= factor;
+  return plan;
+}
+
+// The exact improvements on the portfolio's best: silence the overheard relay slots, then re-solve
+// the powers at that trajectory with those slots kept silent.
+void improve_exactly(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+  if (!portfolio.have() || portfolio.stopped()) return;
+  const Plan base = portfolio.best().plan;
+  portfolio.offer_plan("silenced", silence_overheard_relay(scenario, base));
+  PowerMask mask;
+  mask.relay_may_send = overheard_slots(scenario, base);
+  mask.relay_may_send.flip();
+  const PlannerOptions o = portfolio.remaining();
+  PlanSearch search(scenario, o, progress);
+  search.set_power_mask(mask);
+  search.start(portfolio.best().plan);
+  const StepOutcome outcome = search.run_stage(Stage::kPower, 1, o.max_inner_iterations);
+  portfolio.offer("power re-solve", search.finish(outcome, outcome == StepOutcome::kImproved, "masked power re-solve"));
+}
+
+// One joint NLP step from the portfolio's best (PlanSearch keeps the start if it is not better).
+void joint_step(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+  if (!portfolio.have() || portfolio.stopped()) return;
+  PlanSearch search(scenario, portfolio.remaining(), progress);
+  search.start(portfolio.best().plan);
+  search.step(Stage::kJoint, 1, 1);
+  portfolio.offer("joint", search.finish(SolveStatus::kConverged, "joint NLP from the best plan"));
+}
+
+// AO at `scenario` from `start`.
+SolveResult polish(const Scenario& scenario, const PlannerOptions& options, const Plan& start,
+                   const ProgressCallback& progress) {
+  return plan_relay_from(scenario, options, PlanMode::kAlternating, start, progress);
+}
+
+// Continuation: AO from the usual starts at the lowest rung, then each rung's plan carried up one
+// rung (same rates) and polished by AO there, up to the scenario itself.
+void continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+  std::optional<Plan> carried;  // the last rung's plan, as a plan of the current rung
+  for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
+    const Scenario rung = lowered(scenario, k * kContinuationStepDb);
+    SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, progress)
+                            : plan_relay(rung, portfolio.remaining(), PlanMode::kAlternating, progress);
+    if (k == 0) {
+      if (carried) portfolio.offer_plan("carried", *carried);
+      portfolio.offer("continuation", std::move(r));
+    } else if (r.success()) {
+      carried = raised(r.plan, kContinuationStepDb);
+    } else if (carried) {
+      carried = raised(*carried, kContinuationStepDb);
+    }
+  }
+}
+
+void baselines(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+  if (scenario.start || scenario.end || portfolio.stopped()) return;
+  portfolio.offer("static", plan_static(scenario, portfolio.remaining(), progress));
+  if (!portfolio.stopped()) portfolio.offer("ferry", plan_ferry(scenario, portfolio.remaining(), progress));
+}
+
+// The coarse mesh's scenario: kCoarseSlots slots over the same horizon, the speed lowered (if
+// needed) so that an interpolated plan keeps every fine move within the fine V.
+std::optional<Scenario> coarse_scenario(const Scenario& fine) {
+  Scenario coarse = fine;
+  coarse.slot_s = fine.horizon_s / kCoarseSlots;
+  const double fine_reach = fine.moves() * fine.step_m(), coarse_reach = coarse.moves() * coarse.step_m();
+  if (coarse_reach > fine_reach) coarse.max_speed_mps *= fine_reach / coarse_reach * (1.0 - 1e-9);
+  try {
+    validate(coarse);
+  } catch (const InputError&) {
+    return std::nullopt;  // e.g. the endpoints out of the slower coarse reach
+  }
+  return coarse;
+}
+
+void portfolio_on_mesh(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress,
+                       const Plan* initial);
+
+// Large N: the portfolio on the coarse mesh, interpolated, feasibility restored, polished by AO.
+void mesh_continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+  const std::optional<Scenario> coarse = coarse_scenario(scenario);
+  if (!coarse || portfolio.stopped()) return;
+  Portfolio coarse_portfolio(*coarse, portfolio.remaining());
+  portfolio_on_mesh(*coarse, coarse_portfolio, progress, nullptr);
+  const SolveResult coarse_best = coarse_portfolio.finish();
+  if (!coarse_best.success()) return;
+  Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
+  if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);
+  portfolio.offer_plan("interpolated", fine);
+  if (!portfolio.stopped()) portfolio.offer("mesh", polish(scenario, portfolio.remaining(), fine, progress));
+}
+
+// The whole portfolio on `scenario`'s own slots (the coarse mesh first above kMeshSlots).
+void portfolio_on_mesh(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress,
+                       const Plan* initial) {
+  portfolio.offer("ao", plan_relay(scenario, portfolio.remaining(), PlanMode::kAlternating, progress));
+  if (portfolio.have()) portfolio.offer_plan("silent", silent(portfolio.best().plan));
+  if (initial && !portfolio.stopped()) portfolio.offer("ao from the given plan", polish(scenario, portfolio.remaining(), *initial, progress));
+  baselines(scenario, portfolio, progress);
+  if (scenario.slots() > kMeshSlots) {
+    mesh_continuation(scenario, portfolio, progress);
+  } else {
+    if (!portfolio.stopped()) continuation(scenario, portfolio, progress);
+    joint_step(scenario, portfolio, progress);
+  }
+  improve_exactly(scenario, portfolio, progress);
+}
+
+}  // namespace
+
+Plan silence_overheard_relay(const Scenario& scenario, const Plan& plan) {
+  Plan out = plan;
+  const std::vector<bool> overheard = overheard_slots(scenario, plan);
+  for (int n = 0; n < out.slots(); ++n)
+    if (overheard[n]) out.relay_power_w[n] = 0.0;
+  return out;
+}
+
+Plan interpolate_plan(const Scenario& coarse_scenario, const Plan& coarse, const Scenario& fine_scenario) {
+  // The coarse flown path with its flight fraction s in [0, 1] at every point.
+  const std::vector<Vec2> path = flown_path(coarse_scenario, coarse);
+  const int fine_slots = fine_scenario.slots(), coarse_slots = coarse.slots();
+  const int offset = fine_scenario.start ? 1 : 0, moves = fine_scenario.moves();
+  auto position = [&](double s) {
+    const double at = std::clamp(s, 0.0, 1.0) * (path.size() - 1);
+    const size_t i = std::min(static_cast<size_t>(at), path.size() - 2);
+    return Vec2(path[i] + (at - i) * (path[i + 1] - path[i]));
+  };
+  Plan fine = hover_plan(fine_slots, path.front());
+  for (int n = 0; n < fine_slots; ++n) {
+    fine.set_position(n, position(moves > 0 ? double(n + offset) / moves : 0.0));
+    const int j = std::min(coarse_slots - 1, static_cast<int>((n + 0.5) * coarse_slots / fine_slots));
+    fine.source_power_w[n] = n + 1 < fine_slots ? coarse.source_power_w[j] : 0.0;
+    fine.relay_power_w[n] = n > 0 ? coarse.relay_power_w[j] : 0.0;
+  }
+  auto cap_budget = [fine_slots](std::vector<double>& p, double budget_w) {
+    double sum = 0.0;
+    for (double v : p) sum += v;
+    const double limit = fine_slots * budget_w * (1.0 - 1e-12);
+    if (sum > limit)
+      for (double& v : p) v *= limit / sum;
+  };
+  cap_budget(fine.source_power_w, fine_scenario.source_budget_w());
+  cap_budget(fine.relay_power_w, fine_scenario.relay_budget_w());
+  return fine;
+}
+
+SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress,
+                      const Plan* initial) {
+  validate(scenario);
+  validate(options);
+  Portfolio portfolio(scenario, options);
+  portfolio_on_mesh(scenario, portfolio, progress, initial);
+  return portfolio.finish();
+}
+
+}  // namespace uav_relay_planner
