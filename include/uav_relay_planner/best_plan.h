@@ -38,10 +38,11 @@ SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, c
 // from the UAV is at least Bob's. Never lowers the secrecy rate and keeps a feasible plan feasible.
 Plan silence_overheard_relay(const Scenario& scenario, const Plan& plan);
 
-// Linear interpolation in flight fraction of `coarse` (planned on `coarse_scenario`) onto the slots
-// of `fine_scenario`, powers piecewise constant in time, the budgets and the idle first relay /
-// last source slot enforced. Mobility holds when coarse max_speed_mps * slot_s * moves() is at most
-// the fine one's; causality may need a relay power scaling afterwards.
+// `coarse` (planned on `coarse_scenario`, same horizon) on the slots of `fine_scenario`: the same
+// flown path, its slow moves compressed when the fine flight is shorter (both endpoints fixed:
+// moves * slot_s is T + slot_s) so that every fine move stays within the fine V; each slot's
+// powers from the coarse slot nearest along the flight, the budgets and the idle first relay /
+// last source slot enforced. Causality may need a relay power scaling afterwards.
 Plan interpolate_plan(const Scenario& coarse_scenario, const Plan& coarse, const Scenario& fine_scenario);
 
 }  // namespace uav_relay_planner

@@ -188,17 +188,14 @@ void baselines(const Scenario& scenario, Portfolio& portfolio, const ProgressCal
   if (!portfolio.stopped()) portfolio.offer("ferry", plan_ferry(scenario, portfolio.remaining(), progress));
 }
 
-// The coarse mesh's scenario: kCoarseSlots slots over the same horizon, the speed lowered (if
-// needed) so that an interpolated plan keeps every fine move within the fine V.
+// The coarse mesh's scenario: kCoarseSlots slots over the same horizon.
 std::optional<Scenario> coarse_scenario(const Scenario& fine) {
   Scenario coarse = fine;
   coarse.slot_s = fine.horizon_s / kCoarseSlots;
-  const double fine_reach = fine.moves() * fine.step_m(), coarse_reach = coarse.moves() * coarse.step_m();
-  if (coarse_reach > fine_reach) coarse.max_speed_mps *= fine_reach / coarse_reach * (1.0 - 1e-9);
   try {
     validate(coarse);
   } catch (const InputError&) {
-    return std::nullopt;  // e.g. the endpoints out of the slower coarse reach
+    return std::nullopt;
   }
   return coarse;
 }
@@ -246,20 +243,64 @@ Plan silence_overheard_relay(const Scenario& scenario, const Plan& plan) {
   return out;
 }
 
+namespace {
+
+// Fine-time duration of each coarse move so that the fine flight (fine.moves() * fine.slot_s) takes
+// the same path: a uniform stretch when it is longer; else the slow moves are compressed to at
+// least a common fraction `alpha` of a coarse slot (moves at full speed keep theirs), so no fine
+// move exceeds V.
+std::vector<double> move_durations_s(const std::vector<Vec2>& path, const Scenario& coarse, const Scenario& fine) {
+  const double coarse_total = coarse.moves() * coarse.slot_s, fine_total = fine.moves() * fine.slot_s;
+  std::vector<double> speed_fraction(path.size() - 1);  // |move| / V in [0, 1]
+  for (size_t i = 0; i + 1 < path.size(); ++i)
+    speed_fraction[i] = std::min(1.0, (path[i + 1] - path[i]).norm() / coarse.step_m());
+  auto durations = [&](double alpha) {
+    std::vector<double> d(speed_fraction.size());
+    for (size_t i = 0; i < d.size(); ++i) d[i] = coarse.slot_s * std::max(speed_fraction[i], alpha);
+    return d;
+  };
+  auto total = [](const std::vector<double>& d) {
+    double t = 0.0;
+    for (double v : d) t += v;
+    return t;
+  };
+  std::vector<double> d = durations(1.0);
+  if (fine_total >= coarse_total || d.empty()) {
+    for (double& v : d) v *= coarse_total > 0.0 ? fine_total / coarse_total : 1.0;
+    return d;
+  }
+  double low = 0.0, high = 1.0;  // total(durations(alpha)) is increasing in alpha
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (total(durations(mid)) > fine_total ? high : low) = mid;
+  }
+  d = durations(low);
+  const double scale = fine_total / std::max(total(d), 1e-300);  // >= 1 up to rounding: exact fit
+  for (double& v : d) v *= scale;
+  return d;
+}
+
+}  // namespace
+
 Plan interpolate_plan(const Scenario& coarse_scenario, const Plan& coarse, const Scenario& fine_scenario) {
-  // The coarse flown path with its flight fraction s in [0, 1] at every point.
+  // The coarse flown path, and when the fine flight passes each of its points.
   const std::vector<Vec2> path = flown_path(coarse_scenario, coarse);
   const int fine_slots = fine_scenario.slots(), coarse_slots = coarse.slots();
-  const int offset = fine_scenario.start ? 1 : 0, moves = fine_scenario.moves();
-  auto position = [&](double s) {
-    const double at = std::clamp(s, 0.0, 1.0) * (path.size() - 1);
-    const size_t i = std::min(static_cast<size_t>(at), path.size() - 2);
-    return Vec2(path[i] + (at - i) * (path[i + 1] - path[i]));
-  };
+  const int fine_offset = fine_scenario.start ? 1 : 0, coarse_offset = coarse_scenario.start ? 1 : 0;
+  std::vector<double> at_s{0.0};
+  if (path.size() > 1)
+    for (double d : move_durations_s(path, coarse_scenario, fine_scenario)) at_s.push_back(at_s.back() + d);
   Plan fine = hover_plan(fine_slots, path.front());
+  size_t i = 0;
   for (int n = 0; n < fine_slots; ++n) {
-    fine.set_position(n, position(moves > 0 ? double(n + offset) / moves : 0.0));
-    const int j = std::min(coarse_slots - 1, static_cast<int>((n + 0.5) * coarse_slots / fine_slots));
+    const double t = (n + fine_offset) * fine_scenario.slot_s;
+    while (i + 2 < at_s.size() && at_s[i + 1] < t) ++i;
+    const double span = i + 1 < at_s.size() ? at_s[i + 1] - at_s[i] : 0.0;
+    const double f = span > 0.0 ? std::clamp((t - at_s[i]) / span, 0.0, 1.0) : 0.0;
+    const Vec2 to = i + 1 < path.size() ? path[i + 1] : path[i];
+    fine.set_position(n, path[i] + f * (to - path[i]));
+    // Powers from the coarse slot nearest in flight (path point i or i + 1).
+    const int j = std::clamp(static_cast<int>(i) + (f > 0.5 ? 1 : 0) - coarse_offset, 0, coarse_slots - 1);
     fine.source_power_w[n] = n + 1 < fine_slots ? coarse.source_power_w[j] : 0.0;
     fine.relay_power_w[n] = n > 0 ? coarse.relay_power_w[j] : 0.0;
   }

@@ -155,7 +155,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower) options.mumps_pivot_order = 4;
   const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_secrecy_rate_bps_hz);
-  auto solve = [&](double factor) {
+  auto solve = [&](double factor, double expected_gain) {
     switch (stage) {
       case Stage::kPower:
         return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
@@ -173,13 +173,14 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     make_joint_candidate_feasible(joint.plan);
     return joint;
   };
-  Candidate c = solve(kInexactFactor);
+  Candidate c = solve(kInexactFactor, expected_gain);
   Evaluation candidate_eval;
   bool accepted = accept(c.plan, candidate_eval);
   if (!accepted && c.inexact && c.nlp.usable() && candidate_eval.feasible && evaluation_.feasible) {
-    // The loose step ended below its start: its duality gap outweighed the gain. Once more, tighter.
+    // The loose step ended below its start: its duality gap outweighed the gain. Once more, tighter
+    // (with no gain measured yet, e.g. a polish from a near-optimal plan, to ipopt_tolerance).
     result_.ipopt_iterations += c.nlp.iterations;
-    c = solve(kRetryFactor);
+    c = std::isfinite(expected_gain) ? solve(kRetryFactor, expected_gain) : solve(kRetryFactor, -1.0);
     accepted = accept(c.plan, candidate_eval);
   }
   if (!accepted) {
