@@ -88,6 +88,9 @@ target_link_libraries(uav_relay_planner_core
 add_executable(relay_plan src/tools/relay_plan.cpp)
 target_link_libraries(relay_plan uav_relay_planner_core)
 set(UAV_RELAY_EXECUTABLES relay_plan)
+add_executable(relay_campaign src/tools/relay_campaign.cpp)
+target_link_libraries(relay_campaign uav_relay_planner_core)
+list(APPEND UAV_RELAY_EXECUTABLES relay_campaign)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
   add_executable(relay_bench src/tools/relay_bench.cpp)

@@ -1,0 +1,88 @@
+#include "uav_relay_planner/metamorphic.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "uav_relay_planner/best_plan.h"
+#include "uav_relay_planner/evaluator.h"
+
+namespace uav_relay_planner {
+
+Scenario random_scenario(unsigned seed, const RandomScenarioOptions& o) {
+  std::mt19937 rng(seed);
+  auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  Scenario s;
+  const double distance = uniform(o.min_distance_m, o.max_distance_m), bearing = uniform(-M_PI, M_PI);
+  const Vec2 axis(std::cos(bearing), std::sin(bearing)), normal(-axis.y(), axis.x());
+  s.alice = Vec3::Zero();
+  s.bob = Vec3(distance * axis.x(), distance * axis.y(), 0.0);
+  const int eves = std::uniform_int_distribution<int>(1, 3)(rng);
+  s.eves.clear();
+  for (int k = 0; k < eves; ++k) {
+    const Vec2 e = uniform(-0.2, 1.2) * distance * axis + uniform(-0.6, 0.6) * distance * normal;
+    s.eves.emplace_back(e.x(), e.y(), 0.0);
+  }
+  const int slots = std::uniform_int_distribution<int>(o.min_slots, o.max_slots)(rng);
+  s.horizon_s = std::round(uniform(0.6, 2.5) * distance / s.max_speed_mps);
+  s.slot_s = s.horizon_s / slots;
+  s.source_power_dbm = uniform(0.0, o.max_budget_dbm);
+  s.relay_power_dbm = uniform(0.0, o.max_budget_dbm);
+  const bool fixed = uniform(0.0, 1.0) < 0.5;
+  const Vec2 start = 0.1 * distance * normal, end = distance * axis + 0.1 * distance * normal;
+  if (fixed && (end - start).norm() <= 0.9 * (slots + 1) * s.step_m()) {
+    s.start = start;
+    s.end = end;
+  } else {
+    s.start.reset();
+    s.end.reset();
+  }
+  validate(s);
+  return s;
+}
+
+std::string RelationReport::failures() const {
+  std::string out;
+  char line[160];
+  for (const Relation& r : relations) {
+    if (r.holds) continue;
+    std::snprintf(line, sizeof line, "%s%s: %.6g < %.6g", out.empty() ? "" : "; ", r.name.c_str(), r.result, r.bound);
+    out += line;
+  }
+  return out;
+}
+
+RelationReport check_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode) {
+  RelationReport report;
+  auto rate = [](const SolveResult& r) { return r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY; };
+  auto add = [&report](const std::string& name, double result, double bound) {
+    const double tolerance = kRelationAbsTolerance + kRelationRelTolerance * std::abs(bound);
+    report.relations.push_back({name, result, bound, !(result < bound - tolerance)});
+  };
+  const SolveResult base = plan_relay(scenario, options, mode);
+  report.base_feasible = base.success();
+  report.base_rate_bps_hz = rate(base);
+  const double r0 = report.base_rate_bps_hz;
+  report.relations.push_back({"base feasible", r0, 0.0, base.success()});
+  add("base >= 0 (silent relay)", r0, 0.0);
+  if (base.success())
+    add("base >= relay silenced where overheard", r0,
+        evaluate(scenario, silence_overheard_relay(scenario, base.plan)).avg_secrecy_rate_bps_hz);
+  Scenario more_budget = scenario;
+  more_budget.source_power_dbm += 10.0;
+  more_budget.relay_power_dbm += 10.0;
+  add("budgets+10dB >= base", rate(plan_relay(more_budget, options, mode)), r0);
+  Scenario faster = scenario;
+  faster.max_speed_mps *= 1.5;
+  add("speed x1.5 >= base", rate(plan_relay(faster, options, mode)), r0);
+  Scenario more_snr = scenario;
+  more_snr.ref_snr_db += 20.0;
+  add("ref_snr+20dB >= base", rate(plan_relay(more_snr, options, mode)), r0);
+  if (!scenario.start && !scenario.end) {
+    add("base >= static", r0, rate(plan_relay(scenario, options, PlanMode::kStatic)));
+    add("base >= ferry", r0, rate(plan_relay(scenario, options, PlanMode::kFerry)));
+  }
+  return report;
+}
+
+}  // namespace uav_relay_planner
