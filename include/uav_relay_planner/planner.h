@@ -19,6 +19,9 @@ enum class PlanMode {
   kBest,         // "best" (default): the best feasible plan of a portfolio of all of these (best_plan.h)
 };
 
+// The mode of relay_plan, relay_bench and the ROS request's empty mode.
+constexpr PlanMode kDefaultPlanMode = PlanMode::kBest;
+
 std::string to_string(PlanMode mode);
 PlanMode parse_plan_mode(const std::string& name);  // throws InputError naming "mode"
 

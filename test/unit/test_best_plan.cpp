@@ -1,0 +1,203 @@
+// The default mode "best" (issue 11): never below a plan it could have returned, monotone in the
+// budgets, never a negative rate, never "no plan" with a free endpoint, and the metamorphic
+// relations on seeded random scenarios (fast subset; scripts/campaign runs the long one).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "uav_relay_planner/best_plan.h"
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/metamorphic.h"
+#include "uav_relay_planner/planner.h"
+
+namespace urp = uav_relay_planner;
+using urp::NoFlyZone;
+using urp::PlanMode;
+using urp::Vec2;
+
+namespace {
+
+std::string describe(const urp::SolveResult& r) {
+  return "status " + urp::to_string(r.status) + ", avg " + std::to_string(r.evaluation.avg_secrecy_rate_bps_hz) +
+         " bits/s/Hz, max violation " + std::to_string(r.evaluation.max_violation) + " (" +
+         r.evaluation.violations.worst() + "), message: " + r.message;
+}
+
+double avg(const urp::SolveResult& r) { return r.evaluation.avg_secrecy_rate_bps_hz; }
+
+urp::Scenario paper_free(double horizon_s, double slot_s) {
+  urp::Scenario s;
+  s.start.reset();
+  s.end.reset();
+  s.horizon_s = horizon_s;
+  s.slot_s = slot_s;
+  return s;
+}
+
+}  // namespace
+
+// Issue 11, bug 1: on the paper scenario with 1 s slots, AO's rate fell from 3.334 at 30 dBm to
+// 2.101 at 60 dBm, although the 30 dBm plan is feasible at 60 dBm. The default mode's rate must
+// not fall as both budgets rise, and at 60 dBm must reach at least that 30 dBm AO plan.
+TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
+  urp::Scenario s;
+  s.slot_s = 1.0;
+  double previous = -INFINITY, previous_dbm = 0.0;
+  for (double dbm : {10.0, 20.0, 30.0, 35.0, 40.0, 50.0, 60.0}) {
+    s.source_power_dbm = s.relay_power_dbm = dbm;
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    ASSERT_TRUE(r.success()) << dbm << " dBm: " << describe(r);
+    EXPECT_GE(avg(r), previous - 1e-6) << "the rate fell from " << previous << " at " << previous_dbm << " dBm to "
+                                        << avg(r) << " at " << dbm << " dBm: " << r.message;
+    if (dbm == 60.0) EXPECT_GE(avg(r), 3.334) << "below AO's 30 dBm plan, which is feasible here: " << r.message;
+    previous = avg(r);
+    previous_dbm = dbm;
+  }
+}
+
+// Issue 11, bug 2: an Eve 50 m above the ground under Bob out-hears Bob everywhere near him; AO
+// returned -0.0095 bits/s/Hz as a success. A silent relay (rate 0) is always feasible and better.
+TEST(BestPlan, NeverReturnsANegativeSecrecyRate) {
+  urp::Scenario s;
+  s.eves = {urp::Vec3(2000.0, 0.0, 50.0)};
+  s.slot_s = 1.0;
+  for (double snr_db : {80.0, 200.0}) {
+    s.ref_snr_db = snr_db;
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    ASSERT_TRUE(r.success()) << describe(r);
+    EXPECT_GE(r.evaluation.secrecy_rate_bits_per_hz, 0.0) << "ref_snr_db " << snr_db << ": " << describe(r);
+  }
+}
+
+// The portfolio returns at least each cheap candidate and its own AO plan, on fixed and on free
+// endpoints, and its plan passes the evaluator.
+TEST(BestPlan, IsAtLeastAoStaticFerryAndTheSilentRelay) {
+  urp::Scenario fixed;
+  fixed.slot_s = 1.0;
+  for (const urp::Scenario& s : {fixed, paper_free(60.0, 1.0)}) {
+    const urp::SolveResult best = urp::plan_relay(s, urp::PlannerOptions{}, PlanMode::kBest);
+    ASSERT_TRUE(best.success()) << describe(best);
+    EXPECT_TRUE(urp::evaluate(s, best.plan).feasible) << describe(best);
+    EXPECT_GE(avg(best), 0.0) << describe(best);
+    const urp::SolveResult ao = urp::plan_relay(s, urp::PlannerOptions{}, PlanMode::kAlternating);
+    EXPECT_GE(avg(best), avg(ao) - 1e-9) << "AO gave " << avg(ao) << "; best: " << describe(best);
+    if (s.start) continue;
+    for (PlanMode baseline : {PlanMode::kStatic, PlanMode::kFerry}) {
+      const urp::SolveResult b = urp::plan_relay(s, urp::PlannerOptions{}, baseline);
+      EXPECT_GE(avg(best), avg(b) - 1e-9) << urp::to_string(baseline) << " gave " << avg(b) << "; " << describe(best);
+    }
+  }
+}
+
+// Silencing the relay where the strongest eve hears the UAV at least as well as Bob zeroes a
+// non-positive secrecy term per slot and only loosens both causality chains.
+TEST(BestPlan, SilencingTheOverheardRelayKeepsFeasibilityAndNeverLowersTheRate) {
+  urp::Scenario s;
+  s.slot_s = 1.0;
+  s.eves = {urp::Vec3(1600.0, -150.0, 0.0)};  // near the fixed end: the last slots are overheard
+  const urp::SolveResult ao = urp::plan_relay(s, urp::PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(ao.success()) << describe(ao);
+  const urp::Plan silenced = urp::silence_overheard_relay(s, ao.plan);
+  int silent_slots = 0;
+  for (int n = 0; n < silenced.slots(); ++n) silent_slots += silenced.relay_power_w[n] == 0.0 && ao.plan.relay_power_w[n] > 0.0;
+  const urp::Evaluation e = urp::evaluate(s, silenced);
+  EXPECT_TRUE(e.feasible) << "silencing broke " << e.violations.worst();
+  EXPECT_GE(e.secrecy_rate_bits_per_hz, ao.evaluation.secrecy_rate_bits_per_hz - 1e-12)
+      << silent_slots << " slots silenced";
+}
+
+// Mesh continuation: a 200-slot plan carried onto 800 slots keeps every fine move within V (both
+// endpoints fixed: the fine flight is 0.375 s shorter), the budgets, and almost all of its rate.
+TEST(BestPlan, InterpolatedCoarsePlanIsFeasibleOnTheFineMesh) {
+  urp::Scenario coarse, fine;
+  fine.slot_s = 0.125;
+  const urp::SolveResult ao = urp::plan_relay(coarse, urp::PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(ao.success()) << describe(ao);
+  urp::Plan plan = urp::interpolate_plan(coarse, ao.plan, fine);
+  const urp::Evaluation raw = urp::evaluate(fine, plan);
+  for (double v : {raw.violations.mobility, raw.violations.start, raw.violations.end, raw.violations.source_budget,
+                   raw.violations.relay_budget, raw.violations.nonnegativity})
+    EXPECT_LE(v, urp::kFeasibilityTolerance) << "worst: " << raw.violations.worst();
+  urp::scale_relay_power_to_feasible(fine, plan);
+  const urp::Evaluation e = urp::evaluate(fine, plan);
+  EXPECT_TRUE(e.feasible) << e.violations.worst();
+  EXPECT_GT(e.avg_secrecy_rate_bps_hz, 0.99 * avg(ao)) << "coarse " << avg(ao) << ", fine " << e.avg_secrecy_rate_bps_hz;
+}
+
+// ----- issue 11, bug 3: no false "infeasible" with a zone ------------------------------------
+
+// The repro: free endpoints, T = 20 s and 40 s, a 10 m zone 5 km away. The shrunk straight line is
+// exactly moves * V long; it used to be cut into moves + 1 moves and rejected.
+TEST(FreeEndpointZones, AFarZoneDoesNotMakeTheShrunkLineInfeasible) {
+  for (double horizon_s : {20.0, 40.0}) {
+    urp::Scenario s = paper_free(horizon_s, 0.5);
+    s.no_fly_zones = {NoFlyZone::cylinder(Vec2(5000, 5000), 10.0)};
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    EXPECT_TRUE(r.success()) << "T = " << horizon_s << " s: " << describe(r);
+    s.no_fly_zones.clear();
+    const urp::SolveResult without = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    EXPECT_NEAR(avg(r), avg(without), 1e-6) << "an irrelevant zone changed the plan";
+  }
+}
+
+// A huge flight area, and fixed endpoints exactly at the reach (5050 m in 101 moves of 50 m) with a
+// far zone: both used to fail the same way.
+TEST(FreeEndpointZones, HugeFlightAreaAndEndpointsAtExactlyTheReachArePlanned) {
+  urp::Scenario area = paper_free(20.0, 0.5);
+  area.flight_area = urp::FlightArea{Vec2(-1e6, -1e6), Vec2(1e6, 1e6)};
+  const urp::SolveResult a = urp::plan_relay(area, urp::PlannerOptions{}, PlanMode::kAlternating);
+  EXPECT_TRUE(a.success()) << describe(a);
+  urp::Scenario reach;
+  reach.slot_s = 1.0;
+  reach.start = Vec2(0, 0);
+  reach.end = Vec2(5050, 0);
+  reach.no_fly_zones = {NoFlyZone::cylinder(Vec2(3000, 3000), 10.0)};
+  const urp::SolveResult r = urp::plan_relay(reach, urp::PlannerOptions{}, PlanMode::kAlternating);
+  EXPECT_TRUE(r.success()) << describe(r);
+}
+
+// Seeded zones, far and near the Alice-Bob segment (never over Alice or Bob), with both endpoints
+// free or one fixed: hovering at a clear point is always feasible, so there is always a plan.
+TEST(FreeEndpointZones, SeededFarAndNearZonesAlwaysGiveAPlan) {
+  std::mt19937 rng(11);
+  auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  for (int i = 0; i < 12; ++i) {
+    urp::Scenario s = paper_free(i % 2 ? 20.0 : 40.0, 0.5);
+    const bool near = i % 3 != 0;
+    const Vec2 center = near ? Vec2(uniform(300, 1700), uniform(-300, 300)) : Vec2(uniform(-8000, 8000), uniform(4000, 8000));
+    s.no_fly_zones = {NoFlyZone::cylinder(center, near ? uniform(50, 600) : uniform(10, 500))};
+    if (i % 4 == 3) s.start = Vec2(center.x(), center.y() + s.no_fly_zones[0].radius_m + 60.0);  // one fixed endpoint
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, PlanMode::kAlternating);
+    EXPECT_TRUE(r.success()) << "zone " << i << " at (" << center.x() << ", " << center.y() << ") r "
+                             << s.no_fly_zones[0].radius_m << ": " << describe(r);
+  }
+}
+
+// A wall across the whole Alice-Bob gap with T = 20 s: no obstacle-free path fits, but the free
+// endpoints still allow hovering at a clear point.
+TEST(FreeEndpointZones, NoPathFitsButHoveringIsStillAPlan) {
+  urp::Scenario s = paper_free(20.0, 0.5);
+  s.no_fly_zones = {NoFlyZone::polygon({Vec2(950, -3000), Vec2(1050, -3000), Vec2(1050, 3000), Vec2(950, 3000)})};
+  const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+  EXPECT_TRUE(r.success()) << describe(r);
+  EXPECT_GE(avg(r), 0.0) << describe(r);
+}
+
+// ----- metamorphic relations (fast subset of scripts/campaign) -------------------------------
+
+// Seeded random scenarios (0.5-3 km, 1-3 eves, fixed or free endpoints, budgets 0-30 dBm, here
+// 60-80 slots): +10 dB budgets, 1.5x speed and +20 dB SNR never lower the default mode's rate;
+// it is at least 0, the static relay, the ferry and its own plan with the overheard relay silenced.
+TEST(Metamorphic, DefaultModeKeepsEveryRelationOnSeededScenarios) {
+  urp::RandomScenarioOptions small;
+  small.max_slots = 80;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const urp::Scenario s = urp::random_scenario(seed, small);
+    const urp::RelationReport report = urp::check_relations(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    EXPECT_EQ(report.failures(), "") << "seed " << seed << " (N = " << s.slots() << ", "
+                                     << (s.start ? "fixed" : "free") << " endpoints)";
+  }
+}
