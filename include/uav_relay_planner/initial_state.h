@@ -14,7 +14,8 @@ using Vec2 = Eigen::Vector2d;
 // Every causality chain of the horizon starts from this state instead of from zero:
 //   Bob:    sum_{i<=n} R_b[i] <= relay_buffer + sum_{i<n} R_r[i]
 //   Eve k:  eve_information[k] + sum_{i<=n} R_e,k[i] <= relay_received + sum_{i<n} R_r[i]
-// so, unlike a fresh mission, the relay may send in the horizon's first slot.
+// so, unlike a fresh mission, the relay may send in the horizon's first slot. Information is in
+// the core's bits/Hz: sums of per-slot rates (times slot_s and the bandwidth for bits).
 struct InitialState {
   double elapsed_s = 0.0;                 // mission time already flown [s]; the budgets are per mission
   Vec2 velocity_mps = Vec2::Zero();       // UAV velocity over the last flown move [m/s]
@@ -23,6 +24,13 @@ struct InitialState {
   std::vector<double> eve_information_bits_per_hz;  // per eve (one per scenario eve): overheard so far
   double source_energy_j = 0.0;           // energy Alice has spent so far [J]
   double relay_energy_j = 0.0;            // energy the relay has spent so far [J]
+
+  // The same information counted in slots `factor` times as long (a coarser mesh: factor < 1).
+  void rescale_information(double factor) {
+    relay_received_bits_per_hz *= factor;
+    relay_buffer_bits_per_hz *= factor;
+    for (double& e : eve_information_bits_per_hz) e *= factor;
+  }
 
   // What the causality chain of Bob / eve k may still take beyond the horizon's own reception.
   double bob_headroom_bits_per_hz() const { return relay_buffer_bits_per_hz; }

@@ -43,7 +43,8 @@ struct ReplanResult {
 //   kept   the old plan's remaining slots as they are (relay power scaled down until feasible if
 //          the new picture breaks a causality chain), so a replan never ends below keeping it;
 //   warm   `mode` started from them;
-//   fresh  plan_relay(mode) from the usual starting plans.
+//   fresh  plan_relay(mode) from the usual starting plans (not for best, whose portfolio from
+//          the old plan holds that already).
 // Throws InputError for a bad shape or `kept`, and for the baselines (static, ferry).
 ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, const PlannerOptions& options,
                     PlanMode mode, const ProgressCallback& progress = {});

@@ -129,7 +129,9 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   const InitialState* state = scenario.initial_state ? &*scenario.initial_state : nullptr;
   double received_total = state ? state->relay_received_bits_per_hz : 0.0;
   for (int n = 0; n + 1 < slots; ++n) received_total += ev.rate_relay[n];
-  const double scale = std::max(1.0, received_total);
+  // Relative to what the relay received (the carried reception included), with an absolute
+  // floor (evaluator.h): a relay that received almost nothing may forward almost nothing.
+  const double scale = std::max(kCausalityScaleFloor_bits_per_hz, received_total);
   const int first = scenario.first_relay_slot();
   v.causality_bob =
       causality_violation(ev.rate_relay, ev.rate_bob, state ? state->bob_headroom_bits_per_hz() : 0.0, first, scale);

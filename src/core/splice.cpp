@@ -121,7 +121,8 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   PlannerOptions fresh_options = options;
   const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
-  if (best.status != SolveStatus::kCancelled && time_left) {
+  // best's portfolio from the old plan already holds AO from the usual starts.
+  if (mode != PlanMode::kBest && best.status != SolveStatus::kCancelled && time_left) {
     if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
     SolveResult fresh = plan_relay(rest, fresh_options, mode, progress);
     if (better(fresh, best)) {
