@@ -50,6 +50,7 @@ urp::PlanRelay::Response plan_paper() {
   srv.request.alice = rb::to_point(0, 0, 0);
   srv.request.bob = rb::to_point(2000, 0, 0);
   srv.request.eves = {rb::to_point(1000, 100, 0)};
+  srv.request.mode = "ao";  // a replan in the running plan's mode: AO takes well under the lead time
   EXPECT_TRUE(client.call(srv));
   return srv.response;
 }
