@@ -25,6 +25,14 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
   require("replan_lead_time_s", s.lead_time_s, std::isfinite(s.lead_time_s) && s.lead_time_s >= 0.0);
   require("replan_distance_m", s.distance_m, std::isfinite(s.distance_m) && s.distance_m > 0.0);
   require("replan_time_scale", s.time_scale, std::isfinite(s.time_scale) && s.time_scale > 0.0);
+  pnh.param<std::string>("replan_mode", s.mode, s.mode);
+  if (!s.mode.empty()) {
+    try {
+      parse_plan_mode(s.mode);
+    } catch (const InputError& e) {
+      throw InputError(pnh.resolveName("replan_mode") + ": " + e.what());
+    }
+  }
   return s;
 }
 
@@ -136,7 +144,7 @@ Replan::Response Replanner::replan(std::vector<Vec3> eves, const char* via) {
     Scenario mission = scenario_from_msg(*running);
     if (!eves.empty()) mission.eves = eves;
     const Plan old = plan_from_msg(*running);
-    const PlanMode mode = parse_plan_mode(running->mode);
+    const PlanMode mode = parse_plan_mode(settings_.mode.empty() ? running->mode : settings_.mode);
     const double now_s = mission_time_now_s(*running), splice_s = now_s + settings_.lead_time_s;
     const int kept = kept_slots_at(mission, splice_s,
                                    "splice (mission time " + format_number(now_s, 6) + " s + ~replan_lead_time_s)");

@@ -28,6 +28,8 @@ struct ReplanSettings {
                                      // farther than this replans
   double time_scale = 1.0;           // ~replan_time_scale: mission seconds per ROS second, used
                                      // when no relay state of the running plan is heard
+  std::string mode;                  // ~replan_mode: "" = the running plan's mode; e.g. ao, which
+                                     // is quicker than best (a replan must end before its splice)
 };
 
 // Reads the settings above from `pnh`; throws InputError naming the parameter.
