@@ -150,7 +150,7 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # ROS unit tests without a master: conversions and the parameter loader.
-  catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp
+  catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp test/ros/test_replanner_unit.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET ros_unit_tests)
     target_link_libraries(ros_unit_tests uav_relay_planner_ros GTest::gtest_main)
