@@ -18,6 +18,9 @@
   <arg name="loop" default="false"/>
   <arg name="rviz" default="false"/>
   <arg name="world_frame" default="world"/>
+  <!-- the replan demo: at mission time 30 s eve 0 moves this far toward the rest of the path
+       (0 = no replan); the replan (mode ao) splices 30 mission seconds ahead -->
+  <arg name="move_eve_m" default="300"/>
 
   <include file="$(find uav_relay_planner)/launch/planner.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -25,6 +28,8 @@
     <arg name="free_endpoints" value="$(arg free_endpoints)"/>
     <arg name="world_frame" value="$(arg world_frame)"/>
   </include>
+  <param name="/uav_relay_planner/replan_lead_time_s" value="30.0"/>
+  <param name="/uav_relay_planner/replan_mode" value="ao"/>
 
   <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true">
     <remap from="plan" to="/uav_relay_planner/plan"/>
@@ -39,6 +44,8 @@
     <param name="service" value="/uav_relay_planner/plan"/>
     <param name="scenario_param" value="/uav_relay_planner/scenario"/>
     <param name="slot_s" value="$(arg slot_s)" type="double"/>
+    <param name="move_eve_m" value="$(arg move_eve_m)" type="double"/>
+    <param name="move_eve_at_s" value="30.0"/>
   </node>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find uav_relay_planner)/config/demo.rviz"/>

@@ -25,6 +25,9 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Least average budget a resumed horizon keeps, as a fraction of the mission's (scenario.cpp).
+constexpr double kMinRemainingBudgetFraction = 1e-9;
+
 struct Scenario {
   Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
   Vec3 bob{2000.0, 0.0, 0.0};            // legitimate receiver position [m]
@@ -53,6 +56,11 @@ struct Scenario {
   // the mission's budget Ps * (elapsed_s + horizon_s) leaves after the energy spent, per second.
   double source_budget_w() const;
   double relay_budget_w() const;
+  // Slots of the whole mission: N, or with an initial state the flown ones too. The budget
+  // violations are scaled by the mission's budget, so a resumed horizon's equal the whole's.
+  double mission_slots() const {
+    return initial_state ? (initial_state->elapsed_s + horizon_s) / slot_s : static_cast<double>(slots());
+  }
   // First slot the relay may send in: 0 when it carries a buffer in, else 1 (paper: nothing to forward).
   int first_relay_slot() const { return initial_state ? 0 : 1; }
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }

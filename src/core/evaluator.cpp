@@ -121,8 +121,11 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   negative = std::max(negative, std::abs(plan.source_power_w[slots - 1]) / ps_budget);
   if (scenario.first_relay_slot() > 0) negative = std::max(negative, std::abs(plan.relay_power_w[0]) / pr_budget);
   v.nonnegativity = positive_part(negative);
-  v.source_budget = positive_part(ps_sum - slots * ps_budget) / (slots * ps_budget);
-  v.relay_budget = positive_part(pr_sum - slots * pr_budget) / (slots * pr_budget);
+  // Scaled by the mission's budget (the flown slots' share too, with an initial state): a resumed
+  // horizon's few remaining joules are judged as the whole mission judges them.
+  const double mission_slots = scenario.mission_slots();
+  v.source_budget = positive_part(ps_sum - slots * ps_budget) / (mission_slots * dbm_to_w(scenario.source_power_dbm));
+  v.relay_budget = positive_part(pr_sum - slots * pr_budget) / (mission_slots * dbm_to_w(scenario.relay_power_dbm));
 
   // The scale counts what the relay received before the horizon too, so a resumed horizon's
   // violations equal those of the whole mission's chains (splice.h).

@@ -55,9 +55,12 @@ int Scenario::slots() const {
 double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
 namespace {
 // Mission budget left per second of the horizon after `spent_j` in the slots flown.
+// A flown part that used the budget up (to the evaluator's tolerance) leaves a floor, which keeps
+// the subproblems' budget units finite and costs the whole mission at most that fraction.
 double remaining_budget_w(double budget_w, const Scenario& s, double spent_j) {
   if (!s.initial_state) return budget_w;
-  return (budget_w * (s.initial_state->elapsed_s + s.horizon_s) - spent_j) / s.horizon_s;
+  const double left = (budget_w * (s.initial_state->elapsed_s + s.horizon_s) - spent_j) / s.horizon_s;
+  return std::max(left, kMinRemainingBudgetFraction * budget_w);
 }
 }  // namespace
 
@@ -197,13 +200,15 @@ void validate_initial_state(const Scenario& s) {
   }
   nonnegative("source_energy_j", st.source_energy_j);
   nonnegative("relay_energy_j", st.relay_energy_j);
-  auto budget_left = [&](const std::string& field, double spent_j, double left_w, double budget_w) {
-    if (!(left_w > 0.0))
-      fail(f + field, "the slots flown spent " + num(spent_j) + " J, which leaves nothing of the mission budget " +
-                          num(budget_w * (st.elapsed_s + s.horizon_s)) + " J for the remaining horizon");
+  // The flown part may use the mission budget up to the feasibility tolerance (1e-6), not more.
+  auto within_budget = [&](const std::string& field, double spent_j, double budget_w) {
+    const double mission_j = budget_w * (st.elapsed_s + s.horizon_s);
+    if (spent_j > mission_j * (1.0 + 1e-6))
+      fail(f + field, "the slots flown spent " + num(spent_j) + " J, more than the mission budget " + num(mission_j) +
+                          " J");
   };
-  budget_left("source_energy_j", st.source_energy_j, s.source_budget_w(), dbm_to_w(s.source_power_dbm));
-  budget_left("relay_energy_j", st.relay_energy_j, s.relay_budget_w(), dbm_to_w(s.relay_power_dbm));
+  within_budget("source_energy_j", st.source_energy_j, dbm_to_w(s.source_power_dbm));
+  within_budget("relay_energy_j", st.relay_energy_j, dbm_to_w(s.relay_power_dbm));
 }
 
 void validate_airspace(const Scenario& s) {

@@ -4,19 +4,114 @@
 //          planner's defaults; Alice, Bob and the eves are taken from there),
 //          ~mode (""), ~slot_s (0), ~wait_s (60: how long to wait for the service)
 //   Every request setting other than the nodes is left at 0, i.e. the planner's defaults.
+//   Replan demo: with ~move_eve_m > 0 (0), at mission time ~move_eve_at_s (30) eve 0 moves that
+//   far toward the rest of the path and ~replan_service (/uav_relay_planner/replan) is called
+//   with it; the relay's states (~state_topic, /relay_sim/state) around the splice are printed
+//   with their distance from the old and the new plan.
 //   Prints "demo_client: done" last; exits 0 on a feasible plan, 1 otherwise.
 #include <ros/ros.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/Replan.h"
+#include "uav_relay_planner/ros/replay.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
+
+// Eve 0 moved `move_m` toward the nearest point of `plan` from slot `from` on.
+geometry_msgs::Point moved_eve(const urp::RelayPlan& plan, int from, double move_m) {
+  const geometry_msgs::Point eve = plan.eves[0];
+  auto d = [&](const geometry_msgs::Point& q) { return std::hypot(q.x - eve.x, q.y - eve.y); };
+  geometry_msgs::Point nearest = plan.positions.back();
+  for (size_t n = std::min<size_t>(from, plan.positions.size() - 1); n < plan.positions.size(); ++n)
+    if (d(plan.positions[n]) < d(nearest)) nearest = plan.positions[n];
+  const double f = std::min(1.0, move_m / std::max(d(nearest), 1e-9));
+  return rb::to_point(eve.x + f * (nearest.x - eve.x), eve.y + f * (nearest.y - eve.y), eve.z);
+}
+
+// The replan demo (see the top). Returns 0 when the replan succeeded.
+int replan_demo(ros::NodeHandle& nh, ros::NodeHandle& pnh, const urp::RelayPlan& old) {
+  double move_m = 0.0, at_s = 30.0, wait_s = 60.0;
+  std::string state_topic, replan_service;
+  pnh.param("move_eve_m", move_m, 0.0);
+  pnh.param("move_eve_at_s", at_s, 30.0);
+  pnh.param("replan_wait_s", wait_s, 60.0);
+  pnh.param<std::string>("state_topic", state_topic, "/relay_sim/state");
+  pnh.param<std::string>("replan_service", replan_service, "/uav_relay_planner/replan");
+  if (!(move_m > 0.0) || old.positions.empty() || old.eves.empty()) return 0;
+
+  std::mutex mutex;
+  std::optional<urp::RelayState> state;
+  ros::Subscriber sub = nh.subscribe<urp::RelayState>(state_topic, 50, [&](const urp::RelayState::ConstPtr& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (s->plan_stamp == old.header.stamp) state = *s;
+  });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  auto latest = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return state;
+  };
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
+  while (ros::ok() && ros::WallTime::now() < deadline && !(latest() && latest()->t_s >= at_s))
+    ros::WallDuration(0.01).sleep();
+  const std::optional<urp::RelayState> now = latest();
+  if (!now) {
+    std::printf("demo_client: no relay state of the plan on %s: no replan\n", state_topic.c_str());
+    return 1;
+  }
+  urp::Replan srv;
+  srv.request.eves = old.eves;
+  srv.request.eves[0] = moved_eve(old, now->slot, move_m);
+  const geometry_msgs::Point& from = old.eves[0], &to = srv.request.eves[0];
+  std::printf("demo_client: t = %.1f s: eve 0 moves %.0f m from (%.1f, %.1f) to (%.1f, %.1f), toward the rest of "
+              "the path; calling %s\n",
+              now->t_s, std::hypot(to.x - from.x, to.y - from.y), from.x, from.y, to.x, to.y, replan_service.c_str());
+  std::fflush(stdout);
+  if (!ros::service::call(replan_service, srv)) {
+    std::printf("demo_client: the call to %s failed\n", replan_service.c_str());
+    return 1;
+  }
+  const urp::Replan::Response& r = srv.response;
+  std::printf("demo_client: replan success: %s   message: %s\n", r.success ? "true" : "false", r.message.c_str());
+  if (!r.success) return 1;
+  std::printf("demo_client: the new plan takes over after slot %d (t = %.1f s); against the moved eve: the old "
+              "plan %.6f bps/Hz (%s), the replanned mission %.6f bps/Hz (feasible %s)\n",
+              r.resumed_at_slot - 1, r.splice_time_s, r.old_plan_avg_secrecy_rate_bps_hz,
+              r.old_plan_feasible ? "feasible" : "infeasible", r.plan.avg_secrecy_rate_bps_hz,
+              r.plan.feasible ? "yes" : "no");
+  // The states around the splice: on the old plan up to it, on the new one after.
+  double next_s = std::max(now->t_s, r.splice_time_s - 6.0);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    const std::optional<urp::RelayState> s = latest();
+    if (!s || s->t_s < next_s) {
+      ros::WallDuration(0.005).sleep();
+      continue;
+    }
+    auto off = [&](const urp::RelayPlan& p) {
+      const geometry_msgs::Point q = rb::position_at(p, s->t_s);
+      return std::hypot(q.x - s->position.x, q.y - s->position.y);
+    };
+    std::printf("demo_client:   state t = %5.1f s  slot %3d  uav (%7.1f, %7.1f)  %6.1f m off the old plan, %6.1f m "
+                "off the new one%s\n",
+                s->t_s, s->slot + 1, s->position.x, s->position.y, off(old), off(r.plan),
+                s->t_s > r.splice_time_s ? "  (after the splice)" : "");
+    if (s->t_s >= r.splice_time_s + 10.0 || s->finished) break;
+    next_s = s->t_s + 2.0;
+  }
+  std::fflush(stdout);
+  return 0;
+}
 
 int run() {
   ros::NodeHandle nh;
@@ -78,9 +173,10 @@ int run() {
                   p.clearance_m, p.no_fly_violation_m);
     }
   }
+  const int replanned = srv.response.success ? replan_demo(nh, pnh, p) : 0;
   std::printf("demo_client: done\n");
   std::fflush(stdout);
-  return srv.response.success ? 0 : 1;
+  return srv.response.success && replanned == 0 ? 0 : 1;
 }
 
 int main(int argc, char** argv) {

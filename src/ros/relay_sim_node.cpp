@@ -7,7 +7,8 @@
 //              ~eve_frame_prefix (eve_), ~time_scale (10: mission seconds per wall second),
 //              ~rate_hz (20), ~loop (false: hold the last position at the end)
 //
-// A new plan replaces the running one at once: the replay restarts at mission time 0.
+// A new plan replaces the running one at once: the replay restarts at mission time 0, unless it
+// has the running plan's stamp (a replan of the same mission), which keeps the mission clock.
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -71,8 +72,11 @@ class RelaySim {
       const ros::Time now = ros::Time::now();
       {
         std::lock_guard<std::mutex> lock(mutex_);
+        // A replan of the running mission (same stamp; its flown slots unchanged) continues the
+        // mission clock: the UAV switches to it without a jump. Any other plan starts over.
+        const bool same_mission = plan_ && plan_->header.stamp == msg->header.stamp;
         plan_ = msg;
-        start_ = now;
+        if (!same_mission) start_ = now;
         finished_logged_ = false;
       }
       // Static frames for the ground nodes (the broadcaster keeps every frame it was given).

@@ -112,6 +112,31 @@ TEST(Replan, NeverWorseThanKeepingTheOldPlanOverSeededPictures) {
   EXPECT_GE(improved, 4) << "replanning hardly ever helped: the candidates are not being planned";
 }
 
+// Seen in the demo: the flown slots had spent the source budget to within 1e-8, and the old plan's
+// remaining slots, feasible as part of the whole mission, looked infeasible on their own when the
+// budget violation was scaled by the few joules left. Scaled by the mission's budget, a kept plan
+// that the whole mission accepts is accepted, and a replan does not end below it.
+TEST(Replan, ABudgetSpentBeforeTheSpliceStillKeepsTheOldPlan) {
+  PlannerOptions options;
+  const Scenario mission = paper(options, {"slot_s=2.0"});  // N = 50
+  SolveResult old = plan_relay(mission, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  const int kept = 30, slots = mission.slots();
+  const double budget = slots * mission.source_budget_w();
+  for (int n = 0; n < slots; ++n)  // nearly everything before the splice, a hair too much after it
+    old.plan.source_power_w[n] = n < kept ? budget * (1.0 - 1e-8) / kept : n + 1 < slots ? budget * 1.5e-8 / (slots - kept - 1) : 0.0;
+  scale_relay_power_to_feasible(mission, old.plan);
+  const Evaluation whole_old = evaluate(mission, old.plan);
+  ASSERT_TRUE(whole_old.feasible) << whole_old.violations.worst() << " " << whole_old.max_violation;
+  const Scenario rest = remaining_scenario(mission, old.plan, kept);
+  const Evaluation kept_eval = evaluate(rest, slice(old.plan, kept, rest.slots()));
+  EXPECT_TRUE(kept_eval.feasible) << kept_eval.violations.worst() << " " << kept_eval.max_violation;
+  EXPECT_NEAR(kept_eval.violations.source_budget, whole_old.violations.source_budget, 1e-12);
+  const ReplanResult r = replan(mission, old.plan, kept, options, PlanMode::kAlternating);
+  ASSERT_TRUE(r.mission.success()) << r.mission.message;
+  EXPECT_GE(r.mission.evaluation.secrecy_rate_bits_per_hz, whole_old.secrecy_rate_bits_per_hz - 1e-9) << r.chosen;
+}
+
 // The spliced mission judged by one evaluator equals the flown part plus the remaining horizon
 // judged from the carried state: the same secrecy sum and the same causality violations.
 TEST(Replan, RemainingScenarioAgreesWithTheWholeMission) {
