@@ -62,8 +62,9 @@ set(UAV_RELAY_MSG_INCLUDE_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DES
 
 # ---------------------------------------------------------------------------------------------
 # Core library: the model, the evaluator, the solvers, YAML and output I/O. No ROS in it.
+# Sources are in layer folders under src/core/ (README "Layout"); every .cpp there is built.
 # ---------------------------------------------------------------------------------------------
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
 add_library(uav_relay_planner_core ${CORE_SOURCES})
 target_include_directories(uav_relay_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -92,11 +93,6 @@ set(UAV_RELAY_EXECUTABLES relay_plan)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
   add_executable(relay_bench src/tools/relay_bench.cpp)
   target_link_libraries(relay_bench uav_relay_planner_core)
-  # Google Benchmark, when the benchmark uses it:
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    target_link_libraries(relay_bench benchmark::benchmark)
-  endif()
   list(APPEND UAV_RELAY_EXECUTABLES relay_bench)
 endif()
 

@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <!-- The planner alone: service /uav_relay_planner/plan, action /uav_relay_planner/plan_action,
      latched topics /uav_relay_planner/{plan,path,markers}.
-       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=ao|trajectory|power]
+       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=MODE]
                                                   [free_endpoints:=true] [world_frame:=world]
+     modes: ao | trajectory | power | static | ferry | joint (default: the arg below)
      The scenario file holds the defaults for every request field left at 0 (the keys of
      config/paper.yaml). The parameter server cannot hold YAML null: leave a key out, or use the
      string "free" (start, end) / "none" (bandwidth_hz); free_endpoints:=true does that for start

@@ -2,7 +2,7 @@
 # scenario it was planned for. Slot n (0-based; the paper's slot n+1) is centred at
 # t = (n + 0.5) * slot_s after the mission start.
 std_msgs/Header header             # frame_id: the world frame; stamp: when the plan was made
-string mode                        # ao | trajectory | power
+string mode                        # the mode that planned it; modes: ao | trajectory | power | static | ferry | joint
 
 # The scenario.
 geometry_msgs/Point alice          # source [m]

@@ -4,31 +4,32 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/plan.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/families/registry.h"
+#include "uav_relay_planner/model/plan.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
 
 // A plan is feasible when every scaled violation below is at most this.
 constexpr double kFeasibilityTolerance = 1e-6;
 
-// Each violation is scaled by its constraint's natural size so one tolerance fits all:
-// mobility/start/end/no_fly/flight_area by V, budgets by N*P, nonnegativity by P, causality by max(1, total
-// relay reception in bits/Hz).
-struct Violations {
-  double mobility = 0.0;       // max (|q[n+1]-q[n]| - V)+ / V
-  double start = 0.0;          // (|q[0]-q0| - V)+ / V, 0 when free
-  double end = 0.0;            // (|qF-q[N-1]| - V)+ / V, 0 when free
-  double source_budget = 0.0;  // (sum ps - N Ps)+ / (N Ps)
-  double relay_budget = 0.0;   // (sum pr - N Pr)+ / (N Pr)
-  double nonnegativity = 0.0;  // max(-p)+ / P, also counts ps[N-1] != 0 and pr[0] != 0
-  double causality_bob = 0.0;  // max_n (sum Rb - sum Rr)+ / scale
-  double causality_eve = 0.0;  // max_k,n (sum Re_k - sum Rr)+ / scale
-  double no_fly = 0.0;         // deepest incursion into a zone (inflated by clearance) / V,
-                               // over the slots and the straight flights start->q1..qN->end
-  double flight_area = 0.0;    // farthest excursion out of the flight area / V
+// The worst violation of every constraint family (families/registry.h), in registry order. Each
+// is scaled by its family's natural size (ConstraintFamily::scale(): V for the geometric families,
+// N P for the budgets, P for non-negativity, max(1, relay reception in bits/Hz) for causality) so
+// one tolerance fits all.
+class Violations {
+ public:
+  Violations();  // every family at 0
+  size_t size() const { return scaled_.size(); }
+  double operator[](size_t family) const { return scaled_[family]; }
+  double& operator[](size_t family) { return scaled_[family]; }
+  // By family name ("mobility", "causality_eve", ...); throws std::out_of_range for an unknown name.
+  double at(const std::string& family) const;
   double max() const;
-  std::string worst() const;   // name of the largest family, e.g. "causality_eve"
+  std::string worst() const;  // name of the largest family (the first one on a tie)
+
+ private:
+  std::vector<double> scaled_;
 };
 
 struct Evaluation {
@@ -40,6 +41,9 @@ struct Evaluation {
   double avg_secrecy_rate_bps_hz = 0.0;   // Rs / N
   double secrecy_bits = 0.0;               // avg * bandwidth * T, 0 without bandwidth
   Violations violations;
+  // Physical measures of the families that define one (ConstraintFamily::measure_name()), in
+  // registry order, 0 where none: e.g. the deepest no-fly incursion [m].
+  std::vector<double> measures;
   double no_fly_violation_m = 0.0;       // deepest incursion into any zone [m], 0 when clear
   double max_violation = 0.0;
   bool feasible = false;

@@ -3,46 +3,15 @@
 
 #include <string>
 
-#include "uav_relay_planner/initial_path.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/planner_options.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/modes/mode_table.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
 
-enum class PlanMode {
-  kAlternating,  // "ao": power DC and trajectory SCP in turn (paper Algorithm 1)
-  kTrajectory,   // "trajectory": SCP with the equal initial power kept (paper Sec. V-A)
-  kPower,        // "power": DC power allocation on the initial trajectory
-  kStatic,       // "static": best fixed hover point, DC power there (baseline; ignores start/end)
-  kFerry,        // "ferry": hover over Alice, fly to Bob, hover over Bob (baseline; ignores start/end)
-  kJoint,        // "joint": AO, then the full nonconvex problem (Ipopt) from the AO plan; the better wins
-};
-
-std::string to_string(PlanMode mode);
-PlanMode parse_plan_mode(const std::string& name);  // throws InputError naming "mode"
-
-struct PlannerOptions {
-  int max_outer_iterations = 30;        // AO iterations cap
-  int max_inner_iterations = 30;        // SCP / DC iterations per stage cap
-  int inner_iterations_per_outer = 1;   // steps of each stage per AO iteration
-  double relative_tolerance = 1e-4;     // stop when (Rs_new - Rs_old)/|Rs_old| below this
-  int ipopt_max_iterations = 500;       // cap for one convex subproblem
-  double ipopt_tolerance = 1e-8;        // Ipopt tol for one subproblem
-  int ipopt_print_level = 0;            // 0 = silent .. 12
-  bool warm_start = true;               // seed Ipopt with the previous step's multipliers
-  int starts = 0;                       // initial plans to try, best kept (multi_start_plans);
-                                        // 0 = 2 with both endpoints free, else 1
-  double time_limit_s = 0.0;            // 0 = none; else stop with the best feasible plan
-  bool verbose = false;                 // progress line per iterate on stderr
-  bool keep_iterate_plans = false;      // copy every iterate's plan into SolveResult (figures)
-  InitialPathOptions initial_path;      // OMPL initial path, used when no-fly zones exist
-};
-
-// Throws InputError naming the option and the rule (initial_path included).
-void validate(const PlannerOptions& options);
-
-// The scenario a mode's plan is planned and evaluated on: static and ferry ignore start and end
-// (the paper's baselines), so theirs has both free; every other mode's is `scenario` itself.
+// The scenario a mode's plan is planned and evaluated on: a mode that ignores_endpoints (the
+// paper's baselines, static and ferry) has both free; every other mode's is `scenario` itself.
 // Outputs that describe a plan's scenario (files, messages) must use this one.
 Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode);
 

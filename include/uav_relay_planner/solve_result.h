@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/model/plan.h"
 
 namespace uav_relay_planner {
 

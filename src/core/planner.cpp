@@ -3,69 +3,19 @@
 #include <chrono>
 #include <cstdio>
 
-#include "uav_relay_planner/baselines.h"
-#include "uav_relay_planner/initial_plan.h"
-#include "uav_relay_planner/plan_search.h"
+#include "uav_relay_planner/modes/mode_table.h"
+#include "uav_relay_planner/starts/baseline_plans.h"
+#include "uav_relay_planner/starts/initial_path.h"
+#include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/search/plan_search.h"
 
 namespace uav_relay_planner {
 
-std::string to_string(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kConverged: return "converged";
-    case SolveStatus::kMaxIterations: return "max_iterations";
-    case SolveStatus::kTimeLimit: return "time_limit";
-    case SolveStatus::kSolverFailure: return "solver_failure";
-    case SolveStatus::kCancelled: return "cancelled";
-    case SolveStatus::kInfeasible: return "infeasible";
-  }
-  return "unknown";
-}
-
 Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode) {
-  return mode == PlanMode::kStatic || mode == PlanMode::kFerry ? free_endpoints(scenario) : scenario;
+  return mode_info(mode).ignores_endpoints ? free_endpoints(scenario) : scenario;
 }
 
 namespace {
-
-SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptions& options) {
-  const StepOutcome outcome = search.run_stage(stage, 1, options.max_inner_iterations);
-  return search.finish(outcome, outcome == StepOutcome::kImproved);
-}
-
-// Paper Algorithm 1: power with the trajectory fixed, then trajectory with the power fixed.
-SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
-  StepOutcome outcome = StepOutcome::kStalled;
-  for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
-    const double before = search.current_rate();
-    const bool was_feasible = search.current_feasible();
-    outcome = search.run_stage(Stage::kPower, outer, options.inner_iterations_per_outer);
-    if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
-    outcome = search.run_stage(Stage::kTrajectory, outer, options.inner_iterations_per_outer);
-    if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
-    const double gain = search.current_rate() - before;
-    if (was_feasible && search.current_feasible() &&
-        gain <= options.relative_tolerance * std::max(std::abs(before), 1e-9)) {
-      return search.finish(StepOutcome::kStalled, false);
-    }
-    if (outer == options.max_outer_iterations) return search.finish(StepOutcome::kStalled, true);
-  }
-  return search.finish(outcome, false);
-}
-
-// AO, then one joint NLP solve from its plan, kept only if feasible and better (PlanSearch).
-SolveResult run_joint(PlanSearch& search, const PlannerOptions& options) {
-  SolveResult ao = run_alternating(search, options);
-  if (!ao.success() || search.out_of_time()) return ao;
-  const double ao_rate = search.current_rate();
-  const int outer = ao.iterations + 1;
-  search.step(Stage::kJoint, outer, 1);
-  const double gain = search.current_rate() - ao_rate;
-  char note[160];
-  std::snprintf(note, sizeof note, "; joint NLP %s: %+.4g %% over AO (%.6g -> %.6g bits/Hz)",
-                gain > 0.0 ? "improved" : "kept the AO plan", 100.0 * gain / std::max(std::abs(ao_rate), 1e-12), ao_rate,
-                search.current_rate());
-  return search.finish(ao.status, ao.message + note);
-}
 
 // No starting plan exists (e.g. no obstacle-free path): nothing to return but the reason.
 // The plan stays empty (no slots).
@@ -82,8 +32,8 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
                        const ProgressCallback& progress) {
   validate(scenario);
   validate(options);
-  if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
-  if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
+  const ModeInfo& info = mode_info(mode);
+  if (!info.takes_initial_plan()) return info.plan(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
@@ -122,15 +72,10 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
   validate(options);
   PlanSearch search(scenario, options, progress);
   search.start(initial);  // evaluate() checks the plan's shape
-  switch (mode) {
-    case PlanMode::kTrajectory: return run_single_stage(search, Stage::kTrajectory, options);
-    case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
-    case PlanMode::kAlternating: break;
-    case PlanMode::kJoint: return run_joint(search, options);
-    case PlanMode::kStatic:
-    case PlanMode::kFerry: throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
-  }
-  return run_alternating(search, options);
+  const ModeInfo& info = mode_info(mode);
+  if (!info.takes_initial_plan())
+    throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
+  return info.improve(search, options);
 }
 
 }  // namespace uav_relay_planner

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -124,7 +124,8 @@ NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& s
   XmlRpc::XmlRpcValue mode;
   if (pnh.getParam("mode", mode)) {
     if (mode.getType() != XmlRpc::XmlRpcValue::TypeString) {
-      throw InputError("parameter " + pnh.resolveName("mode") + ": must be a string naming a plan mode (ao, trajectory, power, ...)");
+      throw InputError("parameter " + pnh.resolveName("mode") + ": must be a string naming a plan mode (" +
+                       mode_names(", ") + ")");
     }
     d.mode = static_cast<std::string>(mode);
   }

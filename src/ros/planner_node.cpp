@@ -13,12 +13,12 @@
 // between requests except the publishers (serialised by a mutex so the three latched topics
 // always describe the same plan).
 //
-// One exception, for now: Debian's Ipopt 3.11 solves with the sequential MUMPS, which keeps
-// global state and crashes when two solves run at once in one process ("PB allocation in
-// DMUMPS_LOAD_INIT", then SIGSEGV / MPI_ABORT). So the plan_relay() calls themselves take turns
-// on solve_mutex_ (requests still parse, validate, convert and publish concurrently, and an action
-// waiting for its turn can be cancelled). When the core serialises its MUMPS calls itself, drop
-// that one lock.
+// Debian's sequential MUMPS keeps global state and crashes when two Ipopt solves run at once in
+// one process; the core already serialises every Ipopt call (ipopt_solver.cpp, ipopt_mutex), so
+// the node needs no lock for safety. It keeps solve_mutex_ for scheduling: whole plan_relay()
+// calls take turns, so a queued action goal can be cancelled before it starts and its wait does
+// not count toward its time_limit_s (requests still parse, validate, convert and publish
+// concurrently).
 #include <actionlib/server/simple_action_server.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -190,7 +190,7 @@ class PlannerNode {
 
   const rb::NodeDefaults defaults_;  // read-only after construction
   const std::string world_frame_;
-  std::timed_mutex solve_mutex_;     // one plan_relay() at a time (MUMPS, see the top)
+  std::timed_mutex solve_mutex_;     // one plan_relay() at a time (scheduling, see the top)
   std::mutex publish_mutex_;
   ros::Publisher plan_pub_, path_pub_, markers_pub_;
   ros::ServiceServer service_;

@@ -1,5 +1,5 @@
 // Wall time and Ipopt iterations of a full plan on the paper scenario for growing N.
-//   relay_bench [--mode ao] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K]
+//   relay_bench [--mode MODE] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K]
 // Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s). With --repeat K each
 // size is planned K times and the fastest run (by wall time) is reported; "cpu" is the process
 // CPU time of that run (user + system), which other load on the machine disturbs less.
@@ -29,7 +29,7 @@ std::vector<int> parse_sizes(const std::string& list) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mode_name = "ao", sizes_list = "100,200,400,800,1600,3200";
+  std::string mode_name = to_string(default_plan_mode()), sizes_list = "100,200,400,800,1600,3200";
   bool free_ends = false;
   int repeat = 1;
   for (int i = 1; i < argc; ++i) {
@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     else if (arg == "--free") free_ends = true;
     else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: relay_bench [--mode ao|trajectory|power|static|ferry] [--sizes N,N,...] [--free] [--repeat K]\n");
+      std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K]\n",
+                   mode_names("|").c_str());
       return 2;
     }
   }

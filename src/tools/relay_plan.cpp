@@ -1,6 +1,7 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
-//   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
+//   relay_plan --config FILE.yaml [--out DIR] [--mode MODE] [--set key=value ...] [--quiet]
+//   (relay_plan --help lists the modes, from the mode table)
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
@@ -13,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/output_io.h"
+#include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 
@@ -25,30 +26,37 @@ namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_sigint(int) { g_interrupted = 1; }
 
-const char* kUsage =
-    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
-    "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
-    "\n"
-    "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
-    "\n"
-    "  --config FILE   scenario YAML (see config/paper.yaml)\n"
-    "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
-    "  --mode MODE     ao (joint, default) | trajectory (equal power kept) | power (initial\n"
-    "                  trajectory kept) | static (best hover point) | ferry (data ferrying)\n"
-    "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
-    "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
-    "  --quiet         no progress lines on stderr\n"
-    "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
-    "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
-    "                  with both endpoints free, else 1)\n"
-    "  -h, --help      this help\n"
-    "\n"
-    "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
+// The mode list and help come from the mode table (modes/mode_table.h).
+std::string usage() {
+  std::string modes;
+  for (const urp::ModeInfo& m : urp::mode_table())
+    modes += "                  " + std::string(m.name) + (m.is_default ? " (default)" : "") + ": " + m.help + "\n";
+  return "usage: relay_plan --config FILE.yaml [--out DIR] [--mode " + urp::mode_names("|") + "]\n"
+         "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
+         "       relay_plan --list-modes\n"
+         "\n"
+         "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
+         "\n"
+         "  --config FILE   scenario YAML (see config/paper.yaml)\n"
+         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
+         "  --mode MODE     one of\n" +
+         modes +
+         "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
+         "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
+         "  --quiet         no progress lines on stderr\n"
+         "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
+         "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
+         "                  with both endpoints free, else 1)\n"
+         "  --list-modes    print the mode table (Markdown, as in the README) and exit\n"
+         "  -h, --help      this help\n"
+         "\n"
+         "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
+}
 
 struct Args {
   std::string config;
   std::string out;
-  std::string mode = "ao";
+  std::string mode = urp::to_string(urp::default_plan_mode());
   std::vector<std::string> overrides;
   bool quiet = false;
   bool save_iterates = false;
@@ -56,7 +64,7 @@ struct Args {
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
-  std::cerr << "relay_plan: " << msg << "\n\n" << kUsage;
+  std::cerr << "relay_plan: " << msg << "\n\n" << usage();
   std::exit(2);
 }
 
@@ -80,7 +88,10 @@ Args parse_args(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
+      std::cout << usage();
+      std::exit(0);
+    } else if (arg == "--list-modes" && !has_inline) {
+      std::cout << urp::mode_table_markdown();
       std::exit(0);
     } else if (arg == "--config") {
       a.config = take();

@@ -56,7 +56,7 @@ set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined 
 
 # The core library and the ROS bridge, instrumented for coverage (fuzzer-no-link). Static, so a
 # target links only the objects it needs.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
 add_library(fuzz_core STATIC ${CORE_SOURCES} ${REPO_ROOT}/src/ros/conversions.cpp
                              ${REPO_ROOT}/src/ros/parameters.cpp)
 target_include_directories(fuzz_core PUBLIC ${REPO_ROOT}/include ${MSG_INCLUDE_DIR})

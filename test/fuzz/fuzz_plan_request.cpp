@@ -22,7 +22,7 @@
 #include "uav_relay_planner/PlanRelayGoal.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace urp = uav_relay_planner;
 namespace rs = ros::serialization;

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 

@@ -10,7 +10,7 @@
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replay.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;

@@ -31,7 +31,7 @@ list(REMOVE_DUPLICATES THIRD_PARTY_INCLUDE_DIRS)
 
 set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
 add_library(asan_core STATIC ${CORE_SOURCES})
 target_include_directories(asan_core PUBLIC ${REPO_ROOT}/include)
 target_include_directories(asan_core SYSTEM PUBLIC ${THIRD_PARTY_INCLUDE_DIRS})

@@ -7,10 +7,11 @@
 #include <cmath>
 #include <string>
 
-#include "uav_relay_planner/baselines.h"
+#include "uav_relay_planner/modes/baselines.h"
+#include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace urp = uav_relay_planner;
 

@@ -65,28 +65,28 @@ TEST(Evaluator, ViolationsAreScaledByTheirConstraint) {
   p.relay_power_w[2] = 2;  // R_b[3] = log2(3): Bob receives 1 + log2 3 > 2 bits relayed
   Evaluation ev = evaluate(s, p);
   EXPECT_FALSE(ev.feasible);
-  EXPECT_NEAR(ev.violations.causality_bob, (1.0 + std::log2(3.0) - 2.0) / 2.0, 1e-12)
+  EXPECT_NEAR(ev.violations.at("causality_bob"), (1.0 + std::log2(3.0) - 2.0) / 2.0, 1e-12)
       << "scaled by max(1, total reception = 2 bits)";
   EXPECT_EQ(ev.violations.worst(), "causality_bob");
 
   Scenario slow = s;
   slow.max_speed_mps = 40;  // V = 40 m, the plan moves 50 m per slot
   ev = evaluate(slow, three_slot_plan());
-  EXPECT_NEAR(ev.violations.mobility, 0.25, 1e-12);
+  EXPECT_NEAR(ev.violations.at("mobility"), 0.25, 1e-12);
 
   p = three_slot_plan();
   p.source_power_w[0] = 3.3;  // 10 % over N Ps
-  EXPECT_NEAR(evaluate(s, p).violations.source_budget, 0.1, 1e-12);
+  EXPECT_NEAR(evaluate(s, p).violations.at("source_budget"), 0.1, 1e-12);
   p = three_slot_plan();
   p.relay_power_w[0] = 0.5;  // the relay has nothing to send in slot 1
-  EXPECT_NEAR(evaluate(s, p).violations.nonnegativity, 0.05, 1e-12);
+  EXPECT_NEAR(evaluate(s, p).violations.at("nonnegativity"), 0.05, 1e-12);
 
   Scenario fixed = s;
   fixed.start = Vec2(-200, 0);  // 200 m from q[1], V = 100 m
   fixed.end = Vec2(100, 150);   // 150 m from q[N]
   ev = evaluate(fixed, three_slot_plan());
-  EXPECT_NEAR(ev.violations.start, 1.0, 1e-12);
-  EXPECT_NEAR(ev.violations.end, 0.5, 1e-12);
+  EXPECT_NEAR(ev.violations.at("start"), 1.0, 1e-12);
+  EXPECT_NEAR(ev.violations.at("end"), 0.5, 1e-12);
 }
 
 TEST(Evaluator, WrongShapeOrNonFiniteIsAnInputError) {

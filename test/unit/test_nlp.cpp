@@ -4,7 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/nlp/ipopt_solver.h"
 #include "uav_relay_planner/problems/power_problem.h"
 #include "uav_relay_planner/problems/trajectory_problem.h"

@@ -8,13 +8,14 @@
 #include <random>
 #include <string>
 
-#include "uav_relay_planner/baselines.h"
+#include "uav_relay_planner/modes/baselines.h"
+#include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/initial_path.h"
+#include "uav_relay_planner/starts/initial_path.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/problems/shared_blocks.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/model/no_fly_zone.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 using urp::NoFlyZone;
@@ -243,9 +244,9 @@ TEST(InitialPath, RoutesAroundAWallAndIsRepeatableWithASeed) {
   const auto plan = urp::path_plan(s, a.waypoints);
   ASSERT_TRUE(plan.has_value());
   const urp::Evaluation ev = urp::evaluate(s, *plan);
-  EXPECT_EQ(ev.violations.mobility, 0.0);
-  EXPECT_EQ(ev.violations.start, 0.0);
-  EXPECT_EQ(ev.violations.end, 0.0);
+  EXPECT_EQ(ev.violations.at("mobility"), 0.0);
+  EXPECT_EQ(ev.violations.at("start"), 0.0);
+  EXPECT_EQ(ev.violations.at("end"), 0.0);
   EXPECT_EQ(ev.no_fly_violation_m, 0.0);
   for (size_t i = 1; i + 1 < a.waypoints.size(); ++i) {
     double nearest = 1e300;

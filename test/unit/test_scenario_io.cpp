@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/output_io.h"
-#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/io/output_io.h"
+#include "uav_relay_planner/model/plan.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 namespace fs = std::filesystem;

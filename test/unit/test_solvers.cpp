@@ -7,7 +7,8 @@
 #include <thread>
 #include <vector>
 
-#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/planner.h"
 
 namespace uav_relay_planner {

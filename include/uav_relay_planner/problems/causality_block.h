@@ -11,14 +11,9 @@
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
+#include "uav_relay_planner/problems/blocks.h"
 
 namespace uav_relay_planner {
-
-// sum(terms) + constant.
-struct Expression {
-  std::vector<nlp::Term> terms;
-  double constant = 0.0;
-};
 
 // inflow[n]: the relay's reception rate in slot n (concave); outflow[n]: variable index of the
 // receiver's rate in slot n, or -1 where it is identically 0. start_buffer[n] (n = 0..N-1) is the

@@ -1,14 +1,17 @@
 // The full nonconvex problem (paper (secrecy rate), all constraints) in positions and powers
 // together, with the exact rates: no bounds, no linearisation. Solved locally with Ipopt's exact
 // Hessian from a warm start (the AO plan); the caller keeps the better of start and result.
+// Variables: the position set and both power sets; rows: every family's, one rate bound per
+// receiver and slot feeding its causality chain, the max-over-eves epigraph.
 #pragma once
 
 #include <vector>
 
+#include "uav_relay_planner/model/plan.h"
+#include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/nlp/problem.h"
-#include "uav_relay_planner/plan.h"
 #include "uav_relay_planner/problems/causality_block.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/variables/variable_sets.h"
 
 namespace uav_relay_planner {
 
@@ -19,15 +22,14 @@ class JointProblem {
   Plan to_plan(const std::vector<double>& x) const;
 
  private:
-  void add_variables();
-  void add_mobility();
   void add_objective_and_rates();
 
-  const Scenario& scenario_;
-  const Plan& start_;
+  Scenario scenario_;  // copies: the problem outlives nothing it was built from
+  Plan start_;
   int slots_;
   nlp::Problem problem_;
-  int x_ = 0, y_ = 0, source_ = 0, relay_ = 0;  // source_ + n (n < N-1), relay_ + n - 1 (n >= 1)
+  PositionSet positions_;
+  PowerSet source_, relay_;
 };
 
 }  // namespace uav_relay_planner

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
-#include "uav_relay_planner/plan.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/plan.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/variables/variable_sets.h"
 
 namespace uav_relay_planner {
-
-// Slots where a transmitter may send; empty = every active slot (used by data ferrying, where
-// nothing is sent while the UAV flies between the hover points).
-struct PowerMask {
-  std::vector<bool> source_may_send;  // per slot, size N or empty
-  std::vector<bool> relay_may_send;   // per slot, size N or empty
-};
 
 class PowerProblem {
  public:
@@ -28,20 +22,16 @@ class PowerProblem {
   Plan to_plan(const std::vector<double>& x) const;
 
  private:
-  void add_powers();
-  void add_budgets();
   void add_objective();
   void add_causality();
 
-  const Scenario& scenario_;
-  const Plan& current_;
-  const PowerMask& mask_;
+  Scenario scenario_;  // copies: the problem outlives nothing it was built from
+  Plan current_;
   int slots_;
   std::vector<double> relay_snr_, bob_snr_;   // per unit budget: P g0 / d^2
   std::vector<std::vector<double>> eve_snr_;  // [k][n]
   nlp::Problem problem_;
-  int source_ = 0;  // u_s[n] = source_ + n, n = 0..N-2
-  int relay_ = 0;   // u_r[n] = relay_ + n - 1, n = 1..N-1
+  PowerSet source_, relay_;
 };
 
 }  // namespace uav_relay_planner

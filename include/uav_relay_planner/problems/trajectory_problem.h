@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
-#include "uav_relay_planner/plan.h"
+#include "uav_relay_planner/model/plan.h"
 #include "uav_relay_planner/problems/causality_block.h"
-#include "uav_relay_planner/problems/shared_blocks.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/variables/variable_sets.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
 
@@ -24,19 +24,17 @@ class TrajectoryProblem {
   Plan to_plan(const std::vector<double>& x) const;
 
  private:
-  void add_positions();
-  void add_mobility();
   void add_slacks();
   void add_reception_rates();
   std::vector<int> add_receiver_rates(const std::string& name, const Vec3& receiver, const std::vector<int>& slack);
   void add_objective();
   void add_causality();
 
-  const Scenario& scenario_;
-  const Plan& current_;
+  Scenario scenario_;               // copies: the problem outlives nothing it was built from
+  Plan current_;
   int slots_;
   nlp::Problem problem_;
-  int x_ = 0, y_ = 0;               // first x and y variable
+  PositionSet positions_;
   std::vector<int> bob_slack_;      // eps[n] variable or -1 where the relay is silent
   std::vector<std::vector<int>> eve_slack_;  // [k][n]
   std::vector<Expression> reception_;  // R_r^lb(q[n]), empty where the source is silent

@@ -16,7 +16,7 @@
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/parameters.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {

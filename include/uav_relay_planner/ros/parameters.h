@@ -16,7 +16,7 @@
 #include <string>
 
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace ros {
 class NodeHandle;
@@ -29,7 +29,7 @@ namespace ros_bridge {
 struct NodeDefaults {
   Scenario scenario;
   PlannerOptions options;
-  std::string mode = "ao";  // a name parse_plan_mode() accepts
+  std::string mode = to_string(default_plan_mode());  // a name parse_plan_mode() accepts
 };
 
 // The YAML text (flow style, one line) of an XmlRpc value. Doubles keep full precision
@@ -45,7 +45,7 @@ void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, Planner
 
 // The node defaults from parameters under `pnh`: <scenario_param> (a mapping, default name
 // "scenario"; when absent the built-in defaults, i.e. the paper's scenario with fixed endpoints,
-// are kept) and "mode" (string, default "ao", checked with parse_plan_mode()).
+// are kept) and "mode" (string, default: the mode table's default, checked with parse_plan_mode()).
 // Throws InputError with a message naming the parameter.
 NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& scenario_param = "scenario");
 

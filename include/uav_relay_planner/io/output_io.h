@@ -1,0 +1,47 @@
+// Writing a solve's results: plan.csv, history.csv, summary.json (and iterates.csv).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+
+// Thrown when an output file or directory cannot be written.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// plan.csv: one row per slot,
+//   n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve
+// n counts from 1 (the paper's slot index); t_s is the slot's midpoint (n - 0.5) * slot_s;
+// z_m is the fixed altitude; rates are the evaluator's per-slot values in bits/s/Hz (rate_eve is
+// the strongest eavesdropper's). Numbers are written with full precision (%.17g).
+std::string format_plan_csv(const Scenario& scenario, const SolveResult& result);
+
+// history.csv: one row per iterate,
+//   outer,inner,stage,secrecy_rate_bits_per_hz,avg_secrecy_rate_bps_hz,max_violation,feasible,
+//   ipopt_iterations,elapsed_s
+// feasible is 1 or 0.
+std::string format_history_csv(const SolveResult& result);
+
+// iterates.csv (only when SolveResult.iterate_plans is non-empty, i.e. keep_iterate_plans): one row
+// per slot of every kept iterate,
+//   iterate,outer,inner,stage,n,x_m,y_m,source_power_w,relay_power_w
+std::string format_iterates_csv(const Scenario& scenario, const SolveResult& result);
+
+// summary.json: a flat JSON object (plus a "violations" object) with the result, the status and
+// the scenario size. Non-finite numbers are written as null; secrecy_bits is null without a
+// bandwidth; initial_* are null without history.
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name);
+
+// Writes DIR/plan.csv, DIR/history.csv and DIR/summary.json, creating DIR if missing. Each file
+// goes to a temporary name in DIR first and all are renamed into place only once every one has
+// been written, so a failure leaves no partial output files. Throws OutputError.
+void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
+                   const std::string& mode_name);
+
+}  // namespace uav_relay_planner

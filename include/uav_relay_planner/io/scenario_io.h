@@ -1,0 +1,50 @@
+// Loading a Scenario and PlannerOptions from YAML (yaml-cpp stays out of this header).
+//
+// Keys (units in the names; every key is optional and keeps the Scenario / PlannerOptions
+// default, which is the paper's Sec. V scenario, except start and end: an omitted endpoint is
+// free, like null):
+//   alice, bob: [x, y, z]            ground nodes [m]
+//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]
+//   altitude_m, horizon_s, slot_s, max_speed_mps
+//   start, end: [x, y] or null       UAV initial / final point [m]; null or omitted = free
+//   source_power_dbm, relay_power_dbm, ref_snr_db
+//   bandwidth_hz: number or null     optional, only to report bits
+//   no_fly_zones: [{center: [x, y], radius_m: r} | {vertices: [[x, y], ...]}, ...]
+//                                    vertical cylinders / convex prisms, at most kMaxNoFlyZones
+//   flight_area: {min_x, max_x, min_y, max_y} or null   rectangle the UAV stays in [m]
+//   clearance_m                      margin kept from every zone [m]
+//   initial_path: {planner, time_budget_s, max_iterations, seed, simplify_time_s}  (OMPL)
+//   solver: {max_outer_iterations, max_inner_iterations, inner_iterations_per_outer,
+//            relative_tolerance, ipopt_max_iterations, ipopt_tolerance, ipopt_print_level,
+//            time_limit_s, verbose}
+// Unknown and duplicate keys are errors. After loading, validate(Scenario) and
+// validate(PlannerOptions) run, so a successful load is a valid input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/model/planner_options.h"
+#include "uav_relay_planner/model/scenario.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace uav_relay_planner {
+
+// Each override is "key=value" as given to `relay_plan --set`: key may be dotted
+// (solver.max_outer_iterations=5) and value is parsed as YAML (start=null, eves=[[1000,100,0]]).
+// Overrides are applied in order to the parsed document before it is read.
+// Every problem throws InputError with a one-line message naming the field and the rule; the
+// file variant prefixes the message with the file path.
+void load_scenario_file(const std::string& path, Scenario& scenario, PlannerOptions& options,
+                        const std::vector<std::string>& overrides = {});
+void load_scenario_string(const std::string& yaml, Scenario& scenario, PlannerOptions& options,
+                          const std::vector<std::string>& overrides = {});
+
+// Applies one "key=value" override to a parsed document (a map, or null for an empty one).
+// Missing intermediate maps are created. Throws InputError on a malformed override.
+void apply_override(YAML::Node& root, const std::string& key_eq_value);
+
+}  // namespace uav_relay_planner

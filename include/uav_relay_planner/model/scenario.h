@@ -1,0 +1,63 @@
+// The problem instance: ground nodes, UAV limits, power budgets, channel. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/model/input_error.h"
+#include "uav_relay_planner/model/no_fly_zone.h"
+
+namespace uav_relay_planner {
+
+using Vec3 = Eigen::Vector3d;
+
+// Largest number of slots we accept: T = 2000 s at 0.1 s.
+constexpr int kMaxSlots = 20000;
+// Largest number of eavesdroppers we accept.
+constexpr int kMaxEves = 16;
+
+struct Scenario {
+  Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
+  Vec3 bob{2000.0, 0.0, 0.0};            // legitimate receiver position [m]
+  std::vector<Vec3> eves{{1000.0, 100.0, 0.0}};  // eavesdropper positions [m], at least one
+  double altitude_m = 100.0;             // fixed UAV flight altitude H [m]
+  double horizon_s = 100.0;              // mission length T [s]
+  double slot_s = 0.5;                   // slot length dt [s]; N = round(T/dt)
+  double max_speed_mps = 50.0;           // Vmax [m/s]
+  std::optional<Vec2> start = Vec2(200.0, -100.0);  // initial point (x0,y0); empty = free
+  std::optional<Vec2> end = Vec2(1800.0, -100.0);   // final point (xF,yF); empty = free
+  double source_power_dbm = 10.0;        // average source power budget Ps [dBm]
+  double relay_power_dbm = 10.0;         // average relay power budget Pr [dBm]
+  double ref_snr_db = 80.0;              // beta0/sigma^2 at 1 m, power in W [dB]
+  std::optional<double> bandwidth_hz;    // optional, only to report bits
+  std::vector<NoFlyZone> no_fly_zones;   // airspace the UAV must not enter; none by default
+  std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
+  double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
+
+  int slots() const;                     // N
+  double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
+  // Straight flights of a plan: N-1 between slots, plus one from a fixed start and one to a fixed end.
+  int moves() const { return slots() - 1 + (start ? 1 : 0) + (end ? 1 : 0); }
+  double ref_snr() const;                // g0 (linear)
+  double source_budget_w() const;        // Ps [W]
+  double relay_budget_w() const;         // Pr [W]
+  bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
+};
+
+// Throws InputError naming the first broken rule (finite, positive, slot cap, reachability, ...).
+void validate(const Scenario& scenario);
+// The constraint families' own keys (e.g. max_accel_mps2): validate() calls it. Defined by the
+// family registry (families/registry.cpp), which asks every family to check its keys.
+void validate_family_keys(const Scenario& scenario);
+// The no-fly zones, clearance and flight area part of validate(); fixed endpoints must be clear.
+void validate_airspace(const Scenario& scenario);
+
+// True when p is inside the flight area (if any) and at least margin_m outside every zone
+// inflated by clearance_m.
+bool point_clear(const Scenario& scenario, const Vec2& p, double margin_m = 0.0);
+
+double dbm_to_w(double dbm);
+
+}  // namespace uav_relay_planner

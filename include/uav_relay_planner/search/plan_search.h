@@ -1,0 +1,72 @@
+// The state of one planning run: the current (best feasible) plan, its history, the limits.
+// Each step solves one convex subproblem around the current plan and keeps the candidate only if
+// the evaluator finds it feasible and its true secrecy rate is not lower (monotone by design).
+#pragma once
+
+#include <chrono>
+#include <limits>
+#include <string>
+
+#include "uav_relay_planner/nlp/ipopt_solver.h"
+#include "uav_relay_planner/model/planner_options.h"
+#include "uav_relay_planner/problems/power_problem.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+
+enum class Stage { kPower, kTrajectory, kJoint };
+
+enum class StepOutcome {
+  kImproved,   // candidate accepted, rate rose by at least the relative tolerance
+  kStalled,    // accepted with a tiny gain, or rejected as not better: the stage has converged
+  kFailed,     // no feasible plan: the subproblem failed and feasibility could not be restored
+  kStopped,    // time limit or cancellation
+};
+
+class PlanSearch {
+ public:
+  PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress);
+
+  // Restricts the power stage to the given slots (before start()).
+  void set_power_mask(PowerMask mask) { power_mask_ = std::move(mask); }
+  // Records the starting plan as history row 0.
+  void start(const Plan& initial);
+  StepOutcome step(Stage stage, int outer, int inner);
+  // Runs up to `max_steps` steps of one stage; returns the last outcome.
+  StepOutcome run_stage(Stage stage, int outer, int max_steps);
+  bool current_feasible() const { return evaluation_.feasible; }
+  double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
+  bool out_of_time() const;       // time limit reached or cancelled
+  bool cancelled() const { return cancelled_; }
+  SolveResult finish(SolveStatus status, const std::string& message);
+  // Maps a stage's last outcome to the run's status and message (`prefix`, if given, leads the
+  // message); `hit_cap` = the iteration cap ended a run that was still improving.
+  SolveResult finish(StepOutcome outcome, bool hit_cap, const std::string& prefix = "");
+
+ private:
+  void record(const std::string& stage, int outer, int inner, int ipopt_iterations);
+  bool accept(const Plan& candidate, Evaluation& candidate_eval) const;
+  bool restore_feasibility(int outer);
+  void make_joint_candidate_feasible(Plan& candidate) const;
+  nlp::IpoptOptions ipopt_options() const;
+  double elapsed_s() const;
+
+  const Scenario& scenario_;
+  PlannerOptions options_;
+  ProgressCallback progress_;
+  std::chrono::steady_clock::time_point started_;
+  Plan plan_;
+  Evaluation evaluation_;
+  SolveResult result_;
+  bool cancelled_ = false;
+  PowerMask power_mask_;
+  nlp::NlpIterate warm_[3];  // last solution of each stage
+  // Relative gain of each stage's last accepted step (infinite before the first one from a
+  // feasible plan); sets the stage's next Ipopt tolerance (inexact steps, plan_search.cpp).
+  double last_gain_[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity()};
+  std::string last_failure_;  // what the last failed subproblem reported
+  int failed_subproblems_ = 0;
+};
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,224 @@
+// plan.csv, history.csv and summary.json writers (output_io.h).
+#include "uav_relay_planner/io/output_io.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "uav_relay_planner/model/format.h"
+
+namespace uav_relay_planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Full precision; non-finite values as nan/inf/-inf (CSV) or null (JSON).
+std::string csv_num(double v) { return format_number(v, 17); }
+
+std::string json_num(double v) { return std::isfinite(v) ? csv_num(v) : "null"; }
+
+std::string json_str(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+double at(const std::vector<double>& v, std::size_t i) {
+  return i < v.size() ? v[i] : std::nan("");
+}
+
+}  // namespace
+
+std::string format_plan_csv(const Scenario& scenario, const SolveResult& result) {
+  const Plan& p = result.plan;
+  const Evaluation& e = result.evaluation;
+  std::ostringstream out;
+  out << "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve\n";
+  for (std::size_t i = 0; i < p.x_m.size(); ++i) {
+    const double t = (static_cast<double>(i) + 0.5) * scenario.slot_s;  // slot midpoint
+    out << (i + 1) << ',' << csv_num(t) << ',' << csv_num(p.x_m[i]) << ',' << csv_num(at(p.y_m, i)) << ','
+        << csv_num(scenario.altitude_m) << ',' << csv_num(at(p.source_power_w, i)) << ','
+        << csv_num(at(p.relay_power_w, i)) << ',' << csv_num(at(e.rate_relay, i)) << ','
+        << csv_num(at(e.rate_bob, i)) << ',' << csv_num(at(e.rate_eve, i)) << '\n';
+  }
+  return out.str();
+}
+
+std::string format_iterates_csv(const Scenario&, const SolveResult& result) {
+  std::ostringstream os;
+  os << "iterate,outer,inner,stage,n,x_m,y_m,source_power_w,relay_power_w\n";
+  for (size_t i = 0; i < result.iterate_plans.size() && i < result.history.size(); ++i) {
+    const Plan& p = result.iterate_plans[i];
+    const IterateRecord& h = result.history[i];
+    for (int n = 0; n < p.slots(); ++n)
+      os << i << ',' << h.outer << ',' << h.inner << ',' << h.stage << ',' << (n + 1) << ',' << csv_num(p.x_m[n]) << ','
+         << csv_num(p.y_m[n]) << ',' << csv_num(p.source_power_w[n]) << ',' << csv_num(p.relay_power_w[n]) << '\n';
+  }
+  return os.str();
+}
+
+std::string format_history_csv(const SolveResult& result) {
+  std::ostringstream out;
+  out << "outer,inner,stage,secrecy_rate_bits_per_hz,avg_secrecy_rate_bps_hz,max_violation,feasible,"
+         "ipopt_iterations,elapsed_s\n";
+  for (const IterateRecord& r : result.history) {
+    out << r.outer << ',' << r.inner << ',' << csv_field(r.stage) << ',' << csv_num(r.secrecy_rate_bits_per_hz)
+        << ',' << csv_num(r.avg_secrecy_rate_bps_hz) << ',' << csv_num(r.max_violation) << ','
+        << (r.feasible ? 1 : 0) << ',' << r.ipopt_iterations << ',' << csv_num(r.elapsed_s) << '\n';
+  }
+  return out.str();
+}
+
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name) {
+  const Evaluation& e = result.evaluation;
+  const Violations& v = e.violations;
+  std::vector<std::pair<std::string, std::string>> kv;
+  auto add = [&](const std::string& k, const std::string& val) { kv.emplace_back(k, val); };
+  auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
+
+  add("mode", json_str(mode_name));
+  add("status", json_str(to_string(result.status)));
+  add("message", json_str(result.message));
+  add("success", boolean(result.success()));
+  add("feasible", boolean(e.feasible));
+  add("avg_secrecy_rate_bps_hz", json_num(e.avg_secrecy_rate_bps_hz));
+  add("secrecy_rate_bits_per_hz", json_num(e.secrecy_rate_bits_per_hz));
+  add("secrecy_bits", scenario.bandwidth_hz ? json_num(e.secrecy_bits) : "null");
+  add("bandwidth_hz", scenario.bandwidth_hz ? json_num(*scenario.bandwidth_hz) : "null");
+  add("max_violation", json_num(e.max_violation));
+  // The family with the largest violation; "none" when nothing is violated at all.
+  add("worst_constraint", json_str(v.max() > 0.0 ? v.worst() : "none"));
+  // One entry per constraint family (families/registry.h), then each family's physical measure.
+  std::ostringstream viol;
+  const auto& list = families();
+  for (size_t i = 0; i < list.size(); ++i) viol << (i ? ", \"" : "{\"") << list[i]->name() << "\": " << json_num(v[i]);
+  viol << "}";
+  add("violations", viol.str());
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i]->measure_name()) add(list[i]->measure_name(), json_num(i < e.measures.size() ? e.measures[i] : 0.0));
+  add("no_fly_zones", std::to_string(scenario.no_fly_zones.size()));
+  add("feasibility_tolerance", json_num(kFeasibilityTolerance));
+  add("iterations", std::to_string(result.iterations));
+  add("ipopt_iterations", std::to_string(result.ipopt_iterations));
+  add("solve_time_s", json_num(result.solve_time_s));
+  add("history_rows", std::to_string(result.history.size()));
+  if (result.history.empty()) {
+    add("initial_avg_secrecy_rate_bps_hz", "null");
+    add("initial_secrecy_rate_bits_per_hz", "null");
+    add("initial_feasible", "null");
+  } else {
+    const IterateRecord& first = result.history.front();
+    add("initial_avg_secrecy_rate_bps_hz", json_num(first.avg_secrecy_rate_bps_hz));
+    add("initial_secrecy_rate_bits_per_hz", json_num(first.secrecy_rate_bits_per_hz));
+    add("initial_feasible", boolean(first.feasible));
+  }
+  add("N", std::to_string(scenario.slots()));
+  add("slot_s", json_num(scenario.slot_s));
+  add("horizon_s", json_num(scenario.horizon_s));
+  add("eves", std::to_string(scenario.eves.size()));
+  add("free_start", boolean(!scenario.start.has_value()));
+  add("free_end", boolean(!scenario.end.has_value()));
+
+  std::string out = "{\n";
+  for (std::size_t i = 0; i < kv.size(); ++i) {
+    out += "  " + json_str(kv[i].first) + ": " + kv[i].second + (i + 1 < kv.size() ? ",\n" : "\n");
+  }
+  return out + "}\n";
+}
+
+void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
+                   const std::string& mode_name) {
+  const fs::path root(dir.empty() ? "." : dir);
+  std::error_code ec;
+  fs::create_directories(root, ec);
+  if (!fs::is_directory(root)) {
+    throw OutputError("cannot create output directory '" + root.string() + "'" +
+                      (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+  }
+
+  // Format everything first: a throw here writes nothing.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"plan.csv", format_plan_csv(scenario, result)},
+      {"history.csv", format_history_csv(result)},
+      {"summary.json", format_summary_json(scenario, result, mode_name)},
+  };
+  if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
+
+  // A final name taken by a directory would make a later rename fail after earlier ones had
+  // succeeded: refuse up front so the output set is all or nothing.
+  for (const auto& f : files) {
+    if (fs::is_directory(root / f.first)) {
+      throw OutputError("cannot write '" + (root / f.first).string() + "': a directory is in the way");
+    }
+  }
+
+  std::vector<std::pair<fs::path, fs::path>> staged;  // temp -> final
+  auto cleanup = [&]() {
+    for (const auto& s : staged) {
+      std::error_code ignore;
+      fs::remove(s.first, ignore);
+    }
+  };
+  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  for (const auto& f : files) {
+    const fs::path final_path = root / f.first;
+    const fs::path tmp_path = root / ("." + f.first + suffix);
+    staged.emplace_back(tmp_path, final_path);
+    std::ofstream out(tmp_path, std::ios::binary | std::ios::trunc);
+    if (out) out << f.second;
+    if (out) out.flush();
+    if (!out) {
+      out.close();
+      cleanup();
+      throw OutputError("cannot write '" + tmp_path.string() + "'");
+    }
+    out.close();
+    if (!out) {
+      cleanup();
+      throw OutputError("cannot write '" + tmp_path.string() + "'");
+    }
+  }
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    fs::rename(staged[i].first, staged[i].second, ec);
+    if (ec) {
+      const std::string msg = "cannot rename '" + staged[i].first.string() + "' to '" + staged[i].second.string() +
+                              "' (" + ec.message() + ")";
+      for (std::size_t j = i; j < staged.size(); ++j) {
+        std::error_code ignore;
+        fs::remove(staged[j].first, ignore);
+      }
+      throw OutputError(msg);
+    }
+  }
+}
+
+}  // namespace uav_relay_planner

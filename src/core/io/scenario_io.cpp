@@ -1,0 +1,344 @@
+// YAML -> Scenario + PlannerOptions (scenario_io.h).
+#include "uav_relay_planner/io/scenario_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace uav_relay_planner {
+namespace {
+
+[[noreturn]] void fail(const std::string& field, const std::string& rule) {
+  throw InputError(field + ": " + rule);
+}
+
+// Short description of what a node holds, for "(got ...)".
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size()) + " element(s)";
+  if (node.IsMap()) return "a mapping";
+  std::string text = node.Scalar();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return node.Tag() == "!" ? "the string \"" + text + "\"" : "'" + text + "'";
+}
+
+// A plain (unquoted) scalar: quoted scalars are strings, never numbers.
+bool plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+
+double read_double(const YAML::Node& node, const std::string& field, const std::string& expected = "a number") {
+  double value = 0.0;
+  if (!plain_scalar(node) || !YAML::convert<double>::decode(node, value)) {
+    fail(field, "must be " + expected + " (got " + describe(node) + ")");
+  }
+  return value;  // finiteness and ranges are checked by validate()
+}
+
+int read_int(const YAML::Node& node, const std::string& field) {
+  int value = 0;
+  if (!plain_scalar(node) || !YAML::convert<int>::decode(node, value)) {
+    fail(field, "must be an integer (got " + describe(node) + ")");
+  }
+  return value;
+}
+
+bool read_bool(const YAML::Node& node, const std::string& field) {
+  bool value = false;
+  if (!plain_scalar(node) || !YAML::convert<bool>::decode(node, value)) {
+    fail(field, "must be true or false (got " + describe(node) + ")");
+  }
+  return value;
+}
+
+template <int D>
+Eigen::Matrix<double, D, 1> read_vec(const YAML::Node& node, const std::string& field) {
+  const char* shape = D == 3 ? "[x, y, z]" : "[x, y]";
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(D)) {
+    fail(field, std::string("must be a list of ") + std::to_string(D) + " numbers " + shape + " (got " +
+                    describe(node) + ")");
+  }
+  Eigen::Matrix<double, D, 1> v;
+  for (int i = 0; i < D; ++i) v[i] = read_double(node[i], field + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+std::optional<Vec2> read_endpoint(const YAML::Node& node, const std::string& field) {
+  if (node.IsNull()) return std::nullopt;  // null = free endpoint
+  if (!node.IsSequence() || node.size() != 2) {
+    fail(field, "must be a list of 2 numbers [x, y] or null for a free endpoint (got " + describe(node) + ")");
+  }
+  return read_vec<2>(node, field);
+}
+
+std::vector<Vec3> read_eves(const YAML::Node& node) {
+  if (!node.IsSequence()) {
+    fail("eves", "must be a list of [x, y, z] points (got " + describe(node) + ")");
+  }
+  if (node.size() < 1 || node.size() > static_cast<std::size_t>(kMaxEves)) {
+    fail("eves", "must list between 1 and " + std::to_string(kMaxEves) + " eavesdroppers (got " +
+                     std::to_string(node.size()) + ")");
+  }
+  std::vector<Vec3> eves;
+  for (std::size_t k = 0; k < node.size(); ++k) eves.push_back(read_vec<3>(node[k], "eves[" + std::to_string(k) + "]"));
+  return eves;
+}
+
+using Handler = std::function<void(const YAML::Node&)>;
+
+void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
+
+unsigned read_seed(const YAML::Node& node, const std::string& field) {
+  long long value = 0;
+  if (!plain_scalar(node) || !YAML::convert<long long>::decode(node, value) || value < 0 || value > 4294967295LL)
+    fail(field, "must be an integer in [0, 4294967295] (got " + describe(node) + ")");
+  return static_cast<unsigned>(value);
+}
+
+// {center: [x, y], radius_m: r} or {vertices: [[x, y], ...]}.
+NoFlyZone read_zone(const YAML::Node& node, const std::string& field) {
+  if (!node.IsMap())
+    fail(field, "must be a mapping {center: [x, y], radius_m: r} or {vertices: [[x, y], ...]} (got " + describe(node) + ")");
+  NoFlyZone zone;
+  bool center = false, radius = false, vertices = false;
+  std::map<std::string, Handler> h;
+  h["center"] = [&](const YAML::Node& n) { zone.center = read_vec<2>(n, field + ".center"); center = true; };
+  h["radius_m"] = [&](const YAML::Node& n) { zone.radius_m = read_double(n, field + ".radius_m"); radius = true; };
+  h["vertices"] = [&](const YAML::Node& n) {
+    if (!n.IsSequence()) fail(field + ".vertices", "must be a list of [x, y] points (got " + describe(n) + ")");
+    if (n.size() > static_cast<std::size_t>(kMaxPolygonVertices))  // before reading them all
+      fail(field + ".vertices", "a polygon needs between 3 and " + std::to_string(kMaxPolygonVertices) +
+                                    " vertices (got " + std::to_string(n.size()) + ")");
+    for (std::size_t i = 0; i < n.size(); ++i) zone.vertices.push_back(read_vec<2>(n[i], field + ".vertices[" + std::to_string(i) + "]"));
+    vertices = true;
+  };
+  read_mapping(node, field, h);
+  if (vertices && (center || radius)) fail(field, "is either a cylinder (center, radius_m) or a polygon (vertices), not both");
+  if (vertices) {
+    zone.shape = NoFlyZone::Shape::kPolygon;
+  } else if (!center || !radius) {
+    fail(field, std::string("a cylinder needs both center and radius_m (missing ") + (center ? "radius_m" : "center") + ")");
+  }
+  return zone;
+}
+
+std::vector<NoFlyZone> read_zones(const YAML::Node& node) {
+  if (node.IsNull()) return {};
+  if (!node.IsSequence()) fail("no_fly_zones", "must be a list of zones (got " + describe(node) + ")");
+  if (node.size() > static_cast<std::size_t>(kMaxNoFlyZones))
+    fail("no_fly_zones", "at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(node.size()) + ")");
+  std::vector<NoFlyZone> zones;
+  for (std::size_t i = 0; i < node.size(); ++i) zones.push_back(read_zone(node[i], "no_fly_zones[" + std::to_string(i) + "]"));
+  return zones;
+}
+
+// {min_x, max_x, min_y, max_y} or null.
+std::optional<FlightArea> read_flight_area(const YAML::Node& node) {
+  if (node.IsNull()) return std::nullopt;
+  if (!node.IsMap()) fail("flight_area", "must be a mapping {min_x, max_x, min_y, max_y} or null (got " + describe(node) + ")");
+  FlightArea area;
+  std::set<std::string> given;
+  std::map<std::string, Handler> h;
+  auto bound = [&](const char* key, double& target) {
+    h[key] = [&, key](const YAML::Node& n) { target = read_double(n, std::string("flight_area.") + key); given.insert(key); };
+  };
+  bound("min_x", area.min_m.x());
+  bound("max_x", area.max_m.x());
+  bound("min_y", area.min_m.y());
+  bound("max_y", area.max_m.y());
+  read_mapping(node, "flight_area", h);
+  for (const char* key : {"min_x", "max_x", "min_y", "max_y"})
+    if (!given.count(key)) fail(std::string("flight_area.") + key, "missing (the area needs min_x, max_x, min_y, max_y)");
+  return area;
+}
+
+void read_initial_path(const YAML::Node& node, InitialPathOptions& o) {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) fail("initial_path", "must be a mapping of OMPL options (got " + describe(node) + ")");
+  const std::string p = "initial_path.";
+  std::map<std::string, Handler> h;
+  h["planner"] = [&](const YAML::Node& n) {
+    if (!n.IsScalar()) fail(p + "planner", "must be rrtstar or prmstar (got " + describe(n) + ")");
+    o.planner = n.Scalar();
+  };
+  h["time_budget_s"] = [&](const YAML::Node& n) { o.time_budget_s = read_double(n, p + "time_budget_s"); };
+  h["max_iterations"] = [&](const YAML::Node& n) { o.max_iterations = read_int(n, p + "max_iterations"); };
+  h["seed"] = [&](const YAML::Node& n) { o.seed = read_seed(n, p + "seed"); };
+  h["simplify_time_s"] = [&](const YAML::Node& n) { o.simplify_time_s = read_double(n, p + "simplify_time_s"); };
+  read_mapping(node, "initial_path", h);
+}
+
+std::string key_list(const std::map<std::string, Handler>& handlers) {
+  std::string out;
+  for (const auto& kv : handlers) out += (out.empty() ? "" : ", ") + kv.first;
+  return out;
+}
+
+// Dispatches every key of a mapping to its handler; unknown and duplicate keys are errors.
+void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers) {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) fail(prefix.empty() ? "top level" : prefix, "keys must be plain names");
+    const std::string key = kv.first.Scalar();
+    const std::string field = prefix.empty() ? key : prefix + "." + key;
+    auto it = handlers.find(key);
+    if (it == handlers.end()) fail(field, "unknown key (valid keys: " + key_list(handlers) + ")");
+    if (!seen.insert(key).second) fail(field, "duplicate key");
+    it->second(kv.second);
+  }
+}
+
+void read_solver(const YAML::Node& node, PlannerOptions& o) {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) fail("solver", "must be a mapping of solver options (got " + describe(node) + ")");
+  const std::string p = "solver.";
+  std::map<std::string, Handler> h;
+  h["max_outer_iterations"] = [&](const YAML::Node& n) { o.max_outer_iterations = read_int(n, p + "max_outer_iterations"); };
+  h["max_inner_iterations"] = [&](const YAML::Node& n) { o.max_inner_iterations = read_int(n, p + "max_inner_iterations"); };
+  h["inner_iterations_per_outer"] = [&](const YAML::Node& n) {
+    o.inner_iterations_per_outer = read_int(n, p + "inner_iterations_per_outer");
+  };
+  h["relative_tolerance"] = [&](const YAML::Node& n) { o.relative_tolerance = read_double(n, p + "relative_tolerance"); };
+  h["ipopt_max_iterations"] = [&](const YAML::Node& n) { o.ipopt_max_iterations = read_int(n, p + "ipopt_max_iterations"); };
+  h["ipopt_tolerance"] = [&](const YAML::Node& n) { o.ipopt_tolerance = read_double(n, p + "ipopt_tolerance"); };
+  h["ipopt_print_level"] = [&](const YAML::Node& n) { o.ipopt_print_level = read_int(n, p + "ipopt_print_level"); };
+  h["time_limit_s"] = [&](const YAML::Node& n) { o.time_limit_s = read_double(n, p + "time_limit_s"); };
+  h["starts"] = [&](const YAML::Node& n) { o.starts = read_int(n, p + "starts"); };
+  h["warm_start"] = [&](const YAML::Node& n) { o.warm_start = read_bool(n, p + "warm_start"); };
+  h["verbose"] = [&](const YAML::Node& n) { o.verbose = read_bool(n, p + "verbose"); };
+  read_mapping(node, "solver", h);
+}
+
+void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
+  if (!root.IsDefined() || root.IsNull()) return;  // empty document: all defaults
+  if (!root.IsMap()) fail("top level", "must be a mapping of scenario keys (got " + describe(root) + ")");
+  std::map<std::string, Handler> h;
+  h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
+  h["bob"] = [&](const YAML::Node& n) { s.bob = read_vec<3>(n, "bob"); };
+  h["eves"] = [&](const YAML::Node& n) { s.eves = read_eves(n); };
+  h["altitude_m"] = [&](const YAML::Node& n) { s.altitude_m = read_double(n, "altitude_m"); };
+  h["horizon_s"] = [&](const YAML::Node& n) { s.horizon_s = read_double(n, "horizon_s"); };
+  h["slot_s"] = [&](const YAML::Node& n) { s.slot_s = read_double(n, "slot_s"); };
+  h["max_speed_mps"] = [&](const YAML::Node& n) { s.max_speed_mps = read_double(n, "max_speed_mps"); };
+  h["start"] = [&](const YAML::Node& n) { s.start = read_endpoint(n, "start"); };
+  h["end"] = [&](const YAML::Node& n) { s.end = read_endpoint(n, "end"); };
+  h["source_power_dbm"] = [&](const YAML::Node& n) { s.source_power_dbm = read_double(n, "source_power_dbm"); };
+  h["relay_power_dbm"] = [&](const YAML::Node& n) { s.relay_power_dbm = read_double(n, "relay_power_dbm"); };
+  h["ref_snr_db"] = [&](const YAML::Node& n) { s.ref_snr_db = read_double(n, "ref_snr_db"); };
+  h["bandwidth_hz"] = [&](const YAML::Node& n) {
+    if (n.IsNull()) {
+      s.bandwidth_hz.reset();
+    } else {
+      s.bandwidth_hz = read_double(n, "bandwidth_hz", "a number or null");
+    }
+  };
+  h["no_fly_zones"] = [&](const YAML::Node& n) { s.no_fly_zones = read_zones(n); };
+  h["flight_area"] = [&](const YAML::Node& n) { s.flight_area = read_flight_area(n); };
+  h["clearance_m"] = [&](const YAML::Node& n) { s.clearance_m = read_double(n, "clearance_m"); };
+  h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
+  h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
+  read_mapping(root, "", h);
+}
+
+YAML::Node parse(const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream msg;
+    msg << "malformed YAML";
+    if (e.mark.line >= 0) msg << " at line " << e.mark.line + 1 << ", column " << e.mark.column + 1;
+    msg << ": " << e.msg;
+    throw InputError(msg.str());
+  }
+}
+
+void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
+          const std::vector<std::string>& overrides) {
+  YAML::Node root = parse(text);
+  for (const auto& ov : overrides) apply_override(root, ov);
+  // Read into copies so a failed load leaves the caller's objects untouched.
+  Scenario s = scenario;
+  PlannerOptions o = options;
+  // start/end: omitted means free, like null (every other key keeps its default when omitted).
+  s.start.reset();
+  s.end.reset();
+  try {
+    read_document(root, s, o);
+  } catch (const YAML::Exception& e) {
+    throw InputError(std::string("invalid YAML content: ") + e.msg);
+  }
+  validate(s);
+  validate(o);
+  scenario = s;
+  options = o;
+}
+
+}  // namespace
+
+void apply_override(YAML::Node& root, const std::string& key_eq_value) {
+  const auto eq = key_eq_value.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set: expected key=value (got '" + key_eq_value + "')");
+  }
+  const std::string key = key_eq_value.substr(0, eq);
+  const std::string value_text = key_eq_value.substr(eq + 1);
+
+  std::vector<std::string> path;
+  std::stringstream ss(key);
+  for (std::string seg; std::getline(ss, seg, '.');) path.push_back(seg);
+  if (path.empty() || key.back() == '.') throw InputError("--set " + key + ": empty key segment");
+  for (const auto& seg : path) {
+    if (seg.empty()) throw InputError("--set " + key + ": empty key segment");
+  }
+
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError("--set " + key + ": value '" + value_text + "' is not valid YAML (" + e.msg + ")");
+  }
+
+  if (!root.IsDefined() || root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
+  if (!root.IsMap()) throw InputError("--set " + key + ": the document's top level is not a mapping");
+  YAML::Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    YAML::Node child = cur[path[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      cur[path[i]] = YAML::Node(YAML::NodeType::Map);
+      child.reset(cur[path[i]]);
+    } else if (!child.IsMap()) {
+      throw InputError("--set " + key + ": '" + path[i] + "' is not a mapping");
+    }
+    cur.reset(child);
+  }
+  cur[path.back()] = value;
+}
+
+void load_scenario_string(const std::string& yaml, Scenario& scenario, PlannerOptions& options,
+                          const std::vector<std::string>& overrides) {
+  load(yaml, scenario, options, overrides);
+}
+
+void load_scenario_file(const std::string& path, Scenario& scenario, PlannerOptions& options,
+                        const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a YAML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  try {
+    load(buf.str(), scenario, options, overrides);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,156 @@
+// Scenario helpers and validation (scenario.h).
+#include "uav_relay_planner/model/scenario.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "uav_relay_planner/model/format.h"
+
+namespace uav_relay_planner {
+namespace {
+
+std::string num(double v) { return format_number(v); }
+
+std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
+std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
+
+[[noreturn]] void fail(const std::string& field, const std::string& rule) {
+  throw InputError(field + ": " + rule);
+}
+
+void require_positive(const std::string& field, double v) {
+  if (!std::isfinite(v) || v <= 0.0) fail(field, "must be a finite number > 0 (got " + num(v) + ")");
+}
+
+void require_range(const std::string& field, double v, double lo, double hi, const std::string& unit) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    fail(field, "must be a finite number in [" + num(lo) + ", " + num(hi) + "] " + unit + " (got " +
+                    num(v) + ")");
+  }
+}
+
+void require_finite(const std::string& field, const Vec3& v) {
+  if (!v.allFinite()) fail(field, "every coordinate must be a finite number (got " + vec(v) + ")");
+}
+
+void require_finite(const std::string& field, const Vec2& v) {
+  if (!v.allFinite()) fail(field, "every coordinate must be a finite number (got " + vec(v) + ")");
+}
+
+}  // namespace
+
+int Scenario::slots() const {
+  const double ratio = horizon_s / slot_s;
+  if (std::isnan(ratio) || ratio <= 0.0) return 0;
+  // Saturate instead of overflowing; validate() rejects anything above kMaxSlots anyway.
+  if (ratio >= static_cast<double>(std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  return static_cast<int>(std::llround(ratio));
+}
+
+double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
+double Scenario::source_budget_w() const { return dbm_to_w(source_power_dbm); }
+double Scenario::relay_budget_w() const { return dbm_to_w(relay_power_dbm); }
+
+bool point_clear(const Scenario& s, const Vec2& p, double margin_m) {
+  if (s.flight_area && !s.flight_area->contains(p)) return false;
+  for (const NoFlyZone& zone : s.no_fly_zones)
+    if (penetration_m(zone, p, s.clearance_m) > -margin_m) return false;
+  return true;
+}
+
+double dbm_to_w(double dbm) { return std::pow(10.0, (dbm - 30.0) / 10.0); }
+
+void validate(const Scenario& s) {
+  // Ground nodes.
+  require_finite("alice", s.alice);
+  require_finite("bob", s.bob);
+  if (s.eves.empty() || static_cast<int>(s.eves.size()) > kMaxEves) {
+    fail("eves", "must list between 1 and " + std::to_string(kMaxEves) + " eavesdroppers (got " +
+                     std::to_string(s.eves.size()) + ")");
+  }
+  for (std::size_t k = 0; k < s.eves.size(); ++k) {
+    require_finite("eves[" + std::to_string(k) + "]", s.eves[k]);
+  }
+
+  // UAV altitude: positive and above every ground node (the UAV flies over them).
+  require_positive("altitude_m", s.altitude_m);
+  auto above = [&](const std::string& name, const Vec3& p) {
+    if (!(s.altitude_m > p.z())) {
+      fail("altitude_m", "must exceed the height of every ground node (got " + num(s.altitude_m) +
+                             ", but " + name + " z = " + num(p.z()) + ")");
+    }
+  };
+  above("alice", s.alice);
+  above("bob", s.bob);
+  for (std::size_t k = 0; k < s.eves.size(); ++k) above("eves[" + std::to_string(k) + "]", s.eves[k]);
+
+  // Time and speed.
+  require_positive("horizon_s", s.horizon_s);
+  require_positive("slot_s", s.slot_s);
+  require_positive("max_speed_mps", s.max_speed_mps);
+  const double ratio = s.horizon_s / s.slot_s;
+  if (!std::isfinite(ratio) || ratio >= static_cast<double>(kMaxSlots) + 0.5) {
+    fail("slot_s", "N = round(horizon_s / slot_s) = " + num(std::round(ratio)) + " exceeds the cap of " +
+                       std::to_string(kMaxSlots) +
+                       " slots; increase slot_s or shorten horizon_s");
+  }
+  const int n = s.slots();
+  if (n < 2) {
+    fail("slot_s", "N = round(horizon_s / slot_s) must be >= 2 slots (got N = " + std::to_string(n) +
+                       " from horizon_s " + num(s.horizon_s) + " and slot_s " + num(s.slot_s) +
+                       "); decrease slot_s or lengthen horizon_s");
+  }
+  if (!std::isfinite(s.step_m())) fail("max_speed_mps", "max_speed_mps * slot_s must be finite");
+
+  // Endpoints: finite, and reachable. The mobility chain start -> q1 .. qN -> end has N+1 moves of
+  // at most V = max_speed_mps * slot_s each.
+  if (s.start) require_finite("start", *s.start);
+  if (s.end) require_finite("end", *s.end);
+  if (s.start && s.end) {
+    const double dist = (*s.end - *s.start).norm();
+    const double reach = (n + 1) * s.step_m();
+    if (dist > reach * (1.0 + 1e-12)) {
+      fail("start/end", "horizontal distance " + num(dist) + " m exceeds the reach (N+1) * max_speed_mps * slot_s = " +
+                            num(reach) + " m; lengthen horizon_s, raise max_speed_mps or move start/end closer");
+    }
+  }
+
+  // Power and channel.
+  require_range("source_power_dbm", s.source_power_dbm, -100.0, 60.0, "dBm");
+  require_range("relay_power_dbm", s.relay_power_dbm, -100.0, 60.0, "dBm");
+  require_range("ref_snr_db", s.ref_snr_db, 0.0, 200.0, "dB");
+  if (s.bandwidth_hz) require_positive("bandwidth_hz", *s.bandwidth_hz);
+
+  validate_airspace(s);
+  validate_family_keys(s);
+}
+
+void validate_airspace(const Scenario& s) {
+  if (static_cast<int>(s.no_fly_zones.size()) > kMaxNoFlyZones) {
+    fail("no_fly_zones", "at most " + std::to_string(kMaxNoFlyZones) + " zones (got " +
+                             std::to_string(s.no_fly_zones.size()) + ")");
+  }
+  for (size_t i = 0; i < s.no_fly_zones.size(); ++i)
+    validate_zone(s.no_fly_zones[i], "no_fly_zones[" + std::to_string(i) + "]");
+  if (!std::isfinite(s.clearance_m) || s.clearance_m < 0.0)
+    fail("clearance_m", "must be a finite number >= 0 (got " + num(s.clearance_m) + ")");
+  if (s.flight_area) validate_flight_area(*s.flight_area, "flight_area");
+  // A fixed endpoint must be a place the UAV may be.
+  auto check_endpoint = [&](const char* name, const std::optional<Vec2>& point) {
+    if (!point) return;
+    if (s.flight_area && !s.flight_area->contains(*point))
+      fail(name, vec(*point) + " lies outside flight_area");
+    for (size_t i = 0; i < s.no_fly_zones.size(); ++i) {
+      if (penetration_m(s.no_fly_zones[i], *point, s.clearance_m) > 0.0)
+        fail(name, vec(*point) + " lies inside no_fly_zones[" + std::to_string(i) + "] (inflated by clearance_m " +
+                       num(s.clearance_m) + ")");
+    }
+  };
+  check_endpoint("start", s.start);
+  check_endpoint("end", s.end);
+}
+
+}  // namespace uav_relay_planner

@@ -1,0 +1,251 @@
+#include "uav_relay_planner/search/plan_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/problems/joint_problem.h"
+#include "uav_relay_planner/problems/power_problem.h"
+#include "uav_relay_planner/problems/trajectory_problem.h"
+
+namespace uav_relay_planner {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const char* stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::kPower: return "power";
+    case Stage::kTrajectory: return "trajectory";
+    case Stage::kJoint: return "joint";
+  }
+  return "unknown";
+}
+
+struct Candidate {
+  Plan plan;
+  nlp::NlpResult nlp;
+  bool inexact = false;  // solved to a looser tolerance than ipopt_tolerance
+};
+
+// `warm` holds the previous solution of the same stage; its multipliers seed Ipopt when the
+// layout is unchanged (same active slots), which cuts the iterations of late SCP/DC steps.
+//
+// Inexact steps. Far from convergence the linearisation moves a lot between steps and a tight
+// solve is wasted, so a step whose expected gain is G (the stage's last relative gain times the
+// current average secrecy rate, in the objective's units) is solved to the Ipopt tolerance
+//   clamp(factor * G / m, ipopt_tolerance, kLooseTolerance),   m = rows + variables,
+// with factor = kInexactFactor first. An interior point stopped at tolerance tol keeps a duality
+// gap of order m * tol (every complementarity product ~ tol), so a loose step can end below its
+// start (the gap outweighs the gain); such a step is solved again with factor = kRetryFactor
+// (gap of the order of the gain). As the gains shrink the tolerance tightens towards
+// ipopt_tolerance. Measured on the paper scenario (AO, mu_strategy monotone), Ipopt iterations with
+// ipopt_tolerance for every step -> inexact: N = 200: 644 -> 210, N = 800: 672 -> 338; the final
+// rate was equal or higher at every N from 100 to 3200. Without the m in the tolerance, every
+// power step from outer iteration 8 on at N = 3200 was feasible but worse than its start.
+constexpr double kInexactFactor = 20.0;
+constexpr double kRetryFactor = 1.0;
+constexpr double kLooseTolerance = 1e-4;
+
+template <typename Subproblem, typename... Extra>
+Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::IpoptOptions options,
+                           double expected_gain, double factor, nlp::NlpIterate& warm, const Extra&... extra) {
+  const Subproblem sub(scenario, current, extra...);
+  Candidate c;
+  if (expected_gain >= 0.0) {
+    const double floor = options.tolerance;
+    const double m = sub.problem().num_rows() + sub.problem().num_variables();
+    options.tolerance = std::clamp(factor * expected_gain / m, floor, std::max(floor, kLooseTolerance));
+    c.inexact = options.tolerance > floor;
+  }
+  const bool same_layout = warm.x.size() == static_cast<size_t>(sub.problem().num_variables()) &&
+                           warm.lambda.size() == static_cast<size_t>(sub.problem().num_rows());
+  options.warm_start = options.warm_start && same_layout;
+  c.nlp = nlp::solve(sub.problem(), options, options.warm_start ? &warm : nullptr);
+  if (c.nlp.usable()) warm = c.nlp.solution;
+  c.plan = sub.to_plan(c.nlp.solution.x);
+  return c;
+}
+
+int stage_index(Stage stage) { return stage == Stage::kPower ? 0 : stage == Stage::kTrajectory ? 1 : 2; }
+
+}  // namespace
+
+PlanSearch::PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress)
+    : scenario_(scenario), options_(options), progress_(progress), started_(std::chrono::steady_clock::now()) {}
+
+double PlanSearch::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+bool PlanSearch::out_of_time() const {
+  return cancelled_ || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
+}
+
+nlp::IpoptOptions PlanSearch::ipopt_options() const {
+  nlp::IpoptOptions o;
+  o.max_iterations = options_.ipopt_max_iterations;
+  o.tolerance = options_.ipopt_tolerance;
+  o.print_level = options_.ipopt_print_level;
+  o.warm_start = options_.warm_start;
+  if (options_.time_limit_s > 0.0) {
+    o.should_stop = [this] { return out_of_time(); };
+  }
+  return o;
+}
+
+void PlanSearch::record(const std::string& stage, int outer, int inner, int ipopt_iterations) {
+  IterateRecord r;
+  r.outer = outer;
+  r.inner = inner;
+  r.stage = stage;
+  r.secrecy_rate_bits_per_hz = evaluation_.secrecy_rate_bits_per_hz;
+  r.avg_secrecy_rate_bps_hz = evaluation_.avg_secrecy_rate_bps_hz;
+  r.max_violation = evaluation_.max_violation;
+  r.feasible = evaluation_.feasible;
+  r.ipopt_iterations = ipopt_iterations;
+  r.elapsed_s = elapsed_s();
+  result_.history.push_back(r);
+  if (options_.keep_iterate_plans) result_.iterate_plans.push_back(plan_);
+  result_.ipopt_iterations += ipopt_iterations;
+  if (progress_ && !progress_(r)) cancelled_ = true;
+}
+
+void PlanSearch::start(const Plan& initial) {
+  plan_ = initial;
+  evaluation_ = evaluate(scenario_, plan_);
+  record("initial", 0, 0, 0);
+}
+
+bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const {
+  try {
+    candidate_eval = evaluate(scenario_, candidate);
+  } catch (const InputError&) {  // NaN from a failed solve
+    return false;
+  }
+  if (!candidate_eval.feasible) return false;
+  return !evaluation_.feasible || candidate_eval.secrecy_rate_bits_per_hz >= evaluation_.secrecy_rate_bits_per_hz;
+}
+
+// Ipopt's own tolerance leaves the joint solution's causality violated by ~1e-6 relative:
+// scaling the relay power down by the least factor that restores it loses almost no rate.
+void PlanSearch::make_joint_candidate_feasible(Plan& candidate) const {
+  try {
+    if (!evaluate(scenario_, candidate).feasible) scale_relay_power_to_feasible(scenario_, candidate);
+  } catch (const InputError&) {  // non-finite values: accept() rejects the candidate
+  }
+}
+
+bool PlanSearch::restore_feasibility(int outer) {
+  scale_relay_power_to_feasible(scenario_, plan_);
+  evaluation_ = evaluate(scenario_, plan_);
+  record("restore", outer, 0, 0);
+  return evaluation_.feasible;
+}
+
+StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
+  if (out_of_time()) return StepOutcome::kStopped;
+  // A DC step keeps feasibility only from a feasible point (its tangents are exact there), so
+  // the power stage starts by scaling the relay power down; the paper's SCP starts as it is.
+  if (stage == Stage::kPower && !evaluation_.feasible && !restore_feasibility(outer)) return StepOutcome::kFailed;
+  nlp::IpoptOptions options = ipopt_options();
+  // With MUMPS (not the default LDL^T), measured at N = 200: PORD factors the power step's KKT
+  // systems 4x faster than the automatic choice, which is better for the trajectory step at large N.
+  if (stage == Stage::kPower && options.linear_solver == "mumps") options.mumps_pivot_order = 4;
+  const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_secrecy_rate_bps_hz);
+  auto solve = [&](double factor) {
+    switch (stage) {
+      case Stage::kPower:
+        return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
+      case Stage::kTrajectory:
+        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm_[1]);
+      case Stage::kJoint: break;
+    }
+    // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash, the settings
+    // it was tuned with.
+    options.convex = false;
+    options.warm_start = false;
+    options.mu_strategy = "adaptive";
+    options.max_iterations = 3 * options.max_iterations;
+    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, options, -1.0, factor, warm_[2]);
+    make_joint_candidate_feasible(joint.plan);
+    return joint;
+  };
+  Candidate c = solve(kInexactFactor);
+  Evaluation candidate_eval;
+  bool accepted = accept(c.plan, candidate_eval);
+  if (!accepted && c.inexact && c.nlp.usable() && candidate_eval.feasible && evaluation_.feasible) {
+    // The loose step ended below its start: its duality gap outweighed the gain. Once more, tighter.
+    result_.ipopt_iterations += c.nlp.iterations;
+    c = solve(kRetryFactor);
+    accepted = accept(c.plan, candidate_eval);
+  }
+  if (!accepted) {
+    result_.ipopt_iterations += c.nlp.iterations;
+    if (c.nlp.status == nlp::NlpStatus::kStopped) return StepOutcome::kStopped;
+    last_failure_ = std::string(stage_name(stage)) + " subproblem at outer iteration " + std::to_string(outer) +
+                    ": Ipopt " + nlp::to_string(c.nlp.status) + " after " + std::to_string(c.nlp.iterations) +
+                    " iterations, candidate " + (candidate_eval.feasible ? "not better" : "infeasible (" + candidate_eval.violations.worst() + ")");
+    // From an infeasible start a subproblem may be unsolvable: make the start feasible and go on.
+    if (!evaluation_.feasible) return restore_feasibility(outer) ? StepOutcome::kImproved : StepOutcome::kFailed;
+    // From a feasible plan a failed subproblem only means this stage cannot improve it further;
+    // the plan stays, and the failure is reported in the result's message.
+    if (!c.nlp.usable()) ++failed_subproblems_;
+    return StepOutcome::kStalled;
+  }
+  const bool was_feasible = evaluation_.feasible;
+  const double before = evaluation_.secrecy_rate_bits_per_hz;
+  plan_ = std::move(c.plan);
+  evaluation_ = std::move(candidate_eval);
+  record(stage_name(stage), outer, inner, c.nlp.iterations);
+  if (cancelled_) return StepOutcome::kStopped;
+  const double gain = evaluation_.secrecy_rate_bits_per_hz - before;
+  last_gain_[stage_index(stage)] = was_feasible ? gain / std::max(std::abs(before), 1e-9) : kInf;
+  if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
+    return StepOutcome::kImproved;
+  return StepOutcome::kStalled;
+}
+
+StepOutcome PlanSearch::run_stage(Stage stage, int outer, int max_steps) {
+  StepOutcome outcome = StepOutcome::kStalled;
+  for (int inner = 1; inner <= max_steps; ++inner) {
+    outcome = step(stage, outer, inner);
+    if (outcome != StepOutcome::kImproved) break;
+  }
+  return outcome;
+}
+
+SolveResult PlanSearch::finish(StepOutcome outcome, bool hit_cap, const std::string& prefix) {
+  const std::string lead = prefix.empty() ? "" : prefix + "; ";
+  switch (outcome) {
+    case StepOutcome::kStopped:
+      return cancelled_ ? finish(SolveStatus::kCancelled, lead + "cancelled; best feasible plan returned")
+                        : finish(SolveStatus::kTimeLimit, lead + "time limit reached; best feasible plan returned");
+    case StepOutcome::kFailed:
+      return finish(SolveStatus::kSolverFailure, lead + "no feasible plan could be reached");
+    default:
+      break;
+  }
+  if (hit_cap) return finish(SolveStatus::kMaxIterations, lead + "iteration cap reached; best feasible plan returned");
+  return finish(SolveStatus::kConverged, lead + "converged");
+}
+
+SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
+  if (!evaluation_.feasible) {
+    status = SolveStatus::kInfeasible;
+  }
+  result_.plan = plan_;
+  result_.evaluation = evaluation_;
+  result_.status = status;
+  result_.message = message;
+  if (failed_subproblems_ > 0)
+    result_.message += "; " + std::to_string(failed_subproblems_) + " subproblem(s) failed, last: " + last_failure_;
+  result_.solve_time_s = elapsed_s();
+  result_.iterations = 0;
+  for (const IterateRecord& r : result_.history) result_.iterations = std::max(result_.iterations, r.outer);
+  return result_;
+}
+
+}  // namespace uav_relay_planner

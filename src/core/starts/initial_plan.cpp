@@ -1,0 +1,96 @@
+#include "uav_relay_planner/starts/initial_plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "uav_relay_planner/starts/baseline_plans.h"
+
+namespace uav_relay_planner {
+
+Plan straight_line_trajectory(const Scenario& scenario) {
+  const int slots = scenario.slots();
+  const int fixed_ends = (scenario.start ? 1 : 0) + (scenario.end ? 1 : 0);
+  const int moves = scenario.moves();
+  Vec2 from = scenario.start.value_or(Vec2(scenario.alice.x(), scenario.alice.y()));
+  Vec2 to = scenario.end.value_or(Vec2(scenario.bob.x(), scenario.bob.y()));
+  const double reach = moves * scenario.step_m();
+  const double length = (to - from).norm();
+  if (length > reach && fixed_ends < 2) {  // validated reachable when both ends are fixed
+    const Vec2 middle = 0.5 * (from + to), half = 0.5 * (to - from) * (reach / length);
+    if (!scenario.start) from = scenario.end ? Vec2(to - 2.0 * half) : Vec2(middle - half);
+    if (!scenario.end) to = scenario.start ? Vec2(from + 2.0 * half) : Vec2(middle + half);
+  }
+  Plan plan = hover_plan(slots, from);
+  const int offset = scenario.start ? 1 : 0;
+  for (int n = 0; n < slots; ++n) plan.set_position(n, from + (to - from) * (double(n + offset) / moves));
+  return plan;
+}
+
+void set_equal_power(const Scenario& scenario, Plan& plan) {
+  const int slots = plan.slots();
+  const double share = double(slots) / (slots - 1);
+  for (int n = 0; n < slots; ++n) {
+    plan.source_power_w[n] = n + 1 < slots ? share * scenario.source_budget_w() : 0.0;
+    plan.relay_power_w[n] = n > 0 ? share * scenario.relay_budget_w() : 0.0;
+  }
+}
+
+Plan initial_plan(const Scenario& scenario) {
+  Plan plan = straight_line_trajectory(scenario);
+  set_equal_power(scenario, plan);
+  return plan;
+}
+
+std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Vec2>& waypoints) {
+  std::vector<Vec2> path;
+  if (scenario.start) path.push_back(*scenario.start);
+  path.insert(path.end(), waypoints.begin(), waypoints.end());
+  if (scenario.end) path.push_back(*scenario.end);
+  if (path.empty()) return std::nullopt;
+  const int slots = scenario.slots();
+  const int moves = scenario.moves();
+  std::vector<double> at(path.size(), 0.0);  // arc length at each vertex
+  for (size_t i = 1; i < path.size(); ++i) at[i] = at[i - 1] + (path[i] - path[i - 1]).norm();
+  const double length = at.back();
+  if (length > moves * scenario.step_m() * (1.0 - 1e-9)) return std::nullopt;
+  Plan plan = hover_plan(slots, path.front());
+  size_t segment = 0;
+  for (int n = 0; n < slots; ++n) {
+    const double s = moves > 0 ? length * double(n + (scenario.start ? 1 : 0)) / moves : 0.0;
+    while (segment + 2 < path.size() && at[segment + 1] < s) ++segment;
+    const double span = at[segment + 1 < path.size() ? segment + 1 : segment] - at[segment];
+    const double f = span > 0.0 ? std::clamp((s - at[segment]) / span, 0.0, 1.0) : 0.0;
+    const Vec2 to = segment + 1 < path.size() ? path[segment + 1] : path[segment];
+    plan.set_position(n, path[segment] + f * (to - path[segment]));
+  }
+  set_equal_power(scenario, plan);
+  return plan;
+}
+
+std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
+  std::vector<Plan> plans{initial_plan(scenario)};
+  const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
+  auto add = [&](std::optional<Plan> plan) {
+    if (plan && static_cast<int>(plans.size()) < count) plans.push_back(std::move(*plan));
+  };
+  if (scenario.start || scenario.end) add(polyline_plan(scenario, {alice, bob}));
+  if (!scenario.start && !scenario.end) {
+    // Hovering at the best static point: AO from there never ends below the static relay, and it
+    // rescues short horizons where the shrunk Alice -> Bob segment passes over Eve.
+    add(static_initial_plan(scenario, find_static_point(scenario).point));
+    // Offset the Alice -> Bob sweep to the side of the axis away from the eavesdroppers' mean.
+    Vec2 eve_mean = Vec2::Zero();
+    for (const Vec3& eve : scenario.eves) eve_mean += Vec2(eve.x(), eve.y()) / double(scenario.eves.size());
+    const Vec2 axis = (bob - alice).normalized();
+    Vec2 normal(-axis.y(), axis.x());
+    if (normal.dot(eve_mean - alice) > 0.0) normal = -normal;
+    const double offset = 0.25 * (bob - alice).norm();
+    add(polyline_plan(scenario, {alice + offset * normal, bob + offset * normal}));
+    add(polyline_plan(scenario, {alice, 0.5 * (alice + bob) + offset * normal, bob}));
+    const FerryTimeline ferry = best_ferry_timeline(scenario);
+    if (ferry.fits()) add(ferry_initial_plan(scenario, ferry));
+  }
+  return plans;
+}
+
+}  // namespace uav_relay_planner
