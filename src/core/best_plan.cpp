@@ -56,6 +56,7 @@ class Portfolio {
     if (!r.evaluation.feasible) return;
     if (r.status == SolveStatus::kInfeasible) r.status = SolveStatus::kConverged;
     if (!have() || r.evaluation.secrecy_rate_bits_per_hz > best_rate()) {
+      record(name, r);
       best_ = std::move(r);
       winner_ = name;
     }
@@ -71,6 +72,9 @@ class Portfolio {
 
   SolveResult finish() {
     SolveResult r = best_;
+    r.history = history_;
+    r.iterate_plans = iterate_plans_;
+    r.iterations = history_.empty() ? 0 : history_.back().outer;
     r.ipopt_iterations = ipopt_iterations_;
     r.solve_time_s = elapsed_s();
     if (!have()) return r;
@@ -85,10 +89,34 @@ class Portfolio {
  private:
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
 
+  // The history: the first feasible member's own (AO's: from its initial plan), then one row per
+  // member that raised the best, numbered as further outer iterations.
+  void record(const std::string& name, const SolveResult& r) {
+    if (history_.empty() && !r.history.empty()) {
+      history_ = r.history;
+      iterate_plans_ = r.iterate_plans;
+      for (IterateRecord& row : history_) row.elapsed_s = std::min(row.elapsed_s, elapsed_s());
+      return;
+    }
+    IterateRecord row;
+    row.outer = history_.empty() ? 0 : history_.back().outer + 1;
+    row.stage = name;
+    row.secrecy_rate_bits_per_hz = r.evaluation.secrecy_rate_bits_per_hz;
+    row.avg_secrecy_rate_bps_hz = r.evaluation.avg_secrecy_rate_bps_hz;
+    row.max_violation = r.evaluation.max_violation;
+    row.feasible = r.evaluation.feasible;
+    row.ipopt_iterations = r.ipopt_iterations;
+    row.elapsed_s = elapsed_s();
+    history_.push_back(row);
+    if (options_.keep_iterate_plans) iterate_plans_.push_back(r.plan);
+  }
+
   const Scenario& scenario_;
   PlannerOptions options_;
   Clock::time_point began_;
   SolveResult best_;
+  std::vector<IterateRecord> history_;
+  std::vector<Plan> iterate_plans_;
   std::string winner_, log_;
   int ipopt_iterations_ = 0;
   bool cancelled_ = false, timed_out_ = false;

@@ -59,7 +59,7 @@ class ReadmeExample(unittest.TestCase):
         self.assertIs(res["success"], True, res.get("message"))
         plan = res["plan"]
         self.assertIs(plan["feasible"], True)
-        self.assertEqual(plan["mode"], "ao")
+        self.assertEqual(plan["mode"], "best")  # the default mode
         self.assertEqual(len(plan["positions"]), 25)  # 100 s in slots of 4 s
         self.assertEqual(len(plan["relay_power_w"]), 25)
         self.assertEqual(plan["positions"][0]["z"], 100.0)
