@@ -188,14 +188,15 @@ TEST(FreeEndpointZones, NoPathFitsButHoveringIsStillAPlan) {
 
 // ----- metamorphic relations (fast subset of scripts/campaign) -------------------------------
 
-// Seeded random scenarios (0.5-3 km, 1-3 eves, fixed or free endpoints, budgets 0-30 dBm, here
-// 60-80 slots): +10 dB budgets, 1.5x speed and +20 dB SNR never lower the default mode's rate;
-// it is at least 0, the static relay, the ferry and its own plan with the overheard relay silenced.
+// Seeded random scenarios (0.5-3 km, 1-3 eves, fixed or free endpoints, budgets 0-30 dBm, 60-150
+// slots): +10 dB budgets, 1.5x speed and +20 dB SNR never lower the default mode's rate; it is at
+// least 0, the static relay, the ferry and its own plan with the overheard relay silenced. Seeds 8
+// and 13 are two that AO (the old default) breaks in `scripts/campaign 20 --mode ao`: +20 dB
+// ref_snr_db gave 0.503 instead of at least 1.222 (seed 8), and silencing its overheard relay slots
+// raised its plan from 1.7224 to 1.7252 (seed 13).
 TEST(Metamorphic, DefaultModeKeepsEveryRelationOnSeededScenarios) {
-  urp::RandomScenarioOptions small;
-  small.max_slots = 80;
-  for (unsigned seed : {1u, 2u, 3u}) {
-    const urp::Scenario s = urp::random_scenario(seed, small);
+  for (unsigned seed : {8u, 13u}) {
+    const urp::Scenario s = urp::random_scenario(seed);
     const urp::RelationReport report = urp::check_relations(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
     EXPECT_EQ(report.failures(), "") << "seed " << seed << " (N = " << s.slots() << ", "
                                      << (s.start ? "fixed" : "free") << " endpoints)";
