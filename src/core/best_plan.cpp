@@ -19,6 +19,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Lowest ref_snr_db validate(Scenario) accepts: continuation rungs stop there.
+constexpr double kMinRefSnrDb = 0.0;
+
 // The best feasible plan seen so far and a log of what each candidate gave.
 class Portfolio {
  public:
@@ -60,6 +63,12 @@ class Portfolio {
       best_ = std::move(r);
       winner_ = name;
     }
+  }
+  // Notes a member's cancellation or time-out without offering its plan (a plan of another scenario).
+  void note(const SolveResult& r) {
+    ipopt_iterations_ += r.ipopt_iterations;
+    if (r.status == SolveStatus::kCancelled) cancelled_ = true;
+    if (r.status == SolveStatus::kTimeLimit) timed_out_ = true;
   }
   // Offers a plan that no solver produced (a candidate built in closed form).
   void offer_plan(const std::string& name, const Plan& plan) {
@@ -196,17 +205,18 @@ SolveResult polish(const Scenario& scenario, const PlannerOptions& options, cons
 void continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
   std::optional<Plan> carried;  // the last rung's plan, as a plan of the current rung
   for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
+    if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
     SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, progress)
                             : plan_relay(rung, portfolio.remaining(), PlanMode::kAlternating, progress);
     if (k == 0) {
       if (carried) portfolio.offer_plan("carried", *carried);
       portfolio.offer("continuation", std::move(r));
-    } else if (r.success()) {
-      carried = raised(r.plan, kContinuationStepDb);
-    } else if (carried) {
-      carried = raised(*carried, kContinuationStepDb);
+      break;
     }
+    portfolio.note(r);
+    if (r.success()) carried = raised(r.plan, kContinuationStepDb);
+    else if (carried) carried = raised(*carried, kContinuationStepDb);
   }
 }
 
@@ -238,6 +248,7 @@ void mesh_continuation(const Scenario& scenario, Portfolio& portfolio, const Pro
   Portfolio coarse_portfolio(*coarse, portfolio.remaining());
   portfolio_on_mesh(*coarse, coarse_portfolio, progress, nullptr);
   const SolveResult coarse_best = coarse_portfolio.finish();
+  portfolio.note(coarse_best);
   if (!coarse_best.success()) return;
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
   if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);

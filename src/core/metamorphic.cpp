@@ -68,16 +68,25 @@ RelationReport check_relations(const Scenario& scenario, const PlannerOptions& o
   if (base.success())
     add("base >= relay silenced where overheard", r0,
         evaluate(scenario, silence_overheard_relay(scenario, base.plan)).avg_secrecy_rate_bps_hz);
+  // A variant outside the valid input range (validate) is not checked.
+  auto variant = [&](const std::string& name, const Scenario& s) {
+    try {
+      validate(s);
+    } catch (const InputError&) {
+      return;
+    }
+    add(name, rate(plan_relay(s, options, mode)), r0);
+  };
   Scenario more_budget = scenario;
   more_budget.source_power_dbm += 10.0;
   more_budget.relay_power_dbm += 10.0;
-  add("budgets+10dB >= base", rate(plan_relay(more_budget, options, mode)), r0);
+  variant("budgets+10dB >= base", more_budget);
   Scenario faster = scenario;
   faster.max_speed_mps *= 1.5;
-  add("speed x1.5 >= base", rate(plan_relay(faster, options, mode)), r0);
+  variant("speed x1.5 >= base", faster);
   Scenario more_snr = scenario;
   more_snr.ref_snr_db += 20.0;
-  add("ref_snr+20dB >= base", rate(plan_relay(more_snr, options, mode)), r0);
+  variant("ref_snr+20dB >= base", more_snr);
   if (!scenario.start && !scenario.end) {
     add("base >= static", r0, rate(plan_relay(scenario, options, PlanMode::kStatic)));
     add("base >= ferry", r0, rate(plan_relay(scenario, options, PlanMode::kFerry)));

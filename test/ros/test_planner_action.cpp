@@ -45,12 +45,16 @@ struct Feedbacks {
 
 }  // namespace
 
-// One feedback per iterate of the history (so at least one per AO iteration), in order.
+// One feedback per iterate of the history (so at least one per AO iteration), in order. Mode ao:
+// the default mode (best) sends feedback for the iterates of every portfolio member, while its
+// history keeps AO's rows and one row per member that raised the best.
 TEST(PlannerAction, FeedbackForEveryIterate) {
   Client client(kAction, true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   Feedbacks fbs;
-  client.sendGoal(paper_goal(4.0), Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+  urp::PlanRelayGoal goal = paper_goal(4.0);
+  goal.mode = "ao";
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                   [&](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
   ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
   EXPECT_EQ(client.getState(), SimpleClientGoalState::SUCCEEDED);
