@@ -63,7 +63,7 @@ TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
 TEST(BestPlan, NeverReturnsANegativeSecrecyRate) {
   urp::Scenario s;
   s.eves = {urp::Vec3(2000.0, 0.0, 50.0)};
-  s.slot_s = 1.0;
+  s.slot_s = 2.0;
   for (double snr_db : {80.0, 200.0}) {
     s.ref_snr_db = snr_db;
     const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
