@@ -24,6 +24,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Lowest ref_snr_db validate(Scenario) accepts: continuation rungs stop there.
+constexpr double kMinRefSnrDb = 0.0;
+
 // The best feasible plan seen so far and a log of what each candidate gave.
 class Portfolio {
  public:
@@ -61,9 +64,16 @@ class Portfolio {
     if (!r.evaluation.feasible) return;
     if (r.status == SolveStatus::kInfeasible) r.status = SolveStatus::kConverged;
     if (!have() || r.evaluation.secrecy_rate_bits_per_hz > best_rate()) {
+      record(name, r);
       best_ = std::move(r);
       winner_ = name;
     }
+  }
+  // Notes a member's cancellation or time-out without offering its plan (a plan of another scenario).
+  void note(const SolveResult& r) {
+    ipopt_iterations_ += r.ipopt_iterations;
+    if (r.status == SolveStatus::kCancelled) cancelled_ = true;
+    if (r.status == SolveStatus::kTimeLimit) timed_out_ = true;
   }
   // Offers a plan that no solver produced (a candidate built in closed form).
   void offer_plan(const std::string& name, const Plan& plan) {
@@ -76,6 +86,9 @@ class Portfolio {
 
   SolveResult finish() {
     SolveResult r = best_;
+    r.history = history_;
+    r.iterate_plans = iterate_plans_;
+    r.iterations = history_.empty() ? 0 : history_.back().outer;
     r.ipopt_iterations = ipopt_iterations_;
     r.solve_time_s = elapsed_s();
     if (!have()) return r;
@@ -90,10 +103,34 @@ class Portfolio {
  private:
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
 
+  // The history: the first feasible member's own (AO's: from its initial plan), then one row per
+  // member that raised the best, numbered as further outer iterations.
+  void record(const std::string& name, const SolveResult& r) {
+    if (history_.empty() && !r.history.empty()) {
+      history_ = r.history;
+      iterate_plans_ = r.iterate_plans;
+      for (IterateRecord& row : history_) row.elapsed_s = std::min(row.elapsed_s, elapsed_s());
+      return;
+    }
+    IterateRecord row;
+    row.outer = history_.empty() ? 0 : history_.back().outer + 1;
+    row.stage = name;
+    row.secrecy_rate_bits_per_hz = r.evaluation.secrecy_rate_bits_per_hz;
+    row.avg_secrecy_rate_bps_hz = r.evaluation.avg_secrecy_rate_bps_hz;
+    row.max_violation = r.evaluation.max_violation;
+    row.feasible = r.evaluation.feasible;
+    row.ipopt_iterations = r.ipopt_iterations;
+    row.elapsed_s = elapsed_s();
+    history_.push_back(row);
+    if (options_.keep_iterate_plans) iterate_plans_.push_back(r.plan);
+  }
+
   const Scenario& scenario_;
   PlannerOptions options_;
   Clock::time_point began_;
   SolveResult best_;
+  std::vector<IterateRecord> history_;
+  std::vector<Plan> iterate_plans_;
   std::string winner_, log_;
   int ipopt_iterations_ = 0;
   bool cancelled_ = false, timed_out_ = false;
@@ -179,17 +216,18 @@ SolveResult ao_from_starts(const Scenario& scenario, const PlannerOptions& optio
 void continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
   std::optional<Plan> carried;  // the last rung's plan, as a plan of the current rung
   for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
+    if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
     SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, progress)
                             : ao_from_starts(rung, portfolio.remaining(), progress);
     if (k == 0) {
       if (carried) portfolio.offer_plan("carried", *carried);
       portfolio.offer("continuation", std::move(r));
-    } else if (r.success()) {
-      carried = raised(r.plan, kContinuationStepDb);
-    } else if (carried) {
-      carried = raised(*carried, kContinuationStepDb);
+      break;
     }
+    portfolio.note(r);
+    if (r.success()) carried = raised(r.plan, kContinuationStepDb);
+    else if (carried) carried = raised(*carried, kContinuationStepDb);
   }
 }
 
@@ -221,6 +259,7 @@ void mesh_continuation(const Scenario& scenario, Portfolio& portfolio, const Pro
   Portfolio coarse_portfolio(*coarse, portfolio.remaining());
   portfolio_on_mesh(*coarse, coarse_portfolio, progress, nullptr);
   const SolveResult coarse_best = coarse_portfolio.finish();
+  portfolio.note(coarse_best);
   if (!coarse_best.success()) return;
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
   if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);
