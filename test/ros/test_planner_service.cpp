@@ -87,7 +87,7 @@ TEST(PlannerService, PaperScenarioMatchesTheCore) {
     urp::PlannerOptions o;
     urp::load_scenario_file(paper_yaml(), s, o);
     if (kPaperOuterIterations > 0) o.max_outer_iterations = kPaperOuterIterations;
-    return urp::plan_relay(s, o, urp::kDefaultPlanMode);
+    return urp::plan_relay(s, o, urp::default_plan_mode());
   });
   urp::PlanRelay::Request req = paper_nodes();
   req.max_outer_iterations = kPaperOuterIterations;  // 0 = the node's default
@@ -95,7 +95,7 @@ TEST(PlannerService, PaperScenarioMatchesTheCore) {
   const urp::SolveResult expected = core.get();
   ASSERT_TRUE(expected.success());
   EXPECT_TRUE(res.success) << res.message;
-  EXPECT_EQ(res.plan.mode, urp::to_string(urp::kDefaultPlanMode));
+  EXPECT_EQ(res.plan.mode, urp::to_string(urp::default_plan_mode()));
   EXPECT_EQ(res.plan.positions.size(), 200u);
   EXPECT_EQ(res.plan.header.frame_id, "world");
   EXPECT_TRUE(res.plan.fixed_start && res.plan.fixed_end);
@@ -245,7 +245,7 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   s.slot_s = 2.0;
   s.no_fly_zones = zoned.no_fly_zones;
   s.clearance_m = zoned.clearance_m;
-  expect_same_plan(res.plan, urp::plan_relay(s, opts, urp::kDefaultPlanMode), "zones");
+  expect_same_plan(res.plan, urp::plan_relay(s, opts, urp::default_plan_mode()), "zones");
 
   ros::NodeHandle nh;
   auto markers =
