@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "uav_relay_planner/format.h"
+#include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/ros/conversions.h"
-#include "uav_relay_planner/splice.h"
+#include "uav_relay_planner/replan/splice.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {

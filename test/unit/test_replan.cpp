@@ -9,12 +9,13 @@
 #include <string>
 
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/initial_plan.h"
-#include "uav_relay_planner/output_io.h"
-#include "uav_relay_planner/plan_csv.h"
+#include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/io/output_io.h"
+#include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario_io.h"
-#include "uav_relay_planner/splice.h"
+#include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/replan/splice.h"
+#include "uav_relay_planner/search/repair.h"
 
 namespace uav_relay_planner {
 namespace {

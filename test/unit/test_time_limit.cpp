@@ -9,7 +9,7 @@
 #include <string>
 
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 

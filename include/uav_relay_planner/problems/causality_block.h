@@ -11,15 +11,10 @@
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/problems/blocks.h"
 
 namespace uav_relay_planner {
-
-// sum(terms) + constant.
-struct Expression {
-  std::vector<nlp::Term> terms;
-  double constant = 0.0;
-};
 
 // With a carried headroom h (a mission under way, initial_state.h) the chain starts from it
 // instead of from zero, and slot 0 may send too: beta[0] <= h - outflow[0].

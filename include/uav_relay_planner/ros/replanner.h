@@ -16,7 +16,7 @@
 #include "uav_relay_planner/RelayState.h"
 #include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
