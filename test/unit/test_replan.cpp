@@ -132,7 +132,7 @@ TEST(Replan, ABudgetSpentBeforeTheSpliceStillKeepsTheOldPlan) {
   const Scenario rest = remaining_scenario(mission, old.plan, kept);
   const Evaluation kept_eval = evaluate(rest, slice(old.plan, kept, rest.slots()));
   EXPECT_TRUE(kept_eval.feasible) << kept_eval.violations.worst() << " " << kept_eval.max_violation;
-  EXPECT_NEAR(kept_eval.violations.source_budget, whole_old.violations.source_budget, 1e-12);
+  EXPECT_NEAR(kept_eval.violations.at("source_budget"), whole_old.violations.at("source_budget"), 1e-12);
   const ReplanResult r = replan(mission, old.plan, kept, options, PlanMode::kAlternating);
   ASSERT_TRUE(r.mission.success()) << r.mission.message;
   EXPECT_GE(r.mission.evaluation.secrecy_rate_bits_per_hz, whole_old.secrecy_rate_bits_per_hz - 1e-9) << r.chosen;
@@ -157,9 +157,9 @@ TEST(Replan, RemainingScenarioAgreesWithTheWholeMission) {
     // Overspend the relay after the splice: both judge the same chains, with the same scale.
     for (double& p : tail.relay_power_w) p *= 4.0;
     const Evaluation whole_over = evaluate(mission, join(old.plan, kept, tail)), part_over = evaluate(rest, tail);
-    EXPECT_GT(part_over.violations.causality_bob, 1e-3) << "kept " << kept;
-    EXPECT_NEAR(part_over.violations.causality_bob, whole_over.violations.causality_bob, 1e-12) << "kept " << kept;
-    EXPECT_NEAR(part_over.violations.causality_eve, whole_over.violations.causality_eve, 1e-12) << "kept " << kept;
+    EXPECT_GT(part_over.violations.at("causality_bob"), 1e-3) << "kept " << kept;
+    EXPECT_NEAR(part_over.violations.at("causality_bob"), whole_over.violations.at("causality_bob"), 1e-12) << "kept " << kept;
+    EXPECT_NEAR(part_over.violations.at("causality_eve"), whole_over.violations.at("causality_eve"), 1e-12) << "kept " << kept;
   }
 }
 
@@ -209,14 +209,14 @@ TEST(InitialState, EveInformationTightensTheEveChain) {
   const SolveResult planned_tight = plan_relay(tight, options, PlanMode::kAlternating);
   std::printf("[ state ] eve information 0 -> 200 of 200 bits/Hz received: the loose plan's causality_eve %.3g; "
               "relay power in slot 1 %.3g -> %.3g W; secrecy %.4f -> %.4f bits/Hz\n",
-              loose_plan_tight_state.violations.causality_eve, planned_loose.plan.relay_power_w[0],
+              loose_plan_tight_state.violations.at("causality_eve"), planned_loose.plan.relay_power_w[0],
               planned_tight.plan.relay_power_w[0], planned_loose.evaluation.secrecy_rate_bits_per_hz,
               planned_tight.evaluation.secrecy_rate_bits_per_hz);
   ASSERT_GT(planned_loose.plan.relay_power_w[0], 0.0) << "the loose plan does not use slot 1: nothing to tighten";
-  EXPECT_GT(loose_plan_tight_state.violations.causality_eve, kFeasibilityTolerance)
+  EXPECT_GT(loose_plan_tight_state.violations.at("causality_eve"), kFeasibilityTolerance)
       << "Eve's carried information did not tighten her chain";
   ASSERT_TRUE(planned_tight.success()) << planned_tight.message;
-  EXPECT_LE(planned_tight.evaluation.violations.causality_eve, kFeasibilityTolerance);
+  EXPECT_LE(planned_tight.evaluation.violations.at("causality_eve"), kFeasibilityTolerance);
   EXPECT_LE(planned_tight.evaluation.rate_eve[0], 1e-6 * 200.0) << "Eve overheard more than the relay holds";
   EXPECT_LT(planned_tight.evaluation.rate_bob[0], planned_loose.evaluation.rate_bob[0]);
 }
@@ -243,10 +243,10 @@ TEST(InitialState, MoreHeadroomNeverAddsACausalityViolation) {
     st.relay_buffer_bits_per_hz += (st.relay_received_bits_per_hz - st.relay_buffer_bits_per_hz) * u(rng);
     for (double& e : st.eve_information_bits_per_hz) e *= u(rng);
     const Evaluation after = evaluate(s, p);
-    ASSERT_LE(after.violations.causality_bob, before.violations.causality_bob + 1e-15) << "trial " << trial;
-    ASSERT_LE(after.violations.causality_eve, before.violations.causality_eve + 1e-15) << "trial " << trial;
-    if (after.violations.causality_bob + after.violations.causality_eve <
-        before.violations.causality_bob + before.violations.causality_eve)
+    ASSERT_LE(after.violations.at("causality_bob"), before.violations.at("causality_bob") + 1e-15) << "trial " << trial;
+    ASSERT_LE(after.violations.at("causality_eve"), before.violations.at("causality_eve") + 1e-15) << "trial " << trial;
+    if (after.violations.at("causality_bob") + after.violations.at("causality_eve") <
+        before.violations.at("causality_bob") + before.violations.at("causality_eve"))
       ++tightened;
   }
   EXPECT_GT(tightened, 20) << "the random states hardly ever touched a chain: the property was not exercised";
