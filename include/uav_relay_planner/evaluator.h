@@ -23,12 +23,13 @@ struct Violations {
   double relay_budget = 0.0;   // (sum pr - N Pr)+ / (N Pr)
   double nonnegativity = 0.0;  // max(-p)+ / P, also counts ps[N-1] != 0 and pr[0] != 0
   double causality_bob = 0.0;  // max_n (sum Rb - sum Rr)+ / scale
-  double causality_eve = 0.0;  // max_k,n (sum Re_k - sum Rr)+ / scale
+  double causality_eve = 0.0;  // max_k,n (sum Re_k - sum Rr)+ / scale, Re_k at its disk's worst case
   double no_fly = 0.0;         // deepest incursion into a zone (inflated by clearance) / V,
                                // over the slots and the straight flights start->q1..qN->end
   double flight_area = 0.0;    // farthest excursion out of the flight area / V
   double max() const;
   std::string worst() const;   // name of the largest family, e.g. "causality_eve"
+  std::vector<std::pair<const char*, double>> table() const;  // every family, in the order above
 };
 
 struct Evaluation {
@@ -39,11 +40,22 @@ struct Evaluation {
   double secrecy_rate_bits_per_hz = 0.0;  // Rs = sum_n (R_b - max_k R_e,k)
   double avg_secrecy_rate_bps_hz = 0.0;   // Rs / N
   double secrecy_bits = 0.0;               // avg * bandwidth * T, 0 without bandwidth
+  // The guarantee over the eves' uncertainty disks: in every slot each eve at its disk point
+  // nearest the UAV (eve_disk.h). It holds for any eves in the disks, even moving ones, and equals
+  // the nominal values above, number for number, when every radius is 0.
+  std::vector<std::vector<double>> rate_eve_guaranteed_each;  // [k][n] worst-case R_e,k[n]
+  std::vector<double> rate_eve_guaranteed;                    // max_k of those
+  double guaranteed_secrecy_rate_bits_per_hz = 0.0;           // sum_n (R_b - max_k worst R_e,k)
+  double avg_guaranteed_secrecy_rate_bps_hz = 0.0;            // the same / N
   Violations violations;
   double no_fly_violation_m = 0.0;       // deepest incursion into any zone [m], 0 when clear
   double max_violation = 0.0;
   bool feasible = false;
 };
+
+// The secrecy rate sum of a plan with the eves fixed at `eve_positions` (one per scenario eve):
+// what an eve that stays at one point sees. Used for the fixed-position worst case and Monte Carlo.
+double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::vector<Vec3>& eve_positions);
 
 // Throws InputError if the plan's shape does not match the scenario or holds non-finite values.
 Evaluation evaluate(const Scenario& scenario, const Plan& plan);

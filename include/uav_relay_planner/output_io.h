@@ -30,7 +30,8 @@ std::string format_history_csv(const SolveResult& result);
 
 // summary.json: a flat JSON object (plus a "violations" object) with the result, the status and
 // the scenario size. Non-finite numbers are written as null; secrecy_bits is null without a
-// bandwidth; initial_* are null without history.
+// bandwidth; initial_* are null without history. With any eve uncertainty it also holds
+// avg_guaranteed_secrecy_rate_bps_hz, guaranteed_secrecy_rate_bits_per_hz and eve_uncertainty_m.
 std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name);
 
 // Writes DIR/plan.csv, DIR/history.csv and DIR/summary.json, creating DIR if missing. Each file

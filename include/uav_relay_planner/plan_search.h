@@ -35,7 +35,7 @@ class PlanSearch {
   // Runs up to `max_steps` steps of one stage; returns the last outcome.
   StepOutcome run_stage(Stage stage, int outer, int max_steps);
   bool current_feasible() const { return evaluation_.feasible; }
-  double current_rate() const { return evaluation_.secrecy_rate_bits_per_hz; }
+  double current_rate() const { return evaluation_.guaranteed_secrecy_rate_bits_per_hz; }
   bool out_of_time() const;       // time limit reached or cancelled
   bool cancelled() const { return cancelled_; }
   SolveResult finish(SolveStatus status, const std::string& message);

@@ -17,6 +17,8 @@ using Vec3 = Eigen::Vector3d;
 constexpr int kMaxSlots = 20000;
 // Largest number of eavesdroppers we accept.
 constexpr int kMaxEves = 16;
+// Largest eve uncertainty radius we accept [m] (a disk wider than any mission is not an estimate).
+constexpr double kMaxEveUncertainty_m = 1e5;
 
 // Thrown for any invalid input; the message names the field and the rule broken.
 class InputError : public std::runtime_error {
@@ -28,6 +30,9 @@ struct Scenario {
   Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
   Vec3 bob{2000.0, 0.0, 0.0};            // legitimate receiver position [m]
   std::vector<Vec3> eves{{1000.0, 100.0, 0.0}};  // eavesdropper positions [m], at least one
+  // Per eve, the radius r of the horizontal disk around eves[k] (at its height) the eve may be
+  // anywhere in [m]; empty = every eve exactly known (r = 0), else one entry per eve.
+  std::vector<double> eve_uncertainty_m;
   double altitude_m = 100.0;             // fixed UAV flight altitude H [m]
   double horizon_s = 100.0;              // mission length T [s]
   double slot_s = 0.5;                   // slot length dt [s]; N = round(T/dt)
@@ -49,6 +54,8 @@ struct Scenario {
   double ref_snr() const;                // g0 (linear)
   double source_budget_w() const;        // Ps [W]
   double relay_budget_w() const;         // Pr [W]
+  double eve_radius_m(size_t k) const { return k < eve_uncertainty_m.size() ? eve_uncertainty_m[k] : 0.0; }
+  bool has_eve_uncertainty() const;      // some eve has r > 0
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 

@@ -4,7 +4,9 @@
 // default, which is the paper's Sec. V scenario, except start and end: an omitted endpoint is
 // free, like null):
 //   alice, bob: [x, y, z]            ground nodes [m]
-//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]
+//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]; an entry may instead be
+//         {position: [x, y, z], uncertainty_radius_m: r}: the eve is anywhere in the horizontal
+//         disk of radius r >= 0 around position, at its height
 //   altitude_m, horizon_s, slot_s, max_speed_mps
 //   start, end: [x, y] or null       UAV initial / final point [m]; null or omitted = free
 //   source_power_dbm, relay_power_dbm, ref_snr_db

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/eve_disk.h"
 
 namespace uav_relay_planner {
 
@@ -48,15 +49,18 @@ double Violations::max() const {
                    causality_eve, no_fly, flight_area});
 }
 
+std::vector<std::pair<const char*, double>> Violations::table() const {
+  return {{"mobility", mobility},           {"start", start},
+          {"end", end},                     {"source_budget", source_budget},
+          {"relay_budget", relay_budget},   {"nonnegativity", nonnegativity},
+          {"causality_bob", causality_bob}, {"causality_eve", causality_eve},
+          {"no_fly", no_fly},               {"flight_area", flight_area}};
+}
+
 std::string Violations::worst() const {
-  const std::pair<const char*, double> families[] = {
-      {"mobility", mobility},           {"start", start},
-      {"end", end},                     {"source_budget", source_budget},
-      {"relay_budget", relay_budget},   {"nonnegativity", nonnegativity},
-      {"causality_bob", causality_bob}, {"causality_eve", causality_eve},
-      {"no_fly", no_fly},               {"flight_area", flight_area}};
-  const auto* best = std::max_element(std::begin(families), std::end(families),
-                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+  const auto families = table();
+  const auto best = std::max_element(families.begin(), families.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
   return best->first;
 }
 
@@ -66,6 +70,22 @@ std::vector<Vec2> flown_path(const Scenario& scenario, const Plan& plan) {
   for (int n = 0; n < plan.slots(); ++n) path.push_back(plan.position(n));
   if (scenario.end) path.push_back(*scenario.end);
   return path;
+}
+
+double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::vector<Vec3>& eve_positions) {
+  const double g0 = scenario.ref_snr();
+  const GroundLink bob(scenario.bob, scenario.altitude_m);
+  std::vector<GroundLink> eves;
+  for (const Vec3& e : eve_positions) eves.emplace_back(e, scenario.altitude_m);
+  double total = 0.0;
+  for (int n = 0; n < plan.slots(); ++n) {
+    const Vec2 q = plan.position(n);
+    const double pr = std::max(0.0, plan.relay_power_w[n]);
+    double worst_eve = 0.0;
+    for (const GroundLink& eve : eves) worst_eve = std::max(worst_eve, link_rate(pr, g0, eve.distance_sq_m2(q)));
+    total += link_rate(pr, g0, bob.distance_sq_m2(q)) - worst_eve;
+  }
+  return total;
 }
 
 Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
@@ -81,6 +101,10 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   ev.rate_bob.assign(slots, 0.0);
   ev.rate_eve.assign(slots, 0.0);
   ev.rate_eve_each.assign(scenario.eves.size(), std::vector<double>(slots, 0.0));
+  ev.rate_eve_guaranteed.assign(slots, 0.0);
+  ev.rate_eve_guaranteed_each.assign(scenario.eves.size(), std::vector<double>(slots, 0.0));
+  std::vector<EveDisk> disks;
+  for (size_t k = 0; k < scenario.eves.size(); ++k) disks.emplace_back(scenario, k);
   // Negative powers are reported as violations; rates use the clipped value so logs stay defined.
   for (int n = 0; n < slots; ++n) {
     const Vec2 q = plan.position(n);
@@ -88,15 +112,20 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
     const double pr = std::max(0.0, plan.relay_power_w[n]);
     ev.rate_relay[n] = link_rate(ps, g0, alice.distance_sq_m2(q));
     ev.rate_bob[n] = link_rate(pr, g0, bob.distance_sq_m2(q));
-    double worst_eve = 0.0;
+    double worst_eve = 0.0, guaranteed_eve = 0.0;
     for (size_t k = 0; k < scenario.eves.size(); ++k) {
       const GroundLink eve(scenario.eves[k], scenario.altitude_m);
       ev.rate_eve_each[k][n] = link_rate(pr, g0, eve.distance_sq_m2(q));
       worst_eve = std::max(worst_eve, ev.rate_eve_each[k][n]);
+      ev.rate_eve_guaranteed_each[k][n] = link_rate(pr, g0, disks[k].worst_distance_sq_m2(q));
+      guaranteed_eve = std::max(guaranteed_eve, ev.rate_eve_guaranteed_each[k][n]);
     }
     ev.rate_eve[n] = worst_eve;
+    ev.rate_eve_guaranteed[n] = guaranteed_eve;
     ev.secrecy_rate_bits_per_hz += ev.rate_bob[n] - worst_eve;
+    ev.guaranteed_secrecy_rate_bits_per_hz += ev.rate_bob[n] - guaranteed_eve;
   }
+  ev.avg_guaranteed_secrecy_rate_bps_hz = ev.guaranteed_secrecy_rate_bits_per_hz / slots;
   ev.avg_secrecy_rate_bps_hz = ev.secrecy_rate_bits_per_hz / slots;
   if (scenario.bandwidth_hz)
     ev.secrecy_bits = ev.avg_secrecy_rate_bps_hz * *scenario.bandwidth_hz * scenario.horizon_s;
@@ -125,7 +154,7 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   for (int n = 0; n + 1 < slots; ++n) received_total += ev.rate_relay[n];
   const double scale = std::max(1.0, received_total);
   v.causality_bob = causality_violation(ev.rate_relay, ev.rate_bob, scale);
-  for (const auto& eve_rates : ev.rate_eve_each)
+  for (const auto& eve_rates : ev.rate_eve_guaranteed_each)
     v.causality_eve = std::max(v.causality_eve, causality_violation(ev.rate_relay, eve_rates, scale));
 
   if (scenario.has_airspace_limits()) {

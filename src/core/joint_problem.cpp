@@ -4,6 +4,7 @@
 #include <string>
 
 #include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/eve_disk.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace uav_relay_planner {
@@ -17,6 +18,20 @@ nlp::Term rate_term(int x, int y, int u, double weight, const Vec3& node, const 
   const double km2 = kMetresPerUnit * kMetresPerUnit;
   return nlp::joint_rate(x, y, u, weight, budget_w * s.ref_snr() / km2, link.vertical_sq_m2 / km2,
                          link.node_xy.x() / kMetresPerUnit, link.node_xy.y() / kMetresPerUnit);
+}
+
+// Width of the band outside an eve's disk where its worst-case distance is smoothed [m]: wide
+// enough for a smooth Hessian, narrow enough that the rate is exact a few metres out.
+constexpr double kDiskSmoothing_m = 5.0;
+
+// Eve k's worst-case rate: the exact nominal term when r = 0 (today's problem, unchanged), else
+// the smoothed distance to the disk point nearest the UAV (never above the exact worst case).
+nlp::Term eve_rate_term(int x, int y, int u, double weight, const Scenario& s, size_t k, double budget_w) {
+  if (s.eve_radius_m(k) <= 0.0) return rate_term(x, y, u, weight, s.eves[k], s, budget_w);
+  const EveDisk km = EveDisk(s, k).in_units(kMetresPerUnit);
+  const double km2 = kMetresPerUnit * kMetresPerUnit;
+  return nlp::disk_rate(x, y, u, weight, budget_w * s.ref_snr() / km2, km.vertical_sq_m2, km.center_xy.x(),
+                        km.center_xy.y(), km.radius_m, std::min(km.radius_m, kDiskSmoothing_m / kMetresPerUnit));
 }
 
 }  // namespace
@@ -57,16 +72,18 @@ void JointProblem::add_objective_and_rates() {
     inflow_rate[n] = link_rate(start_.source_power_w[n], s.ref_snr(),
                                GroundLink(s.alice, s.altitude_m).distance_sq_m2(start_.position(n)));
   }
-  auto receiver_rates = [&](const std::string& name, const Vec3& node, std::vector<double>& start_rate) {
+  // Receiver `eve` (-1 = Bob): v[n] >= its rate, and its causality chain.
+  auto receiver_rates = [&](const std::string& name, int eve, std::vector<double>& start_rate) {
+    const EveDisk receiver = eve < 0 ? EveDisk(s.bob, s.altitude_m, 0.0) : EveDisk(s, eve);
     std::vector<int> rate(slots_, -1);
     start_rate.assign(slots_, 0.0);
     problem_.begin_constraints(name + ".rate");
     for (int n = 1; n < slots_; ++n) {
-      start_rate[n] = link_rate(x0[relay_ + n - 1] * pr, s.ref_snr(),
-                                GroundLink(node, s.altitude_m).distance_sq_m2(start_.position(n)));
+      start_rate[n] = link_rate(x0[relay_ + n - 1] * pr, s.ref_snr(), receiver.worst_distance_sq_m2(start_.position(n)));
       rate[n] = problem_.add_variables(name + ".rate", 1, 0.0, nlp::kInf, start_rate[n]);
       nlp::Row row;
-      row.terms.push_back(rate_term(x_ + n, y_ + n, relay_ + n - 1, 1.0, node, s, pr));
+      row.terms.push_back(eve < 0 ? rate_term(x_ + n, y_ + n, relay_ + n - 1, 1.0, s.bob, s, pr)
+                                  : eve_rate_term(x_ + n, y_ + n, relay_ + n - 1, 1.0, s, eve, pr));
       row.terms.push_back(nlp::linear(rate[n], -1.0));
       row.upper = 0.0;
       problem_.add_row(std::move(row));
@@ -75,10 +92,11 @@ void JointProblem::add_objective_and_rates() {
     return rate;
   };
   std::vector<double> ignored;
-  receiver_rates("bob", s.bob, ignored);
+  receiver_rates("bob", -1, ignored);
   std::vector<std::vector<int>> eve_rate;
   std::vector<std::vector<double>> eve_start(s.eves.size());
-  for (size_t k = 0; k < s.eves.size(); ++k) eve_rate.push_back(receiver_rates("eve" + std::to_string(k), s.eves[k], eve_start[k]));
+  for (size_t k = 0; k < s.eves.size(); ++k)
+    eve_rate.push_back(receiver_rates("eve" + std::to_string(k), static_cast<int>(k), eve_start[k]));
 
   if (s.eves.size() > 1) problem_.begin_constraints("eve_max");
   for (int n = 1; n < slots_; ++n) {

@@ -24,7 +24,8 @@ int Term::arity() const {
     case TermKind::kSlackRate:
     case TermKind::kPowerRate: return 1;
     case TermKind::kSqDist: return 2;
-    case TermKind::kJointRate: return 3;
+    case TermKind::kJointRate:
+    case TermKind::kDiskRate: return 3;
     case TermKind::kSqDiff: return 4;
   }
   return 0;
@@ -81,8 +82,54 @@ double Term::eval(const double* x, double* grad, double* hess) const {
       }
       return s * std::log(u / den);
     }
+    case TermKind::kDiskRate: {
+      // Chain rule through S(rho): grad S = S' n, hess S = S'' n n^T + (S'/rho)(I - n n^T).
+      const double dx = x[0] - d, dy = x[1] - e, p = x[2];
+      const double rho = std::sqrt(dx * dx + dy * dy);
+      double s1 = 0.0, s2 = 0.0;
+      const double gap = disk_gap_sq(rho, r, w, &s1, &s2);
+      const double den = c + gap, u = den + b * p;
+      const double s = a * kInvLn2;
+      const double diff1 = 1.0 / u - 1.0 / den, diff2 = 1.0 / (den * den) - 1.0 / (u * u);
+      if (grad) { grad[0] = grad[1] = 0.0; grad[2] = s * b / u; }
+      if (hess) hess[8] = -s * b * b / (u * u);
+      if (s1 > 0.0) {  // outside the disk (rho > r > 0): S depends on the position
+        const double nx = dx / rho, ny = dy / rho;
+        const double gx = s1 * nx, gy = s1 * ny, tangential = s1 / rho;
+        if (grad) { grad[0] = s * diff1 * gx; grad[1] = s * diff1 * gy; }
+        if (hess) {
+          const double hxx = s2 * nx * nx + tangential * (1.0 - nx * nx);
+          const double hyy = s2 * ny * ny + tangential * (1.0 - ny * ny);
+          const double hxy = (s2 - tangential) * nx * ny;
+          hess[0] = s * (diff2 * gx * gx + diff1 * hxx);
+          hess[4] = s * (diff2 * gy * gy + diff1 * hyy);
+          hess[1] = hess[3] = s * (diff2 * gx * gy + diff1 * hxy);
+          hess[2] = hess[6] = -s * b / (u * u) * gx;
+          hess[5] = hess[7] = -s * b / (u * u) * gy;
+        }
+      }
+      return s * std::log(u / den);
+    }
   }
   return 0.0;
+}
+
+double disk_gap_sq(double rho, double r, double w, double* d1, double* d2) {
+  const double t = rho - r;
+  double value = 0.0, first = 0.0, second = 0.0;
+  if (t >= w) {
+    value = t * t, first = 2.0 * t, second = 2.0;
+  } else if (t > 0.0) {
+    const double x = t / w, m = 1.0 - x;
+    // p(t) = t^2 (1 - t/w)^3 and its derivatives; S = t^2 - p.
+    const double p = t * t * m * m * m;
+    const double p1 = 2.0 * t * m * m * m - 3.0 * x * t * m * m;
+    const double p2 = 2.0 * m * m * m - 12.0 * x * m * m + 6.0 * x * x * m;
+    value = t * t - p, first = 2.0 * t - p1, second = 2.0 - p2;
+  }
+  if (d1) *d1 = first;
+  if (d2) *d2 = second;
+  return value;
 }
 
 Term linear(int v, double a) { Term t; t.kind = TermKind::kLinear; t.var[0] = v; t.a = a; return t; }
@@ -97,6 +144,13 @@ Term sq_dist(int vx, int vy, double a, double px, double py) {
 }
 Term sq_diff(int x0, int x1, int y0, int y1, double a) {
   Term t; t.kind = TermKind::kSqDiff; t.var = {x0, x1, y0, y1}; t.a = a; return t;
+}
+Term disk_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py, double r, double w) {
+  Term t = joint_rate(vx, vy, vp, a, b, c, px, py);
+  t.kind = TermKind::kDiskRate;
+  t.r = r;
+  t.w = w;
+  return t;
 }
 Term joint_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py) {
   Term t; t.kind = TermKind::kJointRate; t.var = {vx, vy, vp, -1};

@@ -115,6 +115,13 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   add("secrecy_rate_bits_per_hz", json_num(e.secrecy_rate_bits_per_hz));
   add("secrecy_bits", scenario.bandwidth_hz ? json_num(e.secrecy_bits) : "null");
   add("bandwidth_hz", scenario.bandwidth_hz ? json_num(*scenario.bandwidth_hz) : "null");
+  if (scenario.has_eve_uncertainty()) {  // each eve's rate at its disk's worst case, per slot
+    add("avg_guaranteed_secrecy_rate_bps_hz", json_num(e.avg_guaranteed_secrecy_rate_bps_hz));
+    add("guaranteed_secrecy_rate_bits_per_hz", json_num(e.guaranteed_secrecy_rate_bits_per_hz));
+    std::string radii = "[";
+    for (size_t k = 0; k < scenario.eves.size(); ++k) radii += (k ? ", " : "") + json_num(scenario.eve_radius_m(k));
+    add("eve_uncertainty_m", radii + "]");
+  }
   add("max_violation", json_num(e.max_violation));
   // The family with the largest violation; "none" when nothing is violated at all.
   add("worst_constraint", json_str(v.max() > 0.0 ? v.worst() : "none"));

@@ -101,8 +101,8 @@ void PlanSearch::record(const std::string& stage, int outer, int inner, int ipop
   r.outer = outer;
   r.inner = inner;
   r.stage = stage;
-  r.secrecy_rate_bits_per_hz = evaluation_.secrecy_rate_bits_per_hz;
-  r.avg_secrecy_rate_bps_hz = evaluation_.avg_secrecy_rate_bps_hz;
+  r.secrecy_rate_bits_per_hz = evaluation_.guaranteed_secrecy_rate_bits_per_hz;
+  r.avg_secrecy_rate_bps_hz = evaluation_.avg_guaranteed_secrecy_rate_bps_hz;
   r.max_violation = evaluation_.max_violation;
   r.feasible = evaluation_.feasible;
   r.ipopt_iterations = ipopt_iterations;
@@ -126,7 +126,7 @@ bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const
     return false;
   }
   if (!candidate_eval.feasible) return false;
-  return !evaluation_.feasible || candidate_eval.secrecy_rate_bits_per_hz >= evaluation_.secrecy_rate_bits_per_hz;
+  return !evaluation_.feasible || candidate_eval.guaranteed_secrecy_rate_bits_per_hz >= evaluation_.guaranteed_secrecy_rate_bits_per_hz;
 }
 
 // Ipopt's own tolerance leaves the joint solution's causality violated by ~1e-6 relative:
@@ -154,7 +154,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // Measured at N = 200: PORD factors the power step's KKT systems 4x faster than the automatic
   // choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower) options.mumps_pivot_order = 4;
-  const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_secrecy_rate_bps_hz);
+  const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_guaranteed_secrecy_rate_bps_hz);
   auto solve = [&](double factor) {
     switch (stage) {
       case Stage::kPower:
@@ -196,12 +196,12 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     return StepOutcome::kStalled;
   }
   const bool was_feasible = evaluation_.feasible;
-  const double before = evaluation_.secrecy_rate_bits_per_hz;
+  const double before = evaluation_.guaranteed_secrecy_rate_bits_per_hz;
   plan_ = std::move(c.plan);
   evaluation_ = std::move(candidate_eval);
   record(stage_name(stage), outer, inner, c.nlp.iterations);
   if (cancelled_) return StepOutcome::kStopped;
-  const double gain = evaluation_.secrecy_rate_bits_per_hz - before;
+  const double gain = evaluation_.guaranteed_secrecy_rate_bits_per_hz - before;
   last_gain_[stage_index(stage)] = was_feasible ? gain / std::max(std::abs(before), 1e-9) : kInf;
   if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
     return StepOutcome::kImproved;

@@ -1,5 +1,6 @@
 #include "uav_relay_planner/planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -76,12 +77,67 @@ SolveResult no_plan_result(const std::string& reason) {
   return r;
 }
 
+
+// The scenario with every eve exactly at its estimate.
+Scenario nominal_scenario(const Scenario& scenario) {
+  Scenario nominal = scenario;
+  nominal.eve_uncertainty_m.clear();
+  return nominal;
+}
+
+PlannerOptions with_remaining_time(const PlannerOptions& options, double used_s) {
+  PlannerOptions remaining = options;
+  if (options.time_limit_s > 0.0) remaining.time_limit_s = std::max(1e-3, options.time_limit_s - used_s);
+  return remaining;
+}
+
+SolveResult plan_nominal_starts(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                                const ProgressCallback& progress);
+
+// Robust planning (some eve has an uncertainty disk): plan for the nominal eves first, then let
+// the same mode maximise the guaranteed rate from that plan. The search keeps a candidate only if
+// it is feasible and not worse, so the result is never below the nominal plan's guarantee; the
+// optimiser sees one worst-case term per eve and slot (no sampling of the disks).
+SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                        const ProgressCallback& progress) {
+  const auto began = std::chrono::steady_clock::now();
+  auto used_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
+  const SolveResult nominal = plan_nominal_starts(nominal_scenario(scenario), options, mode, progress);
+  if (nominal.plan.slots() == 0 || nominal.status == SolveStatus::kCancelled) return nominal;
+  const Evaluation nominal_guarantee = evaluate(scenario, nominal.plan);
+  SolveResult robust = plan_relay_from(scenario, with_remaining_time(options, used_s()), mode, nominal.plan, progress);
+  const bool robust_better = robust.success() || !nominal_guarantee.feasible;
+  SolveResult best = robust_better ? std::move(robust) : nominal;
+  if (!robust_better) {
+    best.evaluation = nominal_guarantee;
+    best.message += "; robust search found no feasible plan, nominal plan kept";
+  }
+  char note[200];
+  std::snprintf(note, sizeof note, "; robust: nominal plan guarantees %.6g bps/Hz (nominal rate %.6g), kept plan %.6g",
+                nominal_guarantee.avg_guaranteed_secrecy_rate_bps_hz, nominal.evaluation.avg_secrecy_rate_bps_hz,
+                best.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  best.message += note;
+  best.ipopt_iterations += robust_better ? nominal.ipopt_iterations : 0;
+  best.solve_time_s = used_s();
+  return best;
+}
+
 }  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
   validate(scenario);
   validate(options);
+  if (scenario.has_eve_uncertainty() && mode != PlanMode::kStatic && mode != PlanMode::kFerry)
+    return plan_robust(scenario, options, mode, progress);
+  return plan_nominal_starts(scenario, options, mode, progress);
+}
+
+namespace {
+
+// Every mode's own starting plans, best kept (the scenario is validated).
+SolveResult plan_nominal_starts(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                                const ProgressCallback& progress) {
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
@@ -103,8 +159,8 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
     }
     SolveResult r = plan_relay_from(scenario, remaining, mode, starts[i], progress);
     ++tried;
-    const bool better = r.success() && (!best.success() || r.evaluation.secrecy_rate_bits_per_hz >
-                                                               best.evaluation.secrecy_rate_bits_per_hz);
+    const bool better = r.success() && (!best.success() || r.evaluation.guaranteed_secrecy_rate_bits_per_hz >
+                                                               best.evaluation.guaranteed_secrecy_rate_bits_per_hz);
     if (tried == 1 || better) {
       best = std::move(r);
       best_index = i;
@@ -115,6 +171,8 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   best.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return best;
 }
+
+}  // namespace
 
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                             const Plan& initial, const ProgressCallback& progress) {

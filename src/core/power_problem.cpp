@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/eve_disk.h"
 #include "uav_relay_planner/problems/causality_block.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
@@ -27,13 +28,22 @@ std::vector<double> unit_snr(const Scenario& s, const Plan& plan, const Vec3& no
   return snr;
 }
 
+// Eve k's SNR per unit budget at its worst case in each slot (the nominal one when r = 0).
+std::vector<double> eve_unit_snr(const Scenario& s, const Plan& plan, size_t k) {
+  const EveDisk disk(s, k);
+  std::vector<double> snr(plan.slots());
+  for (int n = 0; n < plan.slots(); ++n)
+    snr[n] = s.relay_budget_w() * s.ref_snr() / disk.worst_distance_sq_m2(plan.position(n));
+  return snr;
+}
+
 }  // namespace
 
 PowerProblem::PowerProblem(const Scenario& scenario, const Plan& current, const PowerMask& mask)
     : scenario_(scenario), current_(current), mask_(mask), slots_(current.slots()) {
   relay_snr_ = unit_snr(scenario, current, scenario.alice, scenario.source_budget_w());
   bob_snr_ = unit_snr(scenario, current, scenario.bob, scenario.relay_budget_w());
-  for (const Vec3& eve : scenario.eves) eve_snr_.push_back(unit_snr(scenario, current, eve, scenario.relay_budget_w()));
+  for (size_t k = 0; k < scenario.eves.size(); ++k) eve_snr_.push_back(eve_unit_snr(scenario, current, k));
   add_powers();
   add_budgets();
   add_objective();

@@ -50,6 +50,12 @@ int Scenario::slots() const {
   return static_cast<int>(std::llround(ratio));
 }
 
+bool Scenario::has_eve_uncertainty() const {
+  for (double r : eve_uncertainty_m)
+    if (r > 0.0) return true;
+  return false;
+}
+
 double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
 double Scenario::source_budget_w() const { return dbm_to_w(source_power_dbm); }
 double Scenario::relay_budget_w() const { return dbm_to_w(relay_power_dbm); }
@@ -73,6 +79,14 @@ void validate(const Scenario& s) {
   }
   for (std::size_t k = 0; k < s.eves.size(); ++k) {
     require_finite("eves[" + std::to_string(k) + "]", s.eves[k]);
+  }
+  if (!s.eve_uncertainty_m.empty() && s.eve_uncertainty_m.size() != s.eves.size()) {
+    fail("eve_uncertainty_m", "must be empty or hold one radius per eve (" + std::to_string(s.eves.size()) +
+                                  " eves, got " + std::to_string(s.eve_uncertainty_m.size()) + " radii)");
+  }
+  for (std::size_t k = 0; k < s.eve_uncertainty_m.size(); ++k) {
+    require_range("eves[" + std::to_string(k) + "].uncertainty_radius_m", s.eve_uncertainty_m[k], 0.0,
+                  kMaxEveUncertainty_m, "m");
   }
 
   // UAV altitude: positive and above every ground node (the UAV flies over them).

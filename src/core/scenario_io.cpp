@@ -76,22 +76,47 @@ std::optional<Vec2> read_endpoint(const YAML::Node& node, const std::string& fie
   return read_vec<2>(node, field);
 }
 
-std::vector<Vec3> read_eves(const YAML::Node& node) {
+using Handler = std::function<void(const YAML::Node&)>;
+
+void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
+
+// Each eve is [x, y, z] (exactly known) or {position: [x, y, z], uncertainty_radius_m: r}.
+// Radii stay empty when no eve gives one, so an exact scenario is unchanged.
+void read_eves(const YAML::Node& node, Scenario& s) {
   if (!node.IsSequence()) {
-    fail("eves", "must be a list of [x, y, z] points (got " + describe(node) + ")");
+    fail("eves", "must be a list of [x, y, z] points or {position: [x, y, z], uncertainty_radius_m: r} (got " +
+                     describe(node) + ")");
   }
   if (node.size() < 1 || node.size() > static_cast<std::size_t>(kMaxEves)) {
     fail("eves", "must list between 1 and " + std::to_string(kMaxEves) + " eavesdroppers (got " +
                      std::to_string(node.size()) + ")");
   }
   std::vector<Vec3> eves;
-  for (std::size_t k = 0; k < node.size(); ++k) eves.push_back(read_vec<3>(node[k], "eves[" + std::to_string(k) + "]"));
-  return eves;
+  std::vector<double> radii;
+  bool any_radius = false;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const std::string field = "eves[" + std::to_string(k) + "]";
+    double radius = 0.0;
+    if (node[k].IsMap()) {
+      bool has_position = false;
+      Vec3 position = Vec3::Zero();
+      std::map<std::string, Handler> h;
+      h["position"] = [&](const YAML::Node& n) { position = read_vec<3>(n, field + ".position"); has_position = true; };
+      h["uncertainty_radius_m"] = [&](const YAML::Node& n) {
+        radius = read_double(n, field + ".uncertainty_radius_m");
+        any_radius = true;
+      };
+      read_mapping(node[k], field, h);
+      if (!has_position) fail(field, "a mapping eve needs position: [x, y, z]");
+      eves.push_back(position);
+    } else {
+      eves.push_back(read_vec<3>(node[k], field));
+    }
+    radii.push_back(radius);
+  }
+  s.eves = eves;
+  s.eve_uncertainty_m = any_radius ? radii : std::vector<double>{};
 }
-
-using Handler = std::function<void(const YAML::Node&)>;
-
-void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
 
 unsigned read_seed(const YAML::Node& node, const std::string& field) {
   long long value = 0;
@@ -220,7 +245,7 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   std::map<std::string, Handler> h;
   h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
   h["bob"] = [&](const YAML::Node& n) { s.bob = read_vec<3>(n, "bob"); };
-  h["eves"] = [&](const YAML::Node& n) { s.eves = read_eves(n); };
+  h["eves"] = [&](const YAML::Node& n) { read_eves(n, s); };
   h["altitude_m"] = [&](const YAML::Node& n) { s.altitude_m = read_double(n, "altitude_m"); };
   h["horizon_s"] = [&](const YAML::Node& n) { s.horizon_s = read_double(n, "horizon_s"); };
   h["slot_s"] = [&](const YAML::Node& n) { s.slot_s = read_double(n, "slot_s"); };

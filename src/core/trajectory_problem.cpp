@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/eve_disk.h"
 #include "uav_relay_planner/problems/causality_block.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
@@ -49,29 +50,31 @@ void TrajectoryProblem::add_positions() { add_position_variables(problem_, scena
 
 void TrajectoryProblem::add_mobility() { add_mobility_rows(problem_, scenario_, x_, y_, slots_); }
 
-// slack[n] <= |q_l - p|^2 + 2 (q_l - p).(q - q_l)  (paper (lb2_a)/(lb2_b), constraints (ca_f)/(ca_g)).
+// slack[n] <= tangent of the squared horizontal distance at q_l (paper (lb2_a)/(lb2_b),
+// constraints (ca_f)/(ca_g)): |q_l - p|^2 + 2 (q_l - p).(q - q_l) for Bob and an exactly known eve;
+// for an eve's disk the tangent of s^2 (eve_disk.h), also a global lower bound, 0 over the disk.
 void TrajectoryProblem::add_slacks() {
-  auto add_slack_block = [&](const std::string& name, const GroundLink& link, std::vector<int>& slack) {
-    const LinkKm node(link);
+  auto add_slack_block = [&](const std::string& name, const EveDisk& disk, std::vector<int>& slack) {
+    const EveDisk km = disk.in_units(kMetresPerUnit);
     slack.assign(slots_, -1);
     problem_.begin_constraints(name + ".slack");
     for (int n = 1; n < slots_; ++n) {
       if (current_.relay_power_w[n] <= 0.0) continue;
       const Vec2 ql = current_.position(n) / kMetresPerUnit;
-      const Vec2 diff = ql - node.xy;
-      slack[n] = problem_.add_variables(name + ".slack", 1, 0.0, nlp::kInf, diff.squaredNorm());
+      const EveDisk::Tangent t = km.gap_sq_tangent(ql);
+      slack[n] = problem_.add_variables(name + ".slack", 1, 0.0, nlp::kInf, t.value);
       nlp::Row row;
       row.terms.push_back(nlp::linear(slack[n], 1.0));
-      row.terms.push_back(nlp::linear(x_ + n, -2.0 * diff.x()));
-      row.terms.push_back(nlp::linear(y_ + n, -2.0 * diff.y()));
-      row.upper = diff.squaredNorm() - 2.0 * diff.dot(ql);
+      row.terms.push_back(nlp::linear(x_ + n, -t.gradient.x()));
+      row.terms.push_back(nlp::linear(y_ + n, -t.gradient.y()));
+      row.upper = t.value - t.gradient.dot(ql);
       problem_.add_row(std::move(row));
     }
   };
-  add_slack_block("bob", GroundLink(scenario_.bob, scenario_.altitude_m), bob_slack_);
+  add_slack_block("bob", EveDisk(scenario_.bob, scenario_.altitude_m, 0.0), bob_slack_);
   eve_slack_.resize(scenario_.eves.size());
   for (size_t k = 0; k < scenario_.eves.size(); ++k)
-    add_slack_block("eve" + std::to_string(k), GroundLink(scenario_.eves[k], scenario_.altitude_m), eve_slack_[k]);
+    add_slack_block("eve" + std::to_string(k), EveDisk(scenario_, k), eve_slack_[k]);
 }
 
 // R_r^lb(q[n]) (lb_a) = value + slope (|q - a|^2 - z0): concave, as the chains need.
@@ -148,16 +151,15 @@ void TrajectoryProblem::add_causality() {
   std::vector<double> inflow(slots_, 0.0);
   for (int n = 0; n < slots_; ++n)
     inflow[n] = link_rate(current_.source_power_w[n], g0, source.distance_sq_m2(current_.position(n)));
-  auto add_chain = [&](const std::string& name, const Vec3& receiver, const std::vector<int>& rate) {
-    const GroundLink link(receiver, scenario_.altitude_m);
+  // Each receiver's outflow at its worst case (Bob and exactly known eves: their own position).
+  auto add_chain = [&](const std::string& name, const EveDisk& receiver, const std::vector<int>& rate) {
     std::vector<double> outflow(slots_, 0.0);
     for (int n = 0; n < slots_; ++n)
-      outflow[n] = link_rate(current_.relay_power_w[n], g0, link.distance_sq_m2(current_.position(n)));
+      outflow[n] = link_rate(current_.relay_power_w[n], g0, receiver.worst_distance_sq_m2(current_.position(n)));
     add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow));
   };
-  add_chain("bob", scenario_.bob, bob_rate_);
-  for (size_t k = 0; k < scenario_.eves.size(); ++k)
-    add_chain("eve" + std::to_string(k), scenario_.eves[k], eve_rate_[k]);
+  add_chain("bob", EveDisk(scenario_.bob, scenario_.altitude_m, 0.0), bob_rate_);
+  for (size_t k = 0; k < scenario_.eves.size(); ++k) add_chain("eve" + std::to_string(k), EveDisk(scenario_, k), eve_rate_[k]);
 }
 
 Plan TrajectoryProblem::to_plan(const std::vector<double>& x) const {

@@ -1,9 +1,11 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
 //   relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power] [--set key=value ...] [--quiet]
+//   relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set key=value ...]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written).
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -14,7 +16,9 @@
 #include <vector>
 
 #include "uav_relay_planner/output_io.h"
+#include "uav_relay_planner/plan_csv.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/robust_report.h"
 #include "uav_relay_planner/scenario.h"
 #include "uav_relay_planner/scenario_io.h"
 
@@ -28,8 +32,12 @@ void on_sigint(int) { g_interrupted = 1; }
 const char* kUsage =
     "usage: relay_plan --config FILE.yaml [--out DIR] [--mode ao|trajectory|power|static|ferry]\n"
     "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
+    "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
     "\n"
-    "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
+    "Plans the UAV relay's trajectory and power for maximum secrecy rate. With --evaluate it plans\n"
+    "nothing: it re-evaluates PLAN_DIR/plan.csv against the scenario of FILE.yaml (other eves,\n"
+    "uncertainty disks, zones) and prints the nominal and guaranteed rates, the worst case for\n"
+    "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
     "\n"
     "  --config FILE   scenario YAML (see config/paper.yaml)\n"
     "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
@@ -41,6 +49,9 @@ const char* kUsage =
     "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
     "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
     "                  with both endpoints free, else 1)\n"
+    "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
+    "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
+    "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
     "  -h, --help      this help\n"
     "\n"
     "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error.\n";
@@ -53,11 +64,24 @@ struct Args {
   bool quiet = false;
   bool save_iterates = false;
   bool out_given = false;
+  std::string evaluate;  // plan directory to re-evaluate; empty = plan
+  urp::RobustReportOptions report;
 };
+
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::cerr << "relay_plan: " << msg << "\n\n" << kUsage;
   std::exit(2);
+}
+
+long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+    usage_error(option + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got '" +
+                text + "')");
+  return v;
 }
 
 Args parse_args(int argc, char** argv) {
@@ -93,6 +117,13 @@ Args parse_args(int argc, char** argv) {
       a.overrides.push_back(take());
     } else if (arg == "--starts") {
       a.overrides.push_back("solver.starts=" + take());
+    } else if (arg == "--evaluate") {
+      a.evaluate = take();
+      if (a.evaluate.empty()) usage_error("--evaluate needs a plan directory");
+    } else if (arg == "--samples") {
+      a.report.monte_carlo_samples = static_cast<int>(parse_integer("--samples", take(), 1, 10000000));
+    } else if (arg == "--seed") {
+      a.report.seed = static_cast<unsigned>(parse_integer("--seed", take(), 0, 4294967295LL));
     } else if (arg == "--quiet" && !has_inline) {
       a.quiet = true;
     } else if (arg == "--save-iterates" && !has_inline) {
@@ -136,6 +167,10 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
               << (r.history.front().feasible ? "feasible" : "infeasible") << ")";
   }
   std::cout << "\n";
+  if (s.has_eve_uncertainty()) {
+    std::cout << "guaranteed secrecy rate: " << fmt("%.6f", e.avg_guaranteed_secrecy_rate_bps_hz)
+              << " bps/Hz (each eve at its disk point nearest the UAV, every slot)\n";
+  }
   std::cout << "secrecy rate sum: " << fmt("%.6f", e.secrecy_rate_bits_per_hz) << " bits/Hz";
   if (s.bandwidth_hz) std::cout << "   secrecy bits: " << fmt("%.6g", e.secrecy_bits) << " (" << fmt("%.6g", *s.bandwidth_hz) << " Hz)";
   std::cout << "\n";
@@ -147,8 +182,47 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
   }
 }
 
+std::string xy(const urp::Vec3& p) { return "(" + fmt("%.2f", p.x()) + ", " + fmt("%.2f", p.y()) + ")"; }
+
+// --evaluate: the plan in PLAN_DIR/plan.csv judged against the given scenario.
+int run_evaluate(const Args& args) {
+  urp::Scenario s;
+  urp::PlannerOptions options;
+  urp::Plan plan;
+  urp::Evaluation e;
+  try {
+    urp::load_scenario_file(args.config, s, options, args.overrides);
+    plan = urp::read_plan_csv_file((std::filesystem::path(args.evaluate) / "plan.csv").string());
+    e = urp::evaluate(s, plan);  // InputError when the plan's N does not match the scenario's
+  } catch (const urp::InputError& err) {
+    std::cerr << "relay_plan: error: " << err.what() << "\n";
+    return 2;
+  }
+  const urp::FixedWorstCase fixed = urp::fixed_position_worst_case(s, plan, args.report);
+  const urp::MonteCarloSummary mc = urp::monte_carlo_secrecy(s, plan, args.report);
+  std::cout << "plan: " << args.evaluate << "/plan.csv   N: " << s.slots() << "   eves: " << s.eves.size() << "\n";
+  for (size_t k = 0; k < s.eves.size(); ++k)
+    std::cout << "eve " << k << ": estimate " << xy(s.eves[k]) << ", uncertainty radius " << fmt("%.6g", s.eve_radius_m(k))
+              << " m\n";
+  std::cout << "nominal secrecy rate: " << fmt("%.6f", e.avg_secrecy_rate_bps_hz) << " bps/Hz (eves at their estimates)\n";
+  std::cout << "guaranteed secrecy rate: " << fmt("%.6f", e.avg_guaranteed_secrecy_rate_bps_hz)
+            << " bps/Hz (every slot, each eve at its disk point nearest the UAV)\n";
+  std::cout << "fixed-position worst case: " << fmt("%.6f", fixed.avg_secrecy_rate_bps_hz) << " bps/Hz with eves at";
+  for (const urp::Vec3& p : fixed.eve_positions) std::cout << " " << xy(p);
+  std::cout << " (" << fixed.evaluations << " evaluations)\n";
+  std::cout << "monte carlo: " << mc.samples << " samples, seed " << mc.seed << ": mean " << fmt("%.6f", mc.mean_bps_hz)
+            << ", p5 " << fmt("%.6f", mc.p5_bps_hz) << ", p50 " << fmt("%.6f", mc.p50_bps_hz) << ", min "
+            << fmt("%.6f", mc.min_bps_hz) << ", max " << fmt("%.6f", mc.max_bps_hz) << " bps/Hz\n";
+  const urp::Violations& v = e.violations;
+  std::cout << "feasible: " << yes_no(e.feasible) << "   max violation: " << fmt("%.3g", e.max_violation)
+            << " (tolerance " << fmt("%.0e", urp::kFeasibilityTolerance) << ")\n";
+  for (const auto& family : v.table()) std::cout << "  " << family.first << ": " << fmt("%.3g", family.second) << "\n";
+  return e.feasible ? 0 : 1;
+}
+
 int run(int argc, char** argv) {
   const Args args = parse_args(argc, argv);
+  if (!args.evaluate.empty()) return run_evaluate(args);
 
   urp::Scenario scenario;
   urp::PlannerOptions options;

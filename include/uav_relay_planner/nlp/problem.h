@@ -21,12 +21,20 @@ enum class TermKind {
   kSqDist,      // a * ((v0 - b)^2 + (v1 - c)^2)         squared distance to a fixed point
   kSqDiff,      // a * ((v0 - v1)^2 + (v2 - v3)^2)       squared distance between two points
   kJointRate,   // a * log2(1 + b * v2 / (c + (v0 - d)^2 + (v1 - e)^2))  rate in position and power
+  kDiskRate,    // a * log2(1 + b * v2 / (c + S(|(v0 - d, v1 - e)|)))  the same to the nearest point of
+                // a disk of radius r: S = smoothed max(0, rho - r)^2 (disk_gap_sq)
 };
+
+// S(rho) = max(0, rho - r)^2 made C2 in the band r < rho < r + w: with t = rho - r,
+// S = t^2 - t^2 (1 - t/w)^3 there, which is <= t^2, so a rate computed with S bounds the exact
+// worst case from above (conservative), and is exact beyond r + w. Sets S' and S'' if non-null.
+double disk_gap_sq(double rho, double r, double w, double* d1, double* d2);
 
 struct Term {
   TermKind kind = TermKind::kLinear;
   std::array<int, 4> var{{-1, -1, -1, -1}};
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0;
+  double r = 0.0, w = 0.0;  // kDiskRate: disk radius and smoothing width
   int arity() const;
   // Value; gradient (arity entries) and dense Hessian (arity x arity, row-major) if non-null.
   double eval(const double* x, double* grad, double* hess) const;
@@ -38,6 +46,7 @@ Term power_rate(int v, double a, double b);
 Term sq_dist(int vx, int vy, double a, double px, double py);
 Term sq_diff(int x0, int x1, int y0, int y1, double a);
 Term joint_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py);
+Term disk_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py, double r, double w);
 
 // lower <= sum(terms) <= upper; constants belong in the bounds.
 struct Row {
