@@ -111,6 +111,35 @@ TEST(NlpDerivatives, JointRateTermMatchesFiniteDifferences) {
   check_derivatives(p, {0.31, -0.12, 0.9, 0.45});
 }
 
+TEST(NlpDerivatives, DiskRateTermMatchesFiniteDifferences) {
+  // Disk of radius 0.1 km around (0.5, -0.2), smoothed over 0.02 km: points far out, in the band
+  // and over the disk.
+  for (const std::vector<double>& at : {std::vector<double>{0.9, 0.3, 0.8, 0.1}, {0.61, -0.2, 0.8, 0.1},
+                                        {0.5, -0.087, 0.8, 0.1}, {0.52, -0.18, 0.8, 0.1}}) {
+    nlp::Problem p;
+    p.add_variables("q", 2, -nlp::kInf, nlp::kInf, 0.3);
+    p.add_variables("power", 1, 0.0, nlp::kInf, 0.8);
+    p.add_variables("other", 1, -nlp::kInf, nlp::kInf, 0.1);
+    p.add_objective(nlp::disk_rate(0, 1, 2, 1.0, 2.0, 0.01, 0.5, -0.2, 0.1, 0.02));
+    nlp::Row row;
+    row.terms.push_back(nlp::disk_rate(0, 1, 2, -0.5, 3.0, 0.04, 0.5, -0.2, 0.1, 0.02));
+    row.terms.push_back(nlp::sq_diff(0, 3, 1, 2, 0.7));
+    row.upper = 1.0;
+    p.add_row(row);
+    check_derivatives(p, at);
+  }
+}
+
+TEST(NlpDerivatives, TheSmoothedDiskGapNeverExceedsTheExactOneAndIsExactBeyondItsBand) {
+  const double r = 0.1, w = 0.02;
+  for (double rho = 0.0; rho < 0.3; rho += 0.0007) {
+    const double exact = std::pow(std::max(0.0, rho - r), 2);
+    const double smooth = nlp::disk_gap_sq(rho, r, w, nullptr, nullptr);
+    ASSERT_LE(smooth, exact + 1e-15) << "rho = " << rho;
+    if (rho >= r + w) ASSERT_EQ(smooth, exact) << "rho = " << rho;
+  }
+}
+
 TEST(NlpSparsity, CausalityKeepsTheJacobianLinearInN) {
   auto nonzeros_per_slot = [](double slot_s) {
     Scenario s;
