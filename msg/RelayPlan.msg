@@ -8,6 +8,7 @@ string mode                        # ao | trajectory | power
 geometry_msgs/Point alice          # source [m]
 geometry_msgs/Point bob            # legitimate receiver [m]
 geometry_msgs/Point[] eves         # eavesdroppers [m]
+float64[] eve_uncertainty_radius_m # per eve, its uncertainty disk radius [m]; empty = every eve exact
 float64 altitude_m                 # UAV flight altitude [m]
 float64 horizon_s                  # mission length T [s]
 float64 slot_s                     # slot length [s]; N = positions.size()
@@ -38,6 +39,8 @@ float64[] rate_eve                 # relay -> strongest eavesdropper rate [bits/
 float64 avg_secrecy_rate_bps_hz    # average secrecy rate [bits/s/Hz]
 float64 secrecy_rate_bits_per_hz   # sum over the slots [bits/Hz]
 float64 secrecy_bits               # avg * bandwidth * T; 0 without a bandwidth
+float64 avg_guaranteed_secrecy_rate_bps_hz  # each eve at its disk point nearest the UAV in every
+                                   # slot (holds for any eves in the disks); = avg_secrecy_rate_bps_hz when all exact
 bool feasible                      # every constraint holds (evaluator tolerance 1e-6)
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
 float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear

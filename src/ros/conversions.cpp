@@ -52,6 +52,7 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   s.bob = to_vec3(r.bob);
   s.eves.clear();
   for (const auto& e : r.eves) s.eves.push_back(to_vec3(e));
+  s.eve_uncertainty_m = r.eve_uncertainty_radius_m;  // validate() checks one per eve
 
   // 0 = the node's default. NaN compares unequal to 0, so it reaches validate(), which names it.
   auto pick = [](double requested, double fallback) { return requested != 0.0 ? requested : fallback; };
@@ -178,6 +179,7 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.alice = to_point(s.alice);
   m.bob = to_point(s.bob);
   for (const auto& e : s.eves) m.eves.push_back(to_point(e));
+  m.eve_uncertainty_radius_m = s.eve_uncertainty_m;
   m.altitude_m = s.altitude_m;
   m.horizon_s = s.horizon_s;
   m.slot_s = s.slot_s;
@@ -212,6 +214,7 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.avg_secrecy_rate_bps_hz = e.avg_secrecy_rate_bps_hz;
   m.secrecy_rate_bits_per_hz = e.secrecy_rate_bits_per_hz;
   m.secrecy_bits = e.secrecy_bits;
+  m.avg_guaranteed_secrecy_rate_bps_hz = e.avg_guaranteed_secrecy_rate_bps_hz;
   m.feasible = e.feasible;
   m.max_violation = e.max_violation;
   m.no_fly_violation_m = e.no_fly_violation_m;
@@ -251,6 +254,7 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   s.bob = to_vec3(m.bob);
   s.eves.clear();
   for (const auto& e : m.eves) s.eves.push_back(to_vec3(e));
+  s.eve_uncertainty_m = m.eve_uncertainty_radius_m;
   s.altitude_m = m.altitude_m;
   s.horizon_s = m.horizon_s;
   s.slot_s = m.slot_s;

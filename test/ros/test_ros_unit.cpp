@@ -236,6 +236,8 @@ TEST(Conversions, BadRequestsNameTheField) {
       {"max_outer_iterations", [](urp::PlanRelayRequest& r) { r.max_outer_iterations = -2; }},
       {"time_limit_s", [](urp::PlanRelayRequest& r) { r.time_limit_s = -1; }},
       {"altitude_m", [](urp::PlanRelayRequest& r) { r.altitude_m = -5; }},
+      {"eve_uncertainty_m", [](urp::PlanRelayRequest& r) { r.eve_uncertainty_radius_m = {10, 20}; }},  // 1 eve
+      {"eves[0].uncertainty_radius_m", [](urp::PlanRelayRequest& r) { r.eve_uncertainty_radius_m = {-3}; }},
   };
   for (const auto& c : cases) {
     urp::PlanRelayRequest r = basic_request();
@@ -275,6 +277,30 @@ TEST(Conversions, PlanMessageRoundTrip) {
   const visualization_msgs::MarkerArray markers = rb::to_marker_array(m);
   ASSERT_FALSE(markers.markers.empty());
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETEALL);
+}
+
+// An eve's uncertainty radius travels in the request and in the plan, with the guaranteed rate.
+TEST(Conversions, EveUncertaintyTravelsInTheRequestAndThePlan) {
+  urp::PlanRelayRequest req = basic_request();
+  req.eve_uncertainty_radius_m = {75.0};
+  const rb::PlanInput in = rb::plan_input_from_request(req, paper_defaults());
+  ASSERT_EQ(in.scenario.eve_uncertainty_m.size(), 1u);
+  EXPECT_EQ(in.scenario.eve_radius_m(0), 75.0);
+  EXPECT_TRUE(rb::plan_input_from_request(basic_request(), paper_defaults()).scenario.eve_uncertainty_m.empty());
+
+  urp::Scenario s = in.scenario;
+  s.slot_s = 4.0;
+  urp::SolveResult r;
+  r.plan = urp::hover_plan(s.slots(), urp::Vec2(1000, 0));
+  for (int n = 1; n < s.slots(); ++n) r.plan.relay_power_w[n] = 0.001;
+  r.evaluation = urp::evaluate(s, r.plan);
+  const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kPower, "world", ros::Time(5, 0));
+  EXPECT_EQ(m.avg_guaranteed_secrecy_rate_bps_hz, r.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  EXPECT_LT(m.avg_guaranteed_secrecy_rate_bps_hz, m.avg_secrecy_rate_bps_hz) << "the hover point is near the disk";
+  const urp::Scenario s2 = rb::scenario_from_msg(m);
+  EXPECT_EQ(s2.eve_uncertainty_m, s.eve_uncertainty_m);
+  EXPECT_EQ(urp::evaluate(s2, rb::plan_from_msg(m)).guaranteed_secrecy_rate_bits_per_hz,
+            r.evaluation.guaranteed_secrecy_rate_bits_per_hz);
 }
 
 // Zones and the flight area travel in the request and in the plan, the plan's evaluation counts
