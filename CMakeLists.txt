@@ -88,6 +88,9 @@ target_link_libraries(uav_relay_planner_core
 add_executable(relay_plan src/tools/relay_plan.cpp)
 target_link_libraries(relay_plan uav_relay_planner_core)
 set(UAV_RELAY_EXECUTABLES relay_plan)
+add_executable(relay_campaign src/tools/relay_campaign.cpp)
+target_link_libraries(relay_campaign uav_relay_planner_core)
+list(APPEND UAV_RELAY_EXECUTABLES relay_campaign)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
   add_executable(relay_bench src/tools/relay_bench.cpp)
@@ -133,6 +136,17 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(core_tests PRIVATE
         UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()
+  endif()
+
+  # The relay_plan command line as a user runs it (exit codes, SIGINT, --out), in child processes.
+  catkin_add_gtest(cli_tests test/cli/test_relay_plan_cli.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET cli_tests)
+    target_link_libraries(cli_tests GTest::gtest_main)
+    add_dependencies(cli_tests relay_plan)
+    target_compile_definitions(cli_tests PRIVATE
+      UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>")
   endif()
 
   # ROS unit tests without a master: conversions and the parameter loader.

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "uav_relay_planner/baselines.h"
+#include "uav_relay_planner/best_plan.h"
 #include "uav_relay_planner/initial_plan.h"
 #include "uav_relay_planner/plan_search.h"
 
@@ -77,87 +78,54 @@ SolveResult no_plan_result(const std::string& reason) {
   return r;
 }
 
-
-// The scenario with every eve exactly at its estimate.
-Scenario nominal_scenario(const Scenario& scenario) {
-  Scenario nominal = scenario;
-  nominal.eve_uncertainty_m.clear();
-  return nominal;
-}
-
-PlannerOptions with_remaining_time(const PlannerOptions& options, double used_s) {
-  PlannerOptions remaining = options;
-  if (options.time_limit_s > 0.0) remaining.time_limit_s = std::max(1e-3, options.time_limit_s - used_s);
-  return remaining;
-}
-
-SolveResult plan_nominal_starts(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                                const ProgressCallback& progress);
-
-// Robust planning (some eve has an uncertainty disk): plan for the nominal eves first, then let
-// the same mode maximise the guaranteed rate from that plan. The search keeps a candidate only if
-// it is feasible and not worse, so the result is never below the nominal plan's guarantee; the
-// optimiser sees one worst-case term per eve and slot (no sampling of the disks).
-SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                        const ProgressCallback& progress) {
-  const auto began = std::chrono::steady_clock::now();
-  auto used_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
-  const SolveResult nominal = plan_nominal_starts(nominal_scenario(scenario), options, mode, progress);
-  if (nominal.plan.slots() == 0 || nominal.status == SolveStatus::kCancelled) return nominal;
-  const Evaluation nominal_guarantee = evaluate(scenario, nominal.plan);
-  SolveResult robust = plan_relay_from(scenario, with_remaining_time(options, used_s()), mode, nominal.plan, progress);
-  const bool robust_better = robust.success() || !nominal_guarantee.feasible;
-  SolveResult best = robust_better ? std::move(robust) : nominal;
-  if (!robust_better) {
-    best.evaluation = nominal_guarantee;
-    best.message += "; robust search found no feasible plan, nominal plan kept";
+// The run's clock: solver.time_limit_s counts from plan_relay()'s start and covers every phase.
+class RunClock {
+ public:
+  explicit RunClock(const PlannerOptions& options) : options_(options), began_(std::chrono::steady_clock::now()) {}
+  double elapsed_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count(); }
+  bool cancelled() const { return options_.stop_requested && options_.stop_requested(); }
+  bool expired() const { return options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s; }
+  bool should_stop() const { return cancelled() || expired(); }
+  // The options for the next phase: the time left (never 0, which would mean no limit).
+  PlannerOptions remaining(const PlannerOptions& options) const {
+    PlannerOptions o = options;
+    if (o.time_limit_s > 0.0) o.time_limit_s = std::max(1e-9, options_.time_limit_s - elapsed_s());
+    return o;
   }
-  char note[200];
-  std::snprintf(note, sizeof note, "; robust: nominal plan guarantees %.6g bps/Hz (nominal rate %.6g), kept plan %.6g",
-                nominal_guarantee.avg_guaranteed_secrecy_rate_bps_hz, nominal.evaluation.avg_secrecy_rate_bps_hz,
-                best.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
-  best.message += note;
-  best.ipopt_iterations += robust_better ? nominal.ipopt_iterations : 0;
-  best.solve_time_s = used_s();
-  return best;
+
+ private:
+  const PlannerOptions& options_;
+  std::chrono::steady_clock::time_point began_;
+};
+
+SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reason) {
+  SolveResult r = no_plan_result(reason);
+  r.status = clock.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
+  r.message = (clock.cancelled() ? "cancelled" : "time limit reached") + std::string(" before a starting plan existed (") +
+              reason + ")";
+  return r;
 }
 
-}  // namespace
-
-SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                       const ProgressCallback& progress) {
-  validate(scenario);
-  validate(options);
-  if (scenario.has_eve_uncertainty() && mode != PlanMode::kStatic && mode != PlanMode::kFerry)
-    return plan_robust(scenario, options, mode, progress);
-  return plan_nominal_starts(scenario, options, mode, progress);
-}
-
-namespace {
-
-// Every mode's own starting plans, best kept (the scenario is validated).
-SolveResult plan_nominal_starts(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                                const ProgressCallback& progress) {
+SolveResult plan_timed(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress, const RunClock& clock) {
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
   if (mode == PlanMode::kFerry) return plan_ferry(scenario, options, progress);
+  if (mode == PlanMode::kBest) return plan_best(scenario, options, progress);
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
+  const StopCondition stop = [&clock] { return clock.should_stop(); };
   const std::vector<Plan> starts = scenario.has_airspace_limits()
-                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start)
+                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start,
+                                                                   nullptr, stop)
                                        : multi_start_plans(scenario, wanted);
-  if (starts.empty()) return no_plan_result(no_start);
-  if (starts.size() == 1) return plan_relay_from(scenario, options, mode, starts.front(), progress);
-  const auto began = std::chrono::steady_clock::now();
+  if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
+  if (starts.size() == 1) return plan_relay_from(scenario, clock.remaining(options), mode, starts.front(), progress);
   SolveResult best;
   size_t best_index = 0, tried = 0;
   for (size_t i = 0; i < starts.size(); ++i) {
-    PlannerOptions remaining = options;
-    if (options.time_limit_s > 0.0) {
-      remaining.time_limit_s = options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-      if (remaining.time_limit_s <= 0.0) break;
-    }
-    SolveResult r = plan_relay_from(scenario, remaining, mode, starts[i], progress);
+    if (tried > 0 && clock.should_stop()) break;
+    SolveResult r = plan_relay_from(scenario, clock.remaining(options), mode, starts[i], progress);
     ++tried;
     const bool better = r.success() && (!best.success() || r.evaluation.guaranteed_secrecy_rate_bits_per_hz >
                                                                best.evaluation.guaranteed_secrecy_rate_bits_per_hz);
@@ -168,11 +136,64 @@ SolveResult plan_nominal_starts(const Scenario& scenario, const PlannerOptions& 
     if (best.status == SolveStatus::kCancelled) break;
   }
   best.message += "; best of " + std::to_string(tried) + " starts (start " + std::to_string(best_index + 1) + ")";
-  best.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return best;
 }
 
 }  // namespace
+
+namespace {
+
+// The scenario with every eve exactly at its estimate.
+Scenario nominal_scenario(const Scenario& scenario) {
+  Scenario nominal = scenario;
+  nominal.eve_uncertainty_m.clear();
+  return nominal;
+}
+
+// Robust planning (some eve has an uncertainty disk): plan for the nominal eves first, then let
+// the same mode maximise the guaranteed rate from that plan. Like the portfolio of mode best, it
+// keeps the best feasible candidate: the search accepts a step only if it is feasible and not
+// worse, so the result is never below the nominal plan's guarantee. The optimiser sees one
+// worst-case term per eve and slot (no sampling of the disks).
+SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                        const ProgressCallback& progress, const RunClock& clock) {
+  const SolveResult nominal = plan_timed(nominal_scenario(scenario), options, mode, progress, clock);
+  if (nominal.plan.slots() == 0) return nominal;  // no starting plan at all: its reason
+  const Evaluation nominal_guarantee = evaluate(scenario, nominal.plan);
+  if (clock.should_stop()) {  // out of time: the nominal plan, judged on the disks
+    SolveResult r = nominal;
+    r.evaluation = nominal_guarantee;
+    return r;
+  }
+  SolveResult robust = plan_relay_from(scenario, clock.remaining(options), mode, nominal.plan, progress);
+  const bool robust_kept = robust.success() || !nominal_guarantee.feasible;
+  SolveResult best = robust_kept ? std::move(robust) : nominal;
+  if (!robust_kept) {
+    best.evaluation = nominal_guarantee;
+    best.message += "; robust search found no feasible plan, nominal plan kept";
+  }
+  char note[200];
+  std::snprintf(note, sizeof note, "; robust: nominal plan guarantees %.6g bps/Hz (nominal rate %.6g), kept plan %.6g",
+                nominal_guarantee.avg_guaranteed_secrecy_rate_bps_hz, nominal.evaluation.avg_secrecy_rate_bps_hz,
+                best.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  best.message += note;
+  if (robust_kept) best.ipopt_iterations += nominal.ipopt_iterations;
+  return best;
+}
+
+}  // namespace
+
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                       const ProgressCallback& progress) {
+  validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
+  validate(options);
+  const RunClock clock(options);
+  const bool robust = scenario.has_eve_uncertainty() && mode != PlanMode::kStatic && mode != PlanMode::kFerry;
+  SolveResult result = robust ? plan_robust(scenario, options, mode, progress, clock)
+                              : plan_timed(scenario, options, mode, progress, clock);
+  result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
+  return result;
+}
 
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                             const Plan& initial, const ProgressCallback& progress) {
@@ -185,6 +206,7 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
     case PlanMode::kPower: return run_single_stage(search, Stage::kPower, options);
     case PlanMode::kAlternating: break;
     case PlanMode::kJoint: return run_joint(search, options);
+    case PlanMode::kBest: return plan_best(scenario, options, progress, &initial);
     case PlanMode::kStatic:
     case PlanMode::kFerry: throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
   }

@@ -55,7 +55,7 @@ Scenario sixteen_on_the_circle(const Scenario& s) {
 Scenario seeded_scenario(unsigned seed, double radius_m) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  Scenario s = public_example(radius_m, 3.0);
+  Scenario s = public_example(radius_m, 4.0);
   s.bob = Vec3(1400 + 600 * u(rng), -200 + 400 * u(rng), 0);
   s.eves = {Vec3(300 + 1200 * u(rng), -400 + 800 * u(rng), 0)};
   s.horizon_s = 60 + 60 * u(rng);
@@ -218,18 +218,19 @@ TEST(RobustPlan, APathAcrossTheDiskHasNoNanAndItsGuaranteeUsesTheEveBelow) {
 TEST(RobustYaml, AnEveMayCarryAnUncertaintyRadius) {
   Scenario s;
   PlannerOptions o;
-  load_scenario_string("eves: [[1000, 100, 0], {position: [1500, -180, 0], uncertainty_radius_m: 120}]", s, o);
+  const std::string nodes = "alice: [0, 0, 0]\nbob: [2000, 0, 0]\n";
+  load_scenario_string(nodes + "eves: [[1000, 100, 0], {position: [1500, -180, 0], uncertainty_radius_m: 120}]", s, o);
   ASSERT_EQ(s.eves.size(), 2u);
   EXPECT_EQ(s.eves[1], Vec3(1500, -180, 0));
   EXPECT_EQ(s.eve_radius_m(0), 0.0);
   EXPECT_EQ(s.eve_radius_m(1), 120.0);
-  load_scenario_string("eves: [[1000, 100, 0]]", s, o);
+  load_scenario_string(nodes + "eves: [[1000, 100, 0]]", s, o);
   EXPECT_TRUE(s.eve_uncertainty_m.empty()) << "the plain form keeps the exact scenario";
-  auto error = [](const std::string& yaml) {
+  auto error = [&](const std::string& yaml) {
     Scenario s2;
     PlannerOptions o2;
     try {
-      load_scenario_string(yaml, s2, o2);
+      load_scenario_string(nodes + yaml, s2, o2);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

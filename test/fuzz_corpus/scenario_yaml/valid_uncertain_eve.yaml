@@ -1,3 +1,4 @@
+alice: [0, 0, 0]
 bob: [1800, 0, 0]
 eves:
   - {position: [1550, -180, 0], uncertainty_radius_m: 100}
