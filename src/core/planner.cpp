@@ -150,34 +150,27 @@ Scenario nominal_scenario(const Scenario& scenario) {
   return nominal;
 }
 
-// Robust planning (some eve has an uncertainty disk): plan for the nominal eves first, then let
-// the same mode maximise the guaranteed rate from that plan. Like the portfolio of mode best, it
-// keeps the best feasible candidate: the search accepts a step only if it is feasible and not
-// worse, so the result is never below the nominal plan's guarantee. The optimiser sees one
-// worst-case term per eve and slot (no sampling of the disks).
+// Robust planning (some eve has an uncertainty disk): the mode's own starting plans, planned on
+// the disks (every subproblem maximises the guaranteed rate: one worst-case term per eve and
+// slot, no sampling of the disks), and the nominal plan (the eves at their estimates) judged on
+// the disks. As in mode best, the better feasible candidate is kept, so the robust plan never
+// guarantees less than the nominal plan.
 SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                         const ProgressCallback& progress, const RunClock& clock) {
-  const SolveResult nominal = plan_timed(nominal_scenario(scenario), options, mode, progress, clock);
-  if (nominal.plan.slots() == 0) return nominal;  // no starting plan at all: its reason
-  const Evaluation nominal_guarantee = evaluate(scenario, nominal.plan);
-  if (clock.should_stop()) {  // out of time: the nominal plan, judged on the disks
-    SolveResult r = nominal;
-    r.evaluation = nominal_guarantee;
-    return r;
-  }
-  SolveResult robust = plan_relay_from(scenario, clock.remaining(options), mode, nominal.plan, progress);
-  const bool robust_kept = robust.success() || !nominal_guarantee.feasible;
-  SolveResult best = robust_kept ? std::move(robust) : nominal;
-  if (!robust_kept) {
-    best.evaluation = nominal_guarantee;
-    best.message += "; robust search found no feasible plan, nominal plan kept";
-  }
+  SolveResult robust = plan_timed(scenario, options, mode, progress, clock);
+  if (clock.should_stop()) return robust;
+  SolveResult nominal = plan_timed(nominal_scenario(scenario), clock.remaining(options), mode, progress, clock);
+  if (nominal.plan.slots() == scenario.slots()) nominal.evaluation = evaluate(scenario, nominal.plan);
+  const bool nominal_better =
+      nominal.success() && (!robust.success() || nominal.evaluation.guaranteed_secrecy_rate_bits_per_hz >
+                                                     robust.evaluation.guaranteed_secrecy_rate_bits_per_hz);
   char note[200];
-  std::snprintf(note, sizeof note, "; robust: nominal plan guarantees %.6g bps/Hz (nominal rate %.6g), kept plan %.6g",
-                nominal_guarantee.avg_guaranteed_secrecy_rate_bps_hz, nominal.evaluation.avg_secrecy_rate_bps_hz,
-                best.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  std::snprintf(note, sizeof note, "; robust: %s kept (guarantees: robust %.6g, nominal plan %.6g bps/Hz)",
+                nominal_better ? "the nominal plan" : "the robust plan", robust.evaluation.avg_guaranteed_secrecy_rate_bps_hz,
+                nominal.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  SolveResult& best = nominal_better ? nominal : robust;
+  best.ipopt_iterations = robust.ipopt_iterations + nominal.ipopt_iterations;
   best.message += note;
-  if (robust_kept) best.ipopt_iterations += nominal.ipopt_iterations;
   return best;
 }
 

@@ -66,6 +66,12 @@ double guaranteed(const Scenario& s, const Plan& p) { return evaluate(s, p).avg_
 
 SolveResult joint(const Scenario& s) { return plan_relay(s, PlannerOptions{}, PlanMode::kJoint); }
 
+// The nominal joint plan of the public example (any radius gives the same exact scenario), once.
+const SolveResult& nominal_public() {
+  static const SolveResult nominal = joint(exact(public_example(0.0)));
+  return nominal;
+}
+
 // Robust joint plans of the public example, computed once per radius and shared by the tests.
 const SolveResult& robust_public(double radius_m) {
   static std::map<double, SolveResult> cache;
@@ -105,7 +111,7 @@ TEST(EveDisk, TheTangentOfTheSquaredGapIsAGlobalLowerBound) {
 }
 
 TEST(Guarantee, EqualsTheNominalRateAtRadiusZeroAndFallsAsTheDiskGrows) {
-  const SolveResult nominal = joint(exact(public_example(0.0)));
+  const SolveResult& nominal = nominal_public();
   ASSERT_TRUE(nominal.success()) << nominal.message;
   const Evaluation at_zero = evaluate(public_example(0.0), nominal.plan);
   EXPECT_EQ(at_zero.guaranteed_secrecy_rate_bits_per_hz, at_zero.secrecy_rate_bits_per_hz);
@@ -150,8 +156,7 @@ TEST(Guarantee, MonteCarloIsRepeatableForASeed) {
 }
 
 TEST(RobustPlan, RadiusZeroIsTodaysPlanNumberForNumber) {
-  Scenario with_zero = public_example(0.0);
-  const SolveResult a = joint(with_zero), b = joint(exact(with_zero));
+  const SolveResult &a = robust_public(0.0), &b = nominal_public();  // radius 0 given vs none
   ASSERT_TRUE(a.success());
   EXPECT_EQ(a.plan.x_m, b.plan.x_m);
   EXPECT_EQ(a.plan.relay_power_w, b.plan.relay_power_w);
@@ -160,11 +165,11 @@ TEST(RobustPlan, RadiusZeroIsTodaysPlanNumberForNumber) {
 
 // The claim of the issue: the robust plan guarantees at least what the nominal plan does (it is a
 // candidate) and at least the 16-eves-on-the-circle plan, within 1 %.
-void expect_robust_beats_nominal_and_the_circle(const Scenario& s, const SolveResult& robust, const std::string& what) {
+void expect_robust_beats_nominal_and_the_circle(const Scenario& s, const SolveResult& robust, const SolveResult& nominal,
+                                                 const std::string& what) {
   ASSERT_TRUE(robust.success()) << what << ": " << robust.message;
   EXPECT_TRUE(robust.evaluation.feasible) << what << ": " << robust.evaluation.violations.worst();
   const double g = robust.evaluation.avg_guaranteed_secrecy_rate_bps_hz;
-  const SolveResult nominal = joint(exact(s));
   ASSERT_TRUE(nominal.success()) << what;
   EXPECT_GE(g, guaranteed(s, nominal.plan) - 1e-12) << what << ": robust below the nominal plan's guarantee";
   const SolveResult circle = joint(sixteen_on_the_circle(s));
@@ -175,13 +180,14 @@ void expect_robust_beats_nominal_and_the_circle(const Scenario& s, const SolveRe
 
 TEST(RobustPlan, PublicExampleBeatsTheNominalPlanAndSixteenEvesOnTheCircle) {
   for (double r : {100.0, 200.0})
-    expect_robust_beats_nominal_and_the_circle(public_example(r), robust_public(r), "r = " + std::to_string(r));
+    expect_robust_beats_nominal_and_the_circle(public_example(r), robust_public(r), nominal_public(),
+                                               "r = " + std::to_string(r));
 }
 
 TEST(RobustPlan, SeededScenariosBeatTheNominalPlanAndSixteenEvesOnTheCircle) {
   for (unsigned seed : {11u, 12u, 13u}) {
     const Scenario s = seeded_scenario(seed, 60.0 + 40.0 * (seed % 3));
-    expect_robust_beats_nominal_and_the_circle(s, joint(s), "seed " + std::to_string(seed));
+    expect_robust_beats_nominal_and_the_circle(s, joint(s), joint(exact(s)), "seed " + std::to_string(seed));
   }
 }
 
