@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "uav_relay_planner/plan.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/plan.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
 

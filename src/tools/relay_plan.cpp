@@ -1,6 +1,7 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
-//   relay_plan --config FILE.yaml [--out DIR] [--mode best|ao|joint|trajectory|power|static|ferry] [--set key=value ...] [--quiet]
+//   relay_plan --config FILE.yaml [--out DIR] [--mode MODE] [--set key=value ...] [--quiet]
+//   (relay_plan --help lists the modes, from the mode table)
 //   relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set key=value ...]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
@@ -16,12 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/output_io.h"
-#include "uav_relay_planner/plan_csv.h"
+#include "uav_relay_planner/families/registry.h"
+#include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/robust_report.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 
@@ -35,40 +37,45 @@ void on_sigint(int) {
 }
 constexpr int kExitInterrupted = 130;
 
-const char* kUsage =
-    "usage: relay_plan --config FILE.yaml [--out DIR] [--mode best|ao|joint|trajectory|power|static|ferry]\n"
-    "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
-    "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
-    "\n"
-    "Plans the UAV relay's trajectory and power for maximum secrecy rate. With --evaluate it plans\n"
-    "nothing: it re-evaluates PLAN_DIR/plan.csv against the scenario of FILE.yaml (other eves,\n"
-    "uncertainty disks, zones) and prints the nominal and guaranteed rates, the worst case for\n"
-    "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
-    "\n"
-    "  --config FILE   scenario YAML (see config/paper.yaml)\n"
-    "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
-    "  --mode MODE     best (default: the best plan of a portfolio of all modes) | ao (paper\n"
-    "                  Algorithm 1) | joint (AO, then the joint NLP) | trajectory (equal power\n"
-    "                  kept) | power (initial trajectory kept) | static (best hover point) |\n"
-    "                  ferry (data ferrying)\n"
-    "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
-    "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
-    "  --quiet         no progress lines on stderr\n"
-    "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
-    "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
-    "                  with both endpoints free, else 1)\n"
-    "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
-    "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
-    "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
-    "  -h, --help      this help\n"
-    "\n"
-    "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error,\n"
-    "130 interrupted (SIGINT; the files in DIR are left as they were).\n";
+// The mode list and help come from the mode table (modes/mode_table.h).
+std::string usage() {
+  std::string modes;
+  for (const urp::ModeInfo& m : urp::mode_table())
+    modes += "                  " + std::string(m.name) + (m.is_default ? " (default)" : "") + ": " + m.help + "\n";
+  return "usage: relay_plan --config FILE.yaml [--out DIR] [--mode " + urp::mode_names("|") + "]\n"
+         "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
+         "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
+         "       relay_plan --list-modes\n"
+         "\n"
+         "Plans the UAV relay's trajectory and power for maximum secrecy rate. With --evaluate it plans\n"
+         "nothing: it re-evaluates PLAN_DIR/plan.csv against the scenario of FILE.yaml (other eves,\n"
+         "uncertainty disks, zones) and prints the nominal and guaranteed rates, the worst case for\n"
+         "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
+         "\n"
+         "  --config FILE   scenario YAML (see config/paper.yaml)\n"
+         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
+         "  --mode MODE     one of\n" +
+         modes +
+         "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
+         "                  VAL is YAML (start=null, eves=[[1000,100,0]]); repeatable\n"
+         "  --quiet         no progress lines on stderr\n"
+         "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
+         "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
+         "                  with both endpoints free, else 1)\n"
+         "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
+         "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
+         "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
+         "  --list-modes    print the mode table (Markdown, as in the README) and exit\n"
+         "  -h, --help      this help\n"
+         "\n"
+         "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error,\n"
+         "130 interrupted (SIGINT; the files in DIR are left as they were).\n";
+}
 
 struct Args {
   std::string config;
   std::string out;
-  std::string mode = "best";
+  std::string mode = urp::to_string(urp::default_plan_mode());
   std::vector<std::string> overrides;
   bool quiet = false;
   bool save_iterates = false;
@@ -113,7 +120,10 @@ Args parse_args(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
+      std::cout << usage();
+      std::exit(0);
+    } else if (arg == "--list-modes" && !has_inline) {
+      std::cout << urp::mode_table_markdown();
       std::exit(0);
     } else if (arg == "--config") {
       a.config = take();
@@ -225,7 +235,7 @@ int run_evaluate(const Args& args) {
   const urp::Violations& v = e.violations;
   std::cout << "feasible: " << yes_no(e.feasible) << "   max violation: " << fmt("%.3g", e.max_violation)
             << " (tolerance " << fmt("%.0e", urp::kFeasibilityTolerance) << ")\n";
-  for (const auto& family : v.table()) std::cout << "  " << family.first << ": " << fmt("%.3g", family.second) << "\n";
+  for (size_t i = 0; i < v.size(); ++i) std::cout << "  " << urp::families()[i]->name() << ": " << fmt("%.3g", v[i]) << "\n";
   return e.feasible ? 0 : 1;
 }
 

@@ -7,12 +7,12 @@
 #include <map>
 #include <random>
 
-#include "uav_relay_planner/channel.h"
-#include "uav_relay_planner/eve_disk.h"
+#include "uav_relay_planner/model/channel.h"
+#include "uav_relay_planner/model/eve_disk.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/robust_report.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace uav_relay_planner {
 namespace {

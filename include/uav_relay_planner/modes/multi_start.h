@@ -1,0 +1,25 @@
+// Running an improving strategy (a SearchRunner: AO, one stage, joint) from its usual starting
+// plans: the straight line and the multi-start shapes, or OMPL's obstacle-free paths when the
+// scenario has no-fly zones or a flight area; the best feasible result is kept. The facade
+// (plan_relay) and the portfolio of mode best (best_plan.h) both run strategies through here.
+#pragma once
+
+#include "uav_relay_planner/model/planner_options.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/modes/strategies.h"
+#include "uav_relay_planner/search/run_clock.h"
+#include "uav_relay_planner/solve_result.h"
+
+namespace uav_relay_planner {
+
+// The scenario and options are validated by the caller. With no starting plan (no obstacle-free
+// path) the result has no plan, status kInfeasible (or kCancelled / kTimeLimit when the clock
+// stopped path planning) and the reason as its message.
+SolveResult plan_from_starts(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
+                             const ProgressCallback& progress, const RunClock& clock);
+
+// `improve` from `initial` alone (its shape is checked by the search's first evaluation).
+SolveResult improve_plan(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
+                         const Plan& initial, const ProgressCallback& progress);
+
+}  // namespace uav_relay_planner

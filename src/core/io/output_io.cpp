@@ -1,0 +1,294 @@
+// plan.csv, history.csv and summary.json writers (output_io.h).
+#include "uav_relay_planner/io/output_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+
+#include <cmath>
+#include <cstdio>  // renameat2, RENAME_EXCHANGE (glibc >= 2.28)
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "uav_relay_planner/model/format.h"
+
+namespace uav_relay_planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Full precision; non-finite values as nan/inf/-inf (CSV) or null (JSON).
+std::string csv_num(double v) { return format_number(v, 17); }
+
+std::string json_num(double v) { return std::isfinite(v) ? csv_num(v) : "null"; }
+
+std::string json_str(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+double at(const std::vector<double>& v, std::size_t i) {
+  return i < v.size() ? v[i] : std::nan("");
+}
+
+}  // namespace
+
+std::string format_plan_csv(const Scenario& scenario, const SolveResult& result) {
+  const Plan& p = result.plan;
+  const Evaluation& e = result.evaluation;
+  std::ostringstream out;
+  out << "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve\n";
+  for (std::size_t i = 0; i < p.x_m.size(); ++i) {
+    const double t = (static_cast<double>(i) + 0.5) * scenario.slot_s;  // slot midpoint
+    out << (i + 1) << ',' << csv_num(t) << ',' << csv_num(p.x_m[i]) << ',' << csv_num(at(p.y_m, i)) << ','
+        << csv_num(scenario.altitude_m) << ',' << csv_num(at(p.source_power_w, i)) << ','
+        << csv_num(at(p.relay_power_w, i)) << ',' << csv_num(at(e.rate_relay, i)) << ','
+        << csv_num(at(e.rate_bob, i)) << ',' << csv_num(at(e.rate_eve, i)) << '\n';
+  }
+  return out.str();
+}
+
+std::string format_iterates_csv(const Scenario&, const SolveResult& result) {
+  std::ostringstream os;
+  os << "iterate,outer,inner,stage,n,x_m,y_m,source_power_w,relay_power_w\n";
+  for (size_t i = 0; i < result.iterate_plans.size() && i < result.history.size(); ++i) {
+    const Plan& p = result.iterate_plans[i];
+    const IterateRecord& h = result.history[i];
+    for (int n = 0; n < p.slots(); ++n)
+      os << i << ',' << h.outer << ',' << h.inner << ',' << h.stage << ',' << (n + 1) << ',' << csv_num(p.x_m[n]) << ','
+         << csv_num(p.y_m[n]) << ',' << csv_num(p.source_power_w[n]) << ',' << csv_num(p.relay_power_w[n]) << '\n';
+  }
+  return os.str();
+}
+
+std::string format_history_csv(const SolveResult& result) {
+  std::ostringstream out;
+  out << "outer,inner,stage,secrecy_rate_bits_per_hz,avg_secrecy_rate_bps_hz,max_violation,feasible,"
+         "ipopt_iterations,elapsed_s\n";
+  for (const IterateRecord& r : result.history) {
+    out << r.outer << ',' << r.inner << ',' << csv_field(r.stage) << ',' << csv_num(r.secrecy_rate_bits_per_hz)
+        << ',' << csv_num(r.avg_secrecy_rate_bps_hz) << ',' << csv_num(r.max_violation) << ','
+        << (r.feasible ? 1 : 0) << ',' << r.ipopt_iterations << ',' << csv_num(r.elapsed_s) << '\n';
+  }
+  return out.str();
+}
+
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name) {
+  const Evaluation& e = result.evaluation;
+  const Violations& v = e.violations;
+  std::vector<std::pair<std::string, std::string>> kv;
+  auto add = [&](const std::string& k, const std::string& val) { kv.emplace_back(k, val); };
+  auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
+
+  add("mode", json_str(mode_name));
+  add("status", json_str(to_string(result.status)));
+  add("message", json_str(result.message));
+  add("success", boolean(result.success()));
+  add("feasible", boolean(e.feasible));
+  add("avg_secrecy_rate_bps_hz", json_num(e.avg_secrecy_rate_bps_hz));
+  add("secrecy_rate_bits_per_hz", json_num(e.secrecy_rate_bits_per_hz));
+  add("secrecy_bits", scenario.bandwidth_hz ? json_num(e.secrecy_bits) : "null");
+  add("bandwidth_hz", scenario.bandwidth_hz ? json_num(*scenario.bandwidth_hz) : "null");
+  if (scenario.has_eve_uncertainty()) {  // each eve's rate at its disk's worst case, per slot
+    add("avg_guaranteed_secrecy_rate_bps_hz", json_num(e.avg_guaranteed_secrecy_rate_bps_hz));
+    add("guaranteed_secrecy_rate_bits_per_hz", json_num(e.guaranteed_secrecy_rate_bits_per_hz));
+    std::string radii = "[";
+    for (size_t k = 0; k < scenario.eves.size(); ++k) radii += (k ? ", " : "") + json_num(scenario.eve_radius_m(k));
+    add("eve_uncertainty_m", radii + "]");
+  }
+  add("max_violation", json_num(e.max_violation));
+  // The family with the largest violation; "none" when nothing is violated at all.
+  add("worst_constraint", json_str(v.max() > 0.0 ? v.worst() : "none"));
+  // One entry per constraint family (families/registry.h), then each family's physical measure.
+  std::ostringstream viol;
+  const auto& list = families();
+  for (size_t i = 0; i < list.size(); ++i) viol << (i ? ", \"" : "{\"") << list[i]->name() << "\": " << json_num(v[i]);
+  viol << "}";
+  add("violations", viol.str());
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i]->measure_name()) add(list[i]->measure_name(), json_num(i < e.measures.size() ? e.measures[i] : 0.0));
+  add("no_fly_zones", std::to_string(scenario.no_fly_zones.size()));
+  add("feasibility_tolerance", json_num(kFeasibilityTolerance));
+  add("iterations", std::to_string(result.iterations));
+  add("ipopt_iterations", std::to_string(result.ipopt_iterations));
+  add("solve_time_s", json_num(result.solve_time_s));
+  add("history_rows", std::to_string(result.history.size()));
+  if (result.history.empty()) {
+    add("initial_avg_secrecy_rate_bps_hz", "null");
+    add("initial_secrecy_rate_bits_per_hz", "null");
+    add("initial_feasible", "null");
+  } else {
+    const IterateRecord& first = result.history.front();
+    add("initial_avg_secrecy_rate_bps_hz", json_num(first.avg_secrecy_rate_bps_hz));
+    add("initial_secrecy_rate_bits_per_hz", json_num(first.secrecy_rate_bits_per_hz));
+    add("initial_feasible", boolean(first.feasible));
+  }
+  add("N", std::to_string(scenario.slots()));
+  add("slot_s", json_num(scenario.slot_s));
+  add("horizon_s", json_num(scenario.horizon_s));
+  add("eves", std::to_string(scenario.eves.size()));
+  add("free_start", boolean(!scenario.start.has_value()));
+  add("free_end", boolean(!scenario.end.has_value()));
+
+  std::string out = "{\n";
+  for (std::size_t i = 0; i < kv.size(); ++i) {
+    out += "  " + json_str(kv[i].first) + ": " + kv[i].second + (i + 1 < kv.size() ? ",\n" : "\n");
+  }
+  return out + "}\n";
+}
+
+namespace {
+
+// Every name write_outputs() may write; a directory holding anything else is not replaced.
+const char* const kOutputNames[] = {"plan.csv", "history.csv", "summary.json", "iterates.csv"};
+
+bool is_output_name(const std::string& name) {
+  for (const char* n : kOutputNames)
+    if (name == n) return true;
+  return false;
+}
+
+// The directory as a path whose last component names it (no trailing "/" or "."), symlinks resolved.
+fs::path target_directory(const std::string& dir) {
+  std::error_code ec;
+  const fs::path given(dir.empty() ? "." : dir);
+  fs::path p = fs::exists(given, ec) ? fs::canonical(given, ec) : fs::absolute(given, ec).lexically_normal();
+  if (ec) throw OutputError("cannot resolve output directory '" + given.string() + "' (" + ec.message() + ")");
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// Refuses to replace a directory that holds anything but the outputs of an earlier run.
+void check_replaceable(const fs::path& root) {
+  std::error_code ec;
+  if (!fs::exists(root, ec)) return;
+  if (!fs::is_directory(root, ec)) throw OutputError("cannot create output directory '" + root.string() + "' (a file is in the way)");
+  for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!is_output_name(name) || !e.is_regular_file(ec))
+      throw OutputError("cannot write '" + root.string() + "': it holds '" + name +
+                        "', which is not an output of relay_plan; the whole directory is replaced on every run, "
+                        "so choose an empty directory or one relay_plan wrote");
+  }
+  if (ec) throw OutputError("cannot read output directory '" + root.string() + "' (" + ec.message() + ")");
+}
+
+// A new, empty sibling directory of `root` (same file system, so a rename can swap them).
+fs::path make_staging_directory(const fs::path& root) {
+  static std::atomic<unsigned> counter{0};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path p = root.parent_path() / ("." + root.filename().string() + ".tmp-" +
+                                             std::to_string(static_cast<long>(::getpid())) + "-" +
+                                             std::to_string(counter++));
+    if (::mkdir(p.c_str(), 0777) == 0) return p;  // the umask applies, as for create_directories
+    if (errno != EEXIST) throw OutputError("cannot create '" + p.string() + "' (" + std::strerror(errno) + ")");
+  }
+  throw OutputError("cannot create a staging directory beside '" + root.string() + "'");
+}
+
+// Removes a staging directory: only the output names (never anything else a user put there).
+void remove_staging(const fs::path& dir) {
+  std::error_code ignore;
+  for (const char* n : kOutputNames) fs::remove(dir / n, ignore);
+  fs::remove(dir, ignore);  // fails, harmlessly, if something else is inside
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.flush();
+  out.close();
+  if (!out) throw OutputError("cannot write '" + path.string() + "'");
+}
+
+// Puts `staged` in the place of `root` in one step: a plain rename when root does not exist,
+// else renameat2(RENAME_EXCHANGE), after which `staged` holds the old set. Returns false when
+// the file system cannot exchange (then nothing has changed).
+bool swap_in(const fs::path& staged, const fs::path& root) {
+  if (::rename(staged.c_str(), root.c_str()) == 0) return true;  // root absent or an empty directory
+  if (errno != EEXIST && errno != ENOTEMPTY && errno != EISDIR)
+    throw OutputError("cannot rename '" + staged.string() + "' to '" + root.string() + "' (" + std::strerror(errno) + ")");
+  if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, root.c_str(), RENAME_EXCHANGE) == 0) return true;
+  if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) return false;
+  throw OutputError("cannot swap '" + staged.string() + "' with '" + root.string() + "' (" + std::strerror(errno) + ")");
+}
+
+}  // namespace
+
+void check_output_directory(const std::string& dir) { check_replaceable(target_directory(dir)); }
+
+void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
+                   const std::string& mode_name) {
+  // Format everything first: a throw here writes nothing.
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"plan.csv", format_plan_csv(scenario, result)},
+      {"history.csv", format_history_csv(result)},
+      {"summary.json", format_summary_json(scenario, result, mode_name)},
+  };
+  if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
+
+  const fs::path root = target_directory(dir);
+  check_replaceable(root);
+  std::error_code ec;
+  fs::create_directories(root.parent_path(), ec);
+  if (!fs::is_directory(root.parent_path()))
+    throw OutputError("cannot create output directory '" + root.string() + "'" + (ec ? " (" + ec.message() + ")" : ""));
+
+  // The whole set is written into a staging directory and swapped in at once: a reader of DIR
+  // sees the old set or the new one, never a mix, and files of earlier runs that this run does
+  // not write (iterates.csv) go with the old set.
+  const fs::path staged = make_staging_directory(root);
+  try {
+    for (const auto& f : files) write_file(staged / f.first, f.second);
+    if (!swap_in(staged, root)) {
+      // No RENAME_EXCHANGE on this file system: rename file by file (each file whole, the set
+      // not atomic), then drop the names this run did not write.
+      for (const auto& f : files) fs::rename(staged / f.first, root / f.first);
+      for (const char* n : kOutputNames) {
+        bool written = false;
+        for (const auto& f : files) written = written || f.first == n;
+        if (!written) fs::remove(root / n);
+      }
+    }
+  } catch (const fs::filesystem_error& e) {
+    remove_staging(staged);
+    throw OutputError(std::string("cannot write outputs: ") + e.what());
+  } catch (...) {
+    remove_staging(staged);
+    throw;
+  }
+  remove_staging(staged);  // the old set, after an exchange
+}
+
+}  // namespace uav_relay_planner
