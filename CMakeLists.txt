@@ -74,12 +74,14 @@ target_include_directories(uav_relay_planner_core SYSTEM PUBLIC
     ${UAV_RELAY_OMPL_INCLUDE_DIRS}
 )
 target_compile_options(uav_relay_planner_core PUBLIC ${IPOPT_CFLAGS_OTHER})
+find_package(Threads REQUIRED)  # multi-start runs its starts side by side
 target_link_libraries(uav_relay_planner_core
   PUBLIC
     Eigen3::Eigen
     yaml-cpp
     ${IPOPT_LINK_LIBRARIES}
     ${OMPL_LIBRARIES}
+    Threads::Threads
 )
 
 # ---------------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -197,7 +198,10 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
   if (airspace.segment_clear(from, to)) {
     result.waypoints = {from, to};
   } else {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // outcomes are reported through PathResult
+    // Outcomes are reported through PathResult. OMPL's log level is a plain global: set it once,
+    // not from every concurrent solve.
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     const Eigen::AlignedBox2d box = planning_bounds(scenario, from, to);
     ob::RealVectorBounds bounds(2);

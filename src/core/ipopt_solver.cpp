@@ -165,15 +165,19 @@ std::string to_string(NlpStatus status) {
   return "unknown";
 }
 
-// Debian's Ipopt 3.11 factors with the sequential MUMPS, which keeps global state: two solves
-// at once in one process abort in DMUMPS_LOAD_INIT. Every solve in the process takes this lock.
-std::mutex& ipopt_mutex() {
+// Debian's sequential MUMPS keeps global state: two solves at once in one process abort in
+// DMUMPS_LOAD_INIT. Only MUMPS solves take this lock. Solves with the package's own LDL^T run
+// concurrently: its state lives in the arrays Ipopt passes (sparse_ldl.cpp), and Ipopt 3.11's one
+// mutable global, TaggedObject::unique_tag_, is thread-local in Debian's build (readelf: TLS).
+// scripts/tsan runs concurrent LDL solves under ThreadSanitizer (README "Concurrency").
+std::mutex& mumps_mutex() {
   static std::mutex m;
   return m;
 }
 
 NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIterate* warm) {
-  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  std::unique_lock<std::mutex> lock(mumps_mutex(), std::defer_lock);
+  if (options.linear_solver != "ldl") lock.lock();
   Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, options, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& opt = *app->Options();

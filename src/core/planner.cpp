@@ -1,7 +1,11 @@
 #include "uav_relay_planner/planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 
 #include "uav_relay_planner/baselines.h"
@@ -105,6 +109,49 @@ SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reas
   return r;
 }
 
+// The starts are independent solves: they run side by side, one thread per core at most (LDL^T
+// solves run concurrently, ipopt_solver.cpp; MUMPS ones would take turns). The progress callback
+// is never called from two threads at once, and once it (or options.stop_requested) asks to stop,
+// every start stops. Without a time limit the answer is the sequential one: each start's result
+// depends on nothing but its own plan.
+std::vector<SolveResult> plan_starts_side_by_side(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                                                  const std::vector<Plan>& starts, const ProgressCallback& progress) {
+  std::mutex progress_mutex;
+  std::atomic<bool> stop{false};
+  ProgressCallback serial;
+  if (progress) {
+    serial = [&](const IterateRecord& record) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!progress(record)) stop = true;
+      return !stop.load();
+    };
+  }
+  PlannerOptions shared = options;
+  shared.stop_requested = [&stop, outer = options.stop_requested] { return stop.load() || (outer && outer()); };
+
+  std::vector<SolveResult> results(starts.size());
+  std::vector<std::exception_ptr> errors(starts.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < starts.size(); i = next++) {
+      try {
+        results[i] = plan_relay_from(scenario, shared, mode, starts[i], serial);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const size_t threads = std::min<size_t>(starts.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
 SolveResult plan_timed(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress, const RunClock& clock) {
   if (mode == PlanMode::kStatic) return plan_static(scenario, options, progress);
@@ -119,20 +166,19 @@ SolveResult plan_timed(const Scenario& scenario, const PlannerOptions& options, 
                                        : multi_start_plans(scenario, wanted);
   if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
   if (starts.size() == 1) return plan_relay_from(scenario, clock.remaining(options), mode, starts.front(), progress);
+  const std::vector<SolveResult> results = plan_starts_side_by_side(scenario, clock.remaining(options), mode, starts, progress);
   SolveResult best;
-  size_t best_index = 0, tried = 0;
-  for (size_t i = 0; i < starts.size(); ++i) {
-    if (tried > 0 && clock.should_stop()) break;
-    SolveResult r = plan_relay_from(scenario, clock.remaining(options), mode, starts[i], progress);
-    ++tried;
+  size_t best_index = 0;
+  for (size_t i = 0; i < results.size(); ++i) {
+    const SolveResult& r = results[i];
     const bool better = r.success() && (!best.success() || r.evaluation.secrecy_rate_bits_per_hz >
                                                                best.evaluation.secrecy_rate_bits_per_hz);
-    if (tried == 1 || better) {
-      best = std::move(r);
+    if (i == 0 || better) {
+      best = r;
       best_index = i;
     }
-    if (best.status == SolveStatus::kCancelled) break;
   }
+  const size_t tried = results.size();
   best.message += "; best of " + std::to_string(tried) + " starts (start " + std::to_string(best_index + 1) + ")";
   return best;
 }

@@ -230,7 +230,7 @@ void require_scene(const YAML::Node& root) {
 }
 
 void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
-  if (!root.IsDefined() || root.IsNull()) require_scene(root);  // empty document
+  if (!root.IsDefined() || root.IsNull()) return;  // empty document: require_scene() names alice
   if (!root.IsMap()) fail("top level", "must be a mapping of scenario keys (got " + describe(root) + ")");
   std::map<std::string, Handler> h;
   h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
@@ -258,7 +258,6 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);
-  require_scene(root);  // after the keys, so a misspelt or mistyped key is named first
 }
 
 YAML::Node parse(const std::string& text) {
@@ -291,6 +290,7 @@ void read_and_validate(const YAML::Node& root, Scenario& scenario, PlannerOption
   }
   validate_scene(s);  // where fixed endpoints lie is checked per mode by plan_relay()
   validate(o);
+  require_scene(root);  // last, so a misspelt, mistyped or out-of-range key is named first
   scenario = s;
   options = o;
 }

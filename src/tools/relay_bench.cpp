@@ -1,8 +1,11 @@
 // Wall time and Ipopt iterations of a full plan on the paper scenario for growing N.
-//   relay_bench [--mode ao] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K]
+//   relay_bench [--mode ao] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K] [--concurrent C]
 // Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s). With --repeat K each
 // size is planned K times and the fastest run (by wall time) is reported; "cpu" is the process
 // CPU time of that run (user + system), which other load on the machine disturbs less.
+// With --concurrent C each size is also planned C times at once (C threads, one process): the
+// table adds the wall time of that batch, its ratio to one plan, and whether every concurrent
+// result equals the single one bit for bit.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -10,6 +13,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "uav_relay_planner/planner.h"
@@ -31,22 +35,25 @@ std::vector<int> parse_sizes(const std::string& list) {
 int main(int argc, char** argv) {
   std::string mode_name = "ao", sizes_list = "100,200,400,800,1600,3200";
   bool free_ends = false;
-  int repeat = 1;
+  int repeat = 1, concurrent = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
     else if (arg == "--sizes" && i + 1 < argc) sizes_list = argv[++i];
     else if (arg == "--free") free_ends = true;
     else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--concurrent" && i + 1 < argc) concurrent = std::clamp(std::atoi(argv[++i]), 1, 64);
     else {
-      std::fprintf(stderr, "usage: relay_bench [--mode ao|trajectory|power|static|ferry] [--sizes N,N,...] [--free] [--repeat K]\n");
+      std::fprintf(stderr, "usage: relay_bench [--mode ao|trajectory|power|static|ferry] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C]\n");
       return 2;
     }
   }
   try {
     const PlanMode mode = parse_plan_mode(mode_name);
-    std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    const bool batch = concurrent > 1;
+    std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |%s\n",
+                batch ? " concurrent wall [s] | ratio | same result |" : "");
+    std::printf("|---|---|---|---|---|---|---|---|---|%s\n", batch ? "---|---|---|" : "");
     for (int slots : parse_sizes(sizes_list)) {
       Scenario scenario;
       scenario.slot_s = scenario.horizon_s / slots;
@@ -65,9 +72,25 @@ int main(int argc, char** argv) {
           r = std::move(run);
         }
       }
-      std::printf("| %d | %g | %s | %.3f | %.3f | %d | %d | %.5f | %s%s |\n", slots, scenario.slot_s, mode_name.c_str(), wall, cpu,
+      std::printf("| %d | %g | %s | %.3f | %.3f | %d | %d | %.5f | %s%s |", slots, scenario.slot_s, mode_name.c_str(), wall, cpu,
                   r.iterations, r.ipopt_iterations, r.evaluation.avg_secrecy_rate_bps_hz, to_string(r.status).c_str(),
                   r.success() ? "" : " (not feasible)");
+      if (batch) {
+        std::vector<SolveResult> runs(concurrent);
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<std::thread> threads;
+        for (int k = 0; k < concurrent; ++k)
+          threads.emplace_back([&, k] { runs[k] = plan_relay(scenario, PlannerOptions{}, mode); });
+        for (std::thread& t : threads) t.join();
+        const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        bool same = true;
+        for (const SolveResult& run : runs)
+          same = same && run.plan.x_m == r.plan.x_m && run.plan.y_m == r.plan.y_m &&
+                 run.plan.relay_power_w == r.plan.relay_power_w && run.plan.source_power_w == r.plan.source_power_w &&
+                 run.ipopt_iterations == r.ipopt_iterations;
+        std::printf(" %.3f | %.2f | %s |", w, w / wall, same ? "yes" : "NO");
+      }
+      std::printf("\n");
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

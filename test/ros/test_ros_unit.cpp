@@ -357,3 +357,32 @@ TEST(Replay, InterpolatesBetweenSlotMidpoints) {
   p.relay_power_w.pop_back();
   EXPECT_NE(rb::replay_problem(p), "");
 }
+
+// Issue 14 item 5: `alice = [1e200, 0, 0]` with free endpoints made the service answer "internal
+// error" (a std::length_error); it is a request error naming the field now.
+TEST(Conversions, HugeCoordinatesAreRefusedNamingTheField) {
+  urp::PlanRelayRequest r = basic_request();
+  r.alice = rb::to_point(1e200, 0, 0);
+  r.free_start = r.free_end = true;
+  EXPECT_EQ(request_error(r).rfind("alice: every coordinate must be a finite number in", 0), 0u) << request_error(r);
+  r = basic_request();
+  r.altitude_m = 1e-300;
+  EXPECT_EQ(request_error(r).rfind("altitude_m: must be at least 1 m above", 0), 0u) << request_error(r);
+}
+
+// Issue 14 item 10: static and ferry ignore the endpoints, so a start inside a zone is accepted.
+TEST(Conversions, StaticAndFerryAcceptAStartInsideAZone) {
+  urp::PlanRelayRequest r = basic_request();
+  r.fixed_start = true;
+  r.start = rb::to_point(200, -100, 0);
+  urp::KeepOutZone zone;
+  zone.type = urp::KeepOutZone::CYLINDER;
+  zone.center = rb::to_point(200, -100, 0);
+  zone.radius_m = 50;
+  r.no_fly_zones.push_back(zone);
+  EXPECT_NE(request_error(r).find("start: [200, -100] lies inside no_fly_zones[0]"), std::string::npos) << request_error(r);
+  for (const char* mode : {"static", "ferry"}) {
+    r.mode = mode;
+    EXPECT_EQ(request_error(r), "") << mode;
+  }
+}

@@ -55,7 +55,8 @@ struct NlpResult {
 };
 
 // Maximises problem's objective. `warm` (optional) supplies multipliers when options.warm_start.
-// Thread-safe: solves from several threads take turns (sequential MUMPS has global state).
+// Thread-safe: LDL^T solves (the default) run concurrently; MUMPS solves take turns (the
+// sequential MUMPS has global state).
 NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIterate* warm = nullptr);
 
 }  // namespace nlp
