@@ -5,6 +5,8 @@
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written),
 // 130 = interrupted by SIGINT (128 + 2, as a shell reports it; outputs untouched).
+#include <signal.h>
+
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -155,7 +157,16 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
   }
 }
 
+// From the start, so a Ctrl-C while the scenario loads is honoured too. A SIGINT ignored on entry
+// (a background job of a non-interactive shell) stays ignored, as is the convention.
+void install_sigint_handler() {
+  struct sigaction old {};
+  if (::sigaction(SIGINT, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) return;
+  std::signal(SIGINT, on_sigint);
+}
+
 int run(int argc, char** argv) {
+  install_sigint_handler();
   const Args args = parse_args(argc, argv);
 
   urp::Scenario scenario;
@@ -180,7 +191,7 @@ int run(int argc, char** argv) {
     return 2;
   }
 
-  std::signal(SIGINT, on_sigint);
+  if (g_interrupted) return kExitInterrupted;  // Ctrl-C while loading
   options.stop_requested = [] { return g_interrupted != 0; };
   urp::ProgressCallback progress = [&](const urp::IterateRecord& rec) {
     if (!args.quiet) {
