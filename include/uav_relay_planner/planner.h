@@ -17,7 +17,11 @@ enum class PlanMode {
   kStatic,       // "static": best fixed hover point, DC power there (baseline; ignores start/end)
   kFerry,        // "ferry": hover over Alice, fly to Bob, hover over Bob (baseline; ignores start/end)
   kJoint,        // "joint": AO, then the full nonconvex problem (Ipopt) from the AO plan; the better wins
+  kBest,         // "best" (default): the best feasible plan of a portfolio of all of these (best_plan.h)
 };
+
+// The mode of relay_plan, relay_bench and the ROS request's empty mode.
+constexpr PlanMode kDefaultPlanMode = PlanMode::kBest;
 
 std::string to_string(PlanMode mode);
 PlanMode parse_plan_mode(const std::string& name);  // throws InputError naming "mode"
