@@ -107,7 +107,7 @@ TEST(RelayPlanCli, SigintMidSolveExits130AndLeavesTheConvergedPlan) {
   ASSERT_EQ(before.size(), 3u);
 
   // N = 3200 solves for several seconds; the first AO iterate exists after about a second.
-  const CliRun cut = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--set", "slot_s=0.03125"}, 1.5);
+  const CliRun cut = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--mode", "ao", "--set", "slot_s=0.03125"}, 1.5);
   EXPECT_EQ(cut.exit_code, 130) << cut.err;
   EXPECT_NE(cut.err.find("interrupted"), std::string::npos) << cut.err;
   EXPECT_EQ(snapshot(out), before) << "an interrupted run changed the converged plan's files";
@@ -121,7 +121,7 @@ TEST(RelayPlanCli, SigintDuringOmplActsAtOnceAndLeavesTheOutputs) {
   const CliRun good = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--quiet"});
   ASSERT_EQ(good.exit_code, 0) << good.err;
   const auto before = snapshot(out);
-  const CliRun cut = relay_plan({"--config", source_path("config/paper_obstacles.yaml"), "--out", out, "--quiet", "--set",
+  const CliRun cut = relay_plan({"--config", source_path("config/paper_obstacles.yaml"), "--out", out, "--quiet", "--mode", "ao", "--set",
                               "initial_path.max_iterations=10000000", "--set", "initial_path.time_budget_s=60"},
                              0.5);
   EXPECT_EQ(cut.exit_code, 130) << cut.err;
@@ -132,7 +132,7 @@ TEST(RelayPlanCli, SigintDuringOmplActsAtOnceAndLeavesTheOutputs) {
 TEST(RelayPlanCli, TheTimeLimitCoversOmplAndSolveTimeCountsIt) {
   TempDir tmp;
   const fs::path out = tmp.path() / "out";
-  const CliRun r = relay_plan({"--config", source_path("config/paper_obstacles.yaml"), "--out", out.string(), "--quiet",
+  const CliRun r = relay_plan({"--config", source_path("config/paper_obstacles.yaml"), "--out", out.string(), "--quiet", "--mode", "ao",
                             "--set", "initial_path.max_iterations=10000000", "--set", "initial_path.time_budget_s=60",
                             "--set", "solver.time_limit_s=1"});
   EXPECT_LT(r.wall_s, 10.0) << r.err;

@@ -3,6 +3,9 @@
 # Any sanitizer report aborts the test executable (-fno-sanitize-recover=undefined). System
 # libraries (Ipopt, MUMPS, yaml-cpp, OMPL, gtest) are not instrumented; lsan.supp would list the
 # leaks that are theirs (none so far).
+# With -DSANITIZE_MODE=thread (scripts/tsan) it builds the concurrency tests
+# (test/unit/test_concurrency.cpp) under ThreadSanitizer instead: TSan sees every access our code
+# makes, including the LDL^T routines Ipopt calls back, but not those inside the system libraries.
 cmake_minimum_required(VERSION 3.13)
 project(uav_relay_planner_sanitize CXX)
 
@@ -29,7 +32,14 @@ set(THIRD_PARTY_INCLUDE_DIRS ${EIGEN3_INCLUDE_DIRS} ${IPOPT_INCLUDE_DIRS} ${OMPL
 list(REMOVE_ITEM THIRD_PARTY_INCLUDE_DIRS /usr/include)  # breaks #include_next (see CMakeLists.txt)
 list(REMOVE_DUPLICATES THIRD_PARTY_INCLUDE_DIRS)
 
-set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(SANITIZE_MODE "address" CACHE STRING "address (ASan + UBSan, every core test) or thread (TSan, the concurrency tests)")
+if(SANITIZE_MODE STREQUAL "thread")
+  set(SANITIZE_FLAGS -fsanitize=thread -fno-omit-frame-pointer)
+  set(CORE_TEST_SOURCES ${REPO_ROOT}/test/unit/test_concurrency.cpp)
+else()
+  set(SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/test/unit/*.cpp)
+endif()
 
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
 add_library(asan_core STATIC ${CORE_SOURCES})
@@ -39,7 +49,6 @@ target_compile_options(asan_core PUBLIC ${IPOPT_CFLAGS_OTHER} ${SANITIZE_FLAGS} 
 target_link_options(asan_core PUBLIC ${SANITIZE_FLAGS})
 target_link_libraries(asan_core PUBLIC yaml-cpp ${IPOPT_LINK_LIBRARIES} ${OMPL_LIBRARIES} Threads::Threads)
 
-file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/test/unit/*.cpp)
 add_executable(core_tests_sanitized ${CORE_TEST_SOURCES})
 target_link_libraries(core_tests_sanitized asan_core GTest::gtest_main)
 target_compile_definitions(core_tests_sanitized PRIVATE UAV_RELAY_PLANNER_SOURCE_DIR="${REPO_ROOT}")
