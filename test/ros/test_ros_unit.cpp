@@ -170,7 +170,7 @@ TEST(Conversions, ZeroFieldsTakeTheDefaults) {
   EXPECT_DOUBLE_EQ(in.scenario.source_power_dbm, 10.0);
   ASSERT_TRUE(in.scenario.start);
   EXPECT_EQ(*in.scenario.start, urp::Vec2(200, -100));
-  EXPECT_EQ(in.mode, urp::PlanMode::kAlternating);
+  EXPECT_EQ(in.mode, urp::PlanMode::kBest);  // the node default since issue 11
   EXPECT_EQ(in.options.max_outer_iterations, 30);
 }
 
