@@ -18,7 +18,7 @@ add_compile_options(-Wall -Wextra)
 # ROS: the core library and the CLI need none of these; the ROS targets below (messages, nodes,
 # the uav_relay_planner_ros library and the rostests) do.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros
+  roscpp std_msgs geometry_msgs nav_msgs trajectory_msgs visualization_msgs tf2_msgs tf2_ros
   actionlib actionlib_msgs message_generation)
 
 find_package(Eigen3 REQUIRED)      # /usr/share/eigen3/cmake, target Eigen3::Eigen
@@ -36,7 +36,7 @@ list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 # ---------------------------------------------------------------------------------------------
 # ROS interfaces
 # ---------------------------------------------------------------------------------------------
-add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
+add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg PlanRequest.msg RelayPlan.msg RelayState.msg)
 add_service_files(DIRECTORY srv FILES PlanRelay.srv)
 add_action_files(DIRECTORY action FILES PlanRelay.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
@@ -47,8 +47,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES uav_relay_planner_core uav_relay_planner_ros
-  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros
-                 actionlib actionlib_msgs
+  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs trajectory_msgs visualization_msgs
+                 tf2_msgs tf2_ros actionlib actionlib_msgs
   DEPENDS EIGEN3
 )
 
@@ -103,7 +103,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
-add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp)
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${UAV_RELAY_MSG_INCLUDE_DIR}>)

@@ -1,9 +1,9 @@
 <?xml version="1.0"?>
 <!-- Demo: the planner, the simulated relay (tf world -> uav, static alice / bob / eve_k) and a
      client that plans the scenario once and prints the result. Headless unless rviz:=true.
-       roslaunch uav_relay_planner demo.launch [rviz:=true] [slot_s:=2.0] [mode:=trajectory]
-                                               [time_scale:=10] [loop:=true] [scenario:=FILE.yaml]
-                                               [no_fly_zones:=true]
+       roslaunch uav_relay_planner demo.launch [rviz:=true] [overrides:="['slot_s: 2']"]
+                                               [mode:=trajectory] [time_scale:=10] [loop:=true]
+                                               [scenario:=FILE.yaml] [no_fly_zones:=true]
      no_fly_zones:=true plans config/paper_obstacles.yaml (the paper scenario with three no-fly
      zones across its optimal path) instead of config/paper.yaml. -->
 <launch>
@@ -12,33 +12,37 @@
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml" unless="$(arg no_fly_zones)"/>
   <arg name="mode" default="ao"/>
   <arg name="free_endpoints" default="false"/>
-  <arg name="slot_s" default="0"/>          <!-- 0 = the scenario's slot_s -->
+  <arg name="overrides" default="[]"/>      <!-- the demo request's `key: value` override lines -->
   <arg name="time_scale" default="10"/>
   <arg name="rate_hz" default="20"/>
   <arg name="loop" default="false"/>
   <arg name="rviz" default="false"/>
-  <arg name="world_frame" default="world"/>
+  <arg name="world_frame" default="map"/>
+  <arg name="base_frame" default="base_link"/>
 
   <include file="$(find uav_relay_planner)/launch/planner.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="free_endpoints" value="$(arg free_endpoints)"/>
     <arg name="world_frame" value="$(arg world_frame)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
   </include>
 
-  <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true">
+  <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true"
+        clear_params="true">
     <remap from="plan" to="/uav_relay_planner/plan"/>
     <param name="world_frame" value="$(arg world_frame)"/>
-    <param name="uav_frame" value="uav"/>
+    <param name="uav_frame" value="$(arg base_frame)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
     <param name="loop" value="$(arg loop)"/>
   </node>
 
-  <node name="demo_client" pkg="uav_relay_planner" type="demo_client" output="screen" required="false">
-    <param name="service" value="/uav_relay_planner/plan"/>
+  <node name="demo_client" pkg="uav_relay_planner" type="demo_client" output="screen" required="false"
+        clear_params="true">
+    <param name="service" value="/uav_relay_planner/plan_relay"/>
     <param name="scenario_param" value="/uav_relay_planner/scenario"/>
-    <param name="slot_s" value="$(arg slot_s)" type="double"/>
+    <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>
   </node>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find uav_relay_planner)/config/demo.rviz"/>

@@ -1,26 +1,32 @@
 <?xml version="1.0"?>
-<!-- The planner alone: service /uav_relay_planner/plan, action /uav_relay_planner/plan_action,
-     latched topics /uav_relay_planner/{plan,path,markers}.
-       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=ao|trajectory|power]
-                                                  [free_endpoints:=true] [world_frame:=world]
-     The scenario file holds the defaults for every request field left at 0 (the keys of
-     config/paper.yaml). The parameter server cannot hold YAML null: leave a key out, or use the
-     string "free" (start, end) / "none" (bandwidth_hz); free_endpoints:=true does that for start
-     and end. -->
+<!-- The planner alone: service /uav_relay_planner/plan_relay, action /uav_relay_planner/plan_action,
+     latched topics /uav_relay_planner/{plan,path,trajectory,markers}.
+       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=ao|trajectory|power|...]
+                                                  [free_endpoints:=true] [world_frame:=map]
+                                                  [base_frame:=base_link]
+     The scenario file holds the defaults every request builds on (the keys of config/paper.yaml).
+     clear_params: a later launch never inherits the zones or settings of an earlier one. The
+     parameter server cannot hold YAML null: leave a key out, or use the string "free" (start, end) /
+     "none" (bandwidth_hz); free_endpoints:=true does that for start and end. -->
 <launch>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml"/>
   <arg name="mode" default="ao"/>
   <arg name="free_endpoints" default="false"/>
-  <arg name="world_frame" default="world"/>
+  <arg name="world_frame" default="map"/>
+  <arg name="base_frame" default="base_link"/>
   <arg name="threads" default="4"/>
+  <arg name="max_waiting_requests" default="2"/>
   <arg name="output" default="screen"/>
 
-  <node name="uav_relay_planner" pkg="uav_relay_planner" type="planner_node" output="$(arg output)" required="true">
+  <node name="uav_relay_planner" pkg="uav_relay_planner" type="planner_node" output="$(arg output)" required="true"
+        clear_params="true">
     <rosparam command="load" file="$(arg scenario)" ns="scenario"/>
     <param name="scenario/start" value="free" if="$(arg free_endpoints)"/>
     <param name="scenario/end" value="free" if="$(arg free_endpoints)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="world_frame" value="$(arg world_frame)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="max_waiting_requests" value="$(arg max_waiting_requests)"/>
   </node>
 </launch>

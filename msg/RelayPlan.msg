@@ -1,8 +1,24 @@
 # A secure relay plan: the UAV position and the powers in every slot, with its evaluation and the
 # scenario it was planned for. Slot n (0-based; the paper's slot n+1) is centred at
-# t = (n + 0.5) * slot_s after the mission start.
-std_msgs/Header header             # frame_id: the world frame; stamp: when the plan was made
-string mode                        # ao | trajectory | power
+# t = (n + 0.5) * slot_s after the mission start (header.stamp).
+
+# Values of `status` (ROS allows no comment on a string constant's line): converged: the relative
+# improvement fell below the tolerance; max_iterations / time_limit: a cap was reached, the plan is
+# the best feasible iterate; solver_failure: a subproblem failed, the plan is the last feasible
+# iterate; cancelled: the caller stopped the solve; infeasible: no feasible plan was found.
+string STATUS_CONVERGED=converged
+string STATUS_MAX_ITERATIONS=max_iterations
+string STATUS_TIME_LIMIT=time_limit
+string STATUS_SOLVER_FAILURE=solver_failure
+string STATUS_CANCELLED=cancelled
+string STATUS_INFEASIBLE=infeasible
+
+std_msgs/Header header             # frame_id: the world frame (REP-103 ENU: x east, y north, z up);
+                                   # stamp: the mission start (the request's mission_start)
+time planned_at                    # when the solve began
+float64 valid_from_s               # mission time from which this plan is to be flown [s]: a replan
+                                   # of a running mission (same stamp) takes over from there; 0 = all of it
+string mode                        # one of PlanRequest's MODE_* names (ao, trajectory, power, static, ferry, joint)
 
 # The scenario.
 geometry_msgs/Point alice          # source [m]
@@ -42,7 +58,7 @@ bool feasible                      # every constraint holds (evaluator tolerance
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
 float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear
 string worst_constraint            # the worst constraint family, "" when nothing is violated
-string status                      # converged | max_iterations | time_limit | solver_failure | cancelled | infeasible
+string status                      # one of the STATUS_* values above
 string status_message              # detail of the status
 int32 iterations                   # outer iterations completed
 int32 ipopt_iterations             # summed over all subproblems

@@ -1,15 +1,24 @@
 # The simulated relay's state at one replay instant (relay_sim_node ~state).
-std_msgs/Header header             # stamp: the stamp of the world -> uav transform sent with it; frame_id: world
-time plan_stamp                    # header.stamp of the plan being replayed
+std_msgs/Header header             # stamp: the ROS time of this state and of the map -> base_link
+                                   # transform sent with it; frame_id: the world frame
+time plan_stamp                    # header.stamp of the plan being replayed (its mission start)
+time mission_time                  # plan_stamp + t_s: the stamp of the Path / trajectory point the UAV is at
 int32 slots                        # N of that plan
 int32 slot                         # current slot, 0-based (the paper's slot slot+1)
-float64 t_s                        # mission time being replayed [s], in [0, horizon_s]
-float64 time_scale                 # replay speed (mission seconds per wall second)
+float64 t_s                        # mission time being replayed [s], in [0, the plan's duration]
+float64 time_scale                 # replay speed (mission seconds per ROS second)
 bool finished                      # the replay reached the end of the mission (loop false)
-geometry_msgs/Point position       # UAV position at t_s [m], interpolated between slot midpoints
-float64 source_power_w             # the current slot's schedule [W]
+geometry_msgs/Point position       # UAV position at t_s [m], linear between the flown path's waypoints
+float64 heading_rad                # direction of motion [rad], ENU (0 = east, counter-clockwise)
+float64 source_power_w             # the current slot's schedule [W] (0 after the last slot)
 float64 relay_power_w
 float64 rate_relay                 # the current slot's rates [bits/s/Hz]
 float64 rate_bob
 float64 rate_eve
 float64 secrecy_rate_bps_hz        # rate_bob - rate_eve, the slot's term of the secrecy rate (may be < 0)
+# Accumulated since the mission start (the integrals of the rates over the replayed time):
+float64 received_bits_per_hz       # sent by Alice to the relay [bits/Hz]
+float64 buffer_bits_per_hz         # received but not yet forwarded to Bob [bits/Hz]
+float64 secrecy_bits_per_hz        # forwarded to Bob minus leaked to the strongest eve [bits/Hz]
+float64 buffer_bits                # the same times the plan's bandwidth_hz [bits]; 0 without one
+float64 secrecy_bits

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/scenario_io.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -39,65 +40,115 @@ std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, cons
 
 namespace {
 
-// The service request and the action goal have the same fields.
-template <typename Request>
-PlanInput plan_input(const Request& r, const NodeDefaults& d) {
+std::string yaml_point(const geometry_msgs::Point& p) {
+  return "[" + yaml_double(p.x) + ", " + yaml_double(p.y) + ", " + yaml_double(p.z) + "]";
+}
+
+std::string yaml_xy(double x, double y) { return "[" + yaml_double(x) + ", " + yaml_double(y) + "]"; }
+
+std::string trim(const std::string& t) {
+  const auto b = t.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = t.find_last_not_of(" \t\r");
+  return t.substr(b, e - b + 1);
+}
+
+// The request's start / end choice as a key=value override ("start=[x, y]" or "start=null").
+std::string endpoint_override(const std::string& key, std::uint8_t choice, const geometry_msgs::Point& point,
+                              const std::optional<Vec2>& fallback, const std::optional<Vec2>& current_xy) {
+  switch (choice) {
+    case PlanRequest::ENDPOINT_DEFAULT:
+      return key + "=" + (fallback ? yaml_xy(fallback->x(), fallback->y()) : "null");
+    case PlanRequest::ENDPOINT_FREE:
+      return key + "=null";
+    case PlanRequest::ENDPOINT_FIXED:
+      return key + "=" + yaml_xy(point.x, point.y);
+    case PlanRequest::ENDPOINT_CURRENT:
+      if (key != "start") throw InputError(key + ": ENDPOINT_CURRENT (3) is for start only");
+      if (!current_xy) throw InputError(key + ": ENDPOINT_CURRENT (3): the UAV's current pose is not available");
+      return key + "=" + yaml_xy(current_xy->x(), current_xy->y());
+    default:
+      throw InputError(key + ": must be ENDPOINT_DEFAULT (0), ENDPOINT_FREE (1), ENDPOINT_FIXED (2)" +
+                       std::string(key == "start" ? " or ENDPOINT_CURRENT (3)" : "") + " (got " +
+                       std::to_string(choice) + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> overrides_from_request(const std::vector<std::string>& lines) {
+  // Request fields, not settings: one way to send each.
+  static const char* const kFields[] = {"alice", "bob", "eves", "start", "end"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string where = "overrides[" + std::to_string(i) + "]";
+    const auto colon = lines[i].find(':');
+    const std::string key = colon == std::string::npos ? "" : trim(lines[i].substr(0, colon));
+    const bool key_ok = !key.empty() && key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.") ==
+                                            std::string::npos;
+    if (!key_ok) {
+      throw InputError(where + ": expected a `key: value` YAML line, e.g. `slot_s: 4` (got '" + lines[i] + "')");
+    }
+    const std::string top = key.substr(0, key.find('.'));
+    for (const char* f : kFields) {
+      if (top == f) throw InputError(where + ": " + key + " is a request field; set it there, not in overrides");
+    }
+    const std::string value = trim(lines[i].substr(colon + 1));
+    if (value.empty()) throw InputError(where + ": " + key + " has no value (write `" + key + ": null` for null)");
+    out.push_back(key + "=" + value);
+  }
+  return out;
+}
+
+PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, const std::optional<Vec2>& current_xy) {
+  if (!r.header.frame_id.empty() && r.header.frame_id != d.world_frame) {
+    throw InputError("header.frame_id: must be \"\" or the planner's world frame '" + d.world_frame + "' (got '" +
+                     r.header.frame_id + "')");
+  }
+  std::vector<std::string> overrides = overrides_from_request(r.overrides);
+  overrides.push_back("alice=" + yaml_point(r.alice));
+  overrides.push_back("bob=" + yaml_point(r.bob));
+  std::string eves = "eves=[";
+  for (std::size_t k = 0; k < r.eves.size(); ++k) eves += (k ? ", " : "") + yaml_point(r.eves[k]);
+  overrides.push_back(eves + "]");
+  overrides.push_back(endpoint_override("start", r.start, r.start_point, d.scenario.start, current_xy));
+  overrides.push_back(endpoint_override("end", r.end, r.end_point, d.scenario.end, current_xy));
+  overrides.push_back("solver.verbose=false");  // the node logs through rosconsole, not stderr
+
   PlanInput in;
-  Scenario& s = in.scenario;
-  PlannerOptions& o = in.options;
-  s = d.scenario;
-  o = d.options;
-
-  s.alice = to_vec3(r.alice);
-  s.bob = to_vec3(r.bob);
-  s.eves.clear();
-  for (const auto& e : r.eves) s.eves.push_back(to_vec3(e));
-
-  // 0 = the node's default. NaN compares unequal to 0, so it reaches validate(), which names it.
-  auto pick = [](double requested, double fallback) { return requested != 0.0 ? requested : fallback; };
-  s.altitude_m = pick(r.altitude_m, s.altitude_m);
-  s.horizon_s = pick(r.horizon_s, s.horizon_s);
-  s.slot_s = pick(r.slot_s, s.slot_s);
-  s.max_speed_mps = pick(r.max_speed_mps, s.max_speed_mps);
-  s.source_power_dbm = pick(r.source_power_dbm, s.source_power_dbm);
-  s.relay_power_dbm = pick(r.relay_power_dbm, s.relay_power_dbm);
-  s.ref_snr_db = pick(r.ref_snr_db, s.ref_snr_db);
-
-  if (r.free_start && r.fixed_start) {
-    throw InputError("start: free_start and fixed_start are both true (set at most one)");
+  try {
+    load_scenario_string(d.scenario_yaml, in.scenario, in.options, overrides);  // validates both
+  } catch (const InputError& e) {
+    // apply_override speaks of the CLI's --set; here the lines came from `overrides`.
+    const std::string what = e.what();
+    if (what.rfind("--set ", 0) == 0) throw InputError("overrides: " + what.substr(6));
+    throw;
   }
-  if (r.free_start) s.start.reset();
-  if (r.fixed_start) s.start = Vec2(r.start.x, r.start.y);
-  if (r.free_end && r.fixed_end) {
-    throw InputError("end: free_end and fixed_end are both true (set at most one)");
-  }
-  if (r.free_end) s.end.reset();
-  if (r.fixed_end) s.end = Vec2(r.end.x, r.end.y);
-  if (r.clear_zones && !r.no_fly_zones.empty()) {
-    throw InputError("no_fly_zones: clear_zones is true but " + std::to_string(r.no_fly_zones.size()) +
-                     " zones were sent (set one or the other)");
-  }
-  if (r.clear_zones) s.no_fly_zones.clear();
-  if (!r.no_fly_zones.empty()) s.no_fly_zones = zones_from_msg(r.no_fly_zones, "no_fly_zones");
-  s.clearance_m = pick(r.clearance_m, s.clearance_m);
-  if (r.free_flight_area && r.fixed_flight_area) {
-    throw InputError("flight_area: free_flight_area and fixed_flight_area are both true (set at most one)");
-  }
-  if (r.free_flight_area) s.flight_area.reset();
-  if (r.fixed_flight_area)
-    s.flight_area = FlightArea{Vec2(r.flight_area_min.x, r.flight_area_min.y), Vec2(r.flight_area_max.x, r.flight_area_max.y)};
-
-  if (r.max_outer_iterations != 0) o.max_outer_iterations = r.max_outer_iterations;
-  if (r.max_inner_iterations != 0) o.max_inner_iterations = r.max_inner_iterations;
-  if (r.ipopt_max_iterations != 0) o.ipopt_max_iterations = r.ipopt_max_iterations;
-  o.time_limit_s = pick(r.time_limit_s, o.time_limit_s);
-  o.verbose = false;  // the node logs through rosconsole, not stderr
-
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
-  validate(s);
-  validate(o);
   return in;
 }
+
+std::string override_line(const std::string& key, double value) { return key + ": " + yaml_double(value); }
+
+std::string zones_override(const std::vector<NoFlyZone>& zones) {
+  std::string out = "no_fly_zones: [";
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const NoFlyZone& z = zones[i];
+    out += i ? ", " : "";
+    if (z.shape == NoFlyZone::Shape::kCylinder) {
+      out += "{center: " + yaml_xy(z.center.x(), z.center.y()) + ", radius_m: " + yaml_double(z.radius_m) + "}";
+    } else {
+      out += "{vertices: [";
+      for (std::size_t k = 0; k < z.vertices.size(); ++k) {
+        out += (k ? ", " : "") + yaml_xy(z.vertices[k].x(), z.vertices[k].y());
+      }
+      out += "]}";
+    }
+  }
+  return out + "]";
+}
+
+namespace {
 
 std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
   std_msgs::ColorRGBA c;
@@ -148,14 +199,6 @@ std::vector<KeepOutZone> zones_to_msg(const std::vector<NoFlyZone>& zones) {
   return out;
 }
 
-PlanInput plan_input_from_request(const PlanRelayRequest& request, const NodeDefaults& defaults) {
-  return plan_input(request, defaults);
-}
-
-PlanInput plan_input_from_goal(const PlanRelayGoal& goal, const NodeDefaults& defaults) {
-  return plan_input(goal, defaults);
-}
-
 geometry_msgs::Point to_point(double x, double y, double z) {
   geometry_msgs::Point p;
   p.x = x;
@@ -169,10 +212,11 @@ geometry_msgs::Point to_point(const Vec3& v) { return to_point(v.x(), v.y(), v.z
 Vec3 to_vec3(const geometry_msgs::Point& p) { return Vec3(p.x, p.y, p.z); }
 
 RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, const std::string& frame_id,
-                      const ros::Time& stamp) {
+                      const ros::Time& stamp, const ros::Time& planned_at) {
   RelayPlan m;
   m.header.frame_id = frame_id;
   m.header.stamp = stamp;
+  m.planned_at = planned_at;
   m.mode = to_string(mode);
 
   m.alice = to_point(s.alice);
@@ -289,31 +333,6 @@ Plan plan_from_msg(const RelayPlan& m) {
   p.source_power_w = m.source_power_w;
   p.relay_power_w = m.relay_power_w;
   return p;
-}
-
-nav_msgs::Path to_path_msg(const RelayPlan& m) {
-  nav_msgs::Path path;
-  path.header = m.header;
-  const std::size_t n = m.positions.size();
-  path.poses.reserve(n);
-  double yaw = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    geometry_msgs::PoseStamped ps;
-    ps.header.frame_id = m.header.frame_id;
-    const double t = (static_cast<double>(i) + 0.5) * m.slot_s;
-    ps.header.stamp = m.header.stamp + ros::Duration(std::isfinite(t) ? t : 0.0);
-    ps.pose.position = m.positions[i];
-    // Heading along the next move (the last pose keeps the previous heading).
-    if (i + 1 < n) {
-      const double dx = m.positions[i + 1].x - m.positions[i].x;
-      const double dy = m.positions[i + 1].y - m.positions[i].y;
-      if (std::hypot(dx, dy) > 1e-9) yaw = std::atan2(dy, dx);
-    }
-    ps.pose.orientation.z = std::sin(yaw / 2.0);
-    ps.pose.orientation.w = std::cos(yaw / 2.0);
-    path.poses.push_back(ps);
-  }
-  return path;
 }
 
 visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {

@@ -1,9 +1,10 @@
 // demo_client: plans a scenario once through the planner's service and prints the result.
 //
-//   params ~service (/uav_relay_planner/plan), ~scenario_param (/uav_relay_planner/scenario: the
-//          planner's defaults; Alice, Bob and the eves are taken from there),
-//          ~mode (""), ~slot_s (0), ~wait_s (60: how long to wait for the service)
-//   Every request setting other than the nodes is left at 0, i.e. the planner's defaults.
+//   params ~service (/uav_relay_planner/plan_relay), ~scenario_param (/uav_relay_planner/scenario:
+//          the planner's defaults; Alice, Bob and the eves are taken from there),
+//          ~mode ("": the planner's), ~overrides ([]: `key: value` lines, e.g. ["slot_s: 2"]),
+//          ~wait_s (60: how long to wait for the service)
+//   Every other request setting is the planner's default.
 //   Prints "demo_client: done" last; exits 0 on a feasible plan, 1 otherwise.
 #include <ros/ros.h>
 
@@ -22,11 +23,12 @@ int run() {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   std::string service, scenario_param, mode;
-  double slot_s = 0.0, wait_s = 60.0;
-  pnh.param<std::string>("service", service, "/uav_relay_planner/plan");
+  std::vector<std::string> overrides;
+  double wait_s = 60.0;
+  pnh.param<std::string>("service", service, "/uav_relay_planner/plan_relay");
   pnh.param<std::string>("scenario_param", scenario_param, "/uav_relay_planner/scenario");
   pnh.param<std::string>("mode", mode, "");
-  pnh.param("slot_s", slot_s, 0.0);
+  pnh.param("overrides", overrides, overrides);
   pnh.param("wait_s", wait_s, 60.0);
 
   urp::Scenario scenario;
@@ -35,20 +37,22 @@ int run() {
   if (nh.getParam(scenario_param, tree)) rb::load_scenario_xmlrpc(tree, scenario, options, scenario_param);
 
   urp::PlanRelay srv;
-  srv.request.alice = rb::to_point(scenario.alice);
-  srv.request.bob = rb::to_point(scenario.bob);
-  for (const auto& e : scenario.eves) srv.request.eves.push_back(rb::to_point(e));
-  srv.request.mode = mode;
-  srv.request.slot_s = slot_s;
+  urp::PlanRequest& req = srv.request.request;
+  req.alice = rb::to_point(scenario.alice);
+  req.bob = rb::to_point(scenario.bob);
+  for (const auto& e : scenario.eves) req.eves.push_back(rb::to_point(e));
+  req.mode = mode;
+  req.overrides = overrides;
 
   if (!ros::service::waitForService(service, ros::Duration(wait_s))) {
     std::printf("demo_client: service %s not available after %g s\ndemo_client: done\n", service.c_str(), wait_s);
     std::fflush(stdout);
     return 1;
   }
-  std::printf("demo_client: calling %s (Alice, Bob, %zu eve(s); mode %s, slot_s %s)\n", service.c_str(),
-              scenario.eves.size(), mode.empty() ? "default" : mode.c_str(),
-              slot_s == 0.0 ? "default" : std::to_string(slot_s).c_str());
+  std::string shown;
+  for (const auto& o : overrides) shown += (shown.empty() ? "" : "; ") + o;
+  std::printf("demo_client: calling %s (Alice, Bob, %zu eve(s); mode %s; overrides: %s)\n", service.c_str(),
+              scenario.eves.size(), mode.empty() ? "default" : mode.c_str(), shown.empty() ? "none" : shown.c_str());
   std::fflush(stdout);
   const ros::WallTime t0 = ros::WallTime::now();
   if (!ros::service::call(service, srv)) {

@@ -11,8 +11,6 @@
 
 namespace uav_relay_planner {
 namespace ros_bridge {
-namespace {
-
 std::string yaml_double(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
@@ -20,6 +18,8 @@ std::string yaml_double(double v) {
   std::snprintf(buf, sizeof(buf), "%.17g", v);
   return buf;
 }
+
+namespace {
 
 std::string yaml_string(const std::string& s) {
   std::string out = "\"";
@@ -110,16 +110,30 @@ void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, Planner
   }
 }
 
+NodeDefaults node_defaults_from_xmlrpc(XmlRpc::XmlRpcValue& tree, const std::string& where) {
+  NodeDefaults d;
+  load_scenario_xmlrpc(tree, d.scenario, d.options, where);
+  d.scenario_yaml = xmlrpc_to_yaml(tree);
+  return d;
+}
+
 NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& scenario_param) {
   NodeDefaults d;
   const std::string scenario_name = pnh.resolveName(scenario_param);
   XmlRpc::XmlRpcValue tree;
   if (pnh.getParam(scenario_param, tree)) {
-    load_scenario_xmlrpc(tree, d.scenario, d.options, "parameter " + scenario_name);
+    d = node_defaults_from_xmlrpc(tree, "parameter " + scenario_name);
   }
   // else: the built-in defaults (the paper's scenario), already valid.
   validate(d.scenario);
   validate(d.options);
+
+  if (!pnh.getParam("world_frame", d.world_frame) || d.world_frame.empty()) {
+    if (pnh.hasParam("world_frame")) {
+      throw InputError("parameter " + pnh.resolveName("world_frame") + ": must be a non-empty frame name");
+    }
+    d.world_frame = "map";
+  }
 
   XmlRpc::XmlRpcValue mode;
   if (pnh.getParam("mode", mode)) {

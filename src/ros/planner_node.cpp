@@ -1,34 +1,45 @@
-// planner_node: the secure relay planner as a ROS service and action.
+// planner_node: the secure relay planner as a ROS service and action (README "planner_node" lists
+// its topics, services, actions, parameters and tf use).
 //
-//   service ~plan        (uav_relay_planner/PlanRelay)
-//   action  ~plan_action (uav_relay_planner/PlanRelayAction)
-//   latched ~plan (RelayPlan), ~path (nav_msgs/Path), ~markers (visualization_msgs/MarkerArray):
+//   service ~plan_relay  (uav_relay_planner/PlanRelay: a PlanRequest in, a RelayPlan out)
+//   action  ~plan_action (uav_relay_planner/PlanRelayAction: the same, with feedback and cancel)
+//   latched ~plan (RelayPlan), ~path (nav_msgs/Path), ~trajectory
+//           (trajectory_msgs/MultiDOFJointTrajectory), ~markers (visualization_msgs/MarkerArray):
 //           the last feasible plan
-//   params  ~scenario/* (the keys of config/paper.yaml: the defaults for request fields left at 0),
-//           ~mode (default plan mode, "ao"), ~world_frame ("world"), ~threads (4)
+//   params  ~scenario/* (the keys of config/paper.yaml), ~mode ("ao"), ~world_frame ("map"):
+//           re-read for every request, so `rosparam set` applies to the next one;
+//           ~base_frame ("base_link": the UAV frame for ENDPOINT_CURRENT), ~threads (4),
+//           ~max_waiting_requests (2; threads >= max_waiting_requests + 2): read at start-up
 //
-// Requests are served concurrently (a multi-threaded spinner). Every request builds its own
-// Scenario / PlannerOptions and the core keeps its solver state per plan_relay() call; the node's
-// defaults are read once at start-up and never written again, so nothing mutable is shared
-// between requests except the publishers (serialised by a mutex so the three latched topics
-// always describe the same plan).
+// Threads. Service calls run on the global queue served by ~threads spinner threads. The action
+// server has its own callback queue and spinner thread, so a cancel or a status request is
+// always handled, however many service calls are waiting (its goals execute on actionlib's own
+// thread). A service call that finds ~max_waiting_requests calls already waiting for the solver
+// is answered at once with success = false, "busy: ...".
 //
-// One exception, for now: Debian's Ipopt 3.11 solves with the sequential MUMPS, which keeps
-// global state and crashes when two solves run at once in one process ("PB allocation in
-// DMUMPS_LOAD_INIT", then SIGSEGV / MPI_ABORT). So the plan_relay() calls themselves take turns
-// on solve_mutex_ (requests still parse, validate, convert and publish concurrently, and an action
-// waiting for its turn can be cancelled). When the core serialises its MUMPS calls itself, drop
-// that one lock.
+// Every request builds its own Scenario / PlannerOptions and the core keeps its solver state per
+// plan_relay() call. Debian's Ipopt 3.11 solves with the sequential MUMPS, which keeps global state,
+// so the plan_relay() calls themselves take turns on solve_mutex_ (requests still parse, validate,
+// convert and publish concurrently, and a waiting action can be cancelled).
 #include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <malloc.h>
 #include <nav_msgs/Path.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "uav_relay_planner/PlanRelay.h"
@@ -37,6 +48,7 @@
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
+#include "uav_relay_planner/ros/trajectory.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -51,24 +63,150 @@ struct Outcome {
   std::vector<urp::PlanIterate> history;
 };
 
+struct NodeParams {
+  std::string base_frame = "base_link";  // UAV body frame (REP-105) for ENDPOINT_CURRENT
+  int threads = 4;                       // spinner threads for service calls
+  int max_waiting_requests = 2;          // service calls allowed to wait for the solver
+};
+
+// "2 zones (cylinder (1000, 0) r 150, polygon of 4 vertices), clearance 20 m"
+std::string describe_scene(const urp::Scenario& s) {
+  std::ostringstream out;
+  auto xy = [](const std::optional<urp::Vec2>& p) {
+    std::ostringstream o;
+    if (p) {
+      o << "(" << p->x() << ", " << p->y() << ")";
+    } else {
+      o << "free";
+    }
+    return o.str();
+  };
+  out << "start " << xy(s.start) << ", end " << xy(s.end) << ", " << s.no_fly_zones.size() << " no-fly zone(s)";
+  if (!s.no_fly_zones.empty()) {
+    out << " [";
+    for (std::size_t i = 0; i < s.no_fly_zones.size(); ++i) {
+      const urp::NoFlyZone& z = s.no_fly_zones[i];
+      out << (i ? "; " : "");
+      if (z.shape == urp::NoFlyZone::Shape::kCylinder) {
+        out << "cylinder (" << z.center.x() << ", " << z.center.y() << ") r " << z.radius_m << " m";
+      } else {
+        out << "polygon of " << z.vertices.size() << " vertices";
+      }
+    }
+    out << "], clearance " << s.clearance_m << " m";
+  }
+  out << (s.flight_area ? ", a flight area" : ", no flight area");
+  return out.str();
+}
+
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& pnh, rb::NodeDefaults defaults, std::string world_frame)
-      : defaults_(std::move(defaults)),
-        world_frame_(std::move(world_frame)),
+  PlannerNode(ros::NodeHandle& pnh, const NodeParams& params)
+      : pnh_(pnh),
+        params_(params),
+        tf_listener_(tf_buffer_),
         plan_pub_(pnh.advertise<urp::RelayPlan>("plan", 1, true)),
         path_pub_(pnh.advertise<nav_msgs::Path>("path", 1, true)),
+        trajectory_pub_(pnh.advertise<trajectory_msgs::MultiDOFJointTrajectory>("trajectory", 1, true)),
         markers_pub_(pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)),
-        action_(pnh, "plan_action", [this](const urp::PlanRelayGoalConstPtr& goal) { on_goal(goal); }, false) {
-    service_ = pnh.advertiseService("plan", &PlannerNode::on_plan, this);
+        action_nh_(make_action_nh(pnh, &action_queue_)),
+        action_(action_nh_, "plan_action", [this](const urp::PlanRelayGoalConstPtr& goal) { on_goal(goal); }, false),
+        action_spinner_(1, &action_queue_) {
+    service_ = pnh.advertiseService("plan_relay", &PlannerNode::on_plan, this);
     action_.start();
+    action_spinner_.start();
+  }
+
+  // Plans one request and, when feasible, publishes it on the latched topics. The one entry point
+  // for every way a plan is asked for (service, action, and replanning built on top).
+  Outcome plan_and_publish(const urp::PlanRequest& request, const char* via, const urp::ProgressCallback& progress,
+                           const std::function<bool()>& keep_waiting) {
+    Outcome out;
+    rb::PlanInput in;
+    try {
+      const rb::NodeDefaults defaults = rb::load_node_defaults(pnh_);  // re-read per request
+      in = rb::plan_input_from_request(request, defaults, current_xy(request, defaults.world_frame));
+      out.plan.header.frame_id = defaults.world_frame;
+    } catch (const urp::InputError& e) {
+      out.message = e.what();
+      ROS_WARN_STREAM("plan (" << via << "): rejected: " << out.message);
+      return out;
+    }
+    const std::string frame = out.plan.header.frame_id;
+    std::unique_lock<std::timed_mutex> solver_turn(solve_mutex_, std::defer_lock);
+    while (!solver_turn.try_lock_for(std::chrono::milliseconds(50))) {
+      if (!keep_waiting()) {
+        out.cancelled = true;
+        out.message = "cancelled while waiting for the solver (another request was being planned)";
+        ROS_INFO_STREAM("plan (" << via << "): " << out.message);
+        return out;
+      }
+    }
+    const ros::Time planned_at = ros::Time::now();
+    urp::SolveResult r;
+    try {
+      r = urp::plan_relay(in.scenario, in.options, in.mode, progress);
+    } catch (const urp::InputError& e) {  // validated already; kept for safety
+      out.message = e.what();
+      ROS_WARN_STREAM("plan (" << via << "): rejected: " << out.message);
+      return out;
+    }
+    solver_turn.unlock();
+    malloc_trim(0);  // a large solve's buffers go back to the system (glibc keeps them otherwise)
+    out.success = r.success();
+    out.cancelled = r.status == urp::SolveStatus::kCancelled;
+    const std::string status = urp::to_string(r.status);
+    out.message = r.message.empty() || r.message == status ? status : status + ": " + r.message;
+    // mission_start 0: header.stamp; that 0 too: the plan starts when it is ready.
+    const ros::Time mission_start = !request.mission_start.isZero() ? request.mission_start
+                    : !request.header.stamp.isZero() ? request.header.stamp
+                                                     : ros::Time::now();
+    out.plan = rb::to_plan_msg(urp::scenario_for_mode(in.scenario, in.mode), r, in.mode, frame, mission_start, planned_at);
+    out.history = rb::to_msg(r.history);
+    ROS_INFO("plan (%s): mode %s, N %d, avg secrecy rate %.6f bps/Hz, %s, status %s, %.3f s", via,
+             urp::to_string(in.mode).c_str(), in.scenario.slots(), r.evaluation.avg_secrecy_rate_bps_hz,
+             r.evaluation.feasible ? "feasible" : "infeasible", urp::to_string(r.status).c_str(), r.solve_time_s);
+    if (out.success) publish(out.plan);
+    return out;
   }
 
  private:
+  static ros::NodeHandle make_action_nh(const ros::NodeHandle& pnh, ros::CallbackQueue* queue) {
+    ros::NodeHandle nh(pnh);
+    nh.setCallbackQueue(queue);
+    return nh;
+  }
+
+  // The UAV's (x, y) in the world frame from tf at the request stamp, for ENDPOINT_CURRENT.
+  std::optional<urp::Vec2> current_xy(const urp::PlanRequest& request, const std::string& world_frame) {
+    if (request.start != urp::PlanRequest::ENDPOINT_CURRENT) return std::nullopt;
+    try {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_.lookupTransform(world_frame, params_.base_frame, request.header.stamp, ros::Duration(1.0));
+      return urp::Vec2(t.transform.translation.x, t.transform.translation.y);
+    } catch (const std::exception& e) {
+      throw urp::InputError("start: ENDPOINT_CURRENT: no tf " + world_frame + " -> " + params_.base_frame + " at " +
+                            std::to_string(request.header.stamp.toSec()) + " (" + e.what() + ")");
+    }
+  }
+
   bool on_plan(urp::PlanRelay::Request& req, urp::PlanRelay::Response& res) {
     // Never let an exception escape a callback; failures go into success / message.
     try {
-      Outcome out = run("service", [&] { return rb::plan_input_from_request(req, defaults_); }, {});
+      // Bounded waiting: a call beyond ~max_waiting_requests is refused rather than queued.
+      struct Waiting {
+        std::atomic<int>& n;
+        ~Waiting() { --n; }
+      } waiting{waiting_};
+      if (++waiting_ > params_.max_waiting_requests + 1) {  // + 1: the one being solved
+        res.success = false;
+        res.message = "busy: " + std::to_string(waiting_.load() - 1) +
+                      " requests are already being planned or waiting (~max_waiting_requests " +
+                      std::to_string(params_.max_waiting_requests) + "); try again later";
+        ROS_WARN_STREAM("plan (service): " << res.message);
+        return true;
+      }
+      Outcome out = plan_and_publish(req.request, "service", {}, [] { return ros::ok(); });
       res.success = out.success;
       res.message = out.message;
       res.plan = std::move(out.plan);
@@ -90,23 +228,16 @@ class PlannerNode {
   void on_goal(const urp::PlanRelayGoalConstPtr& goal) {
     urp::PlanRelayResult result;
     bool cancelled = false;
+    auto keep_going = [this] { return !action_.isPreemptRequested() && ros::ok(); };
     try {
-      auto progress = [this](const urp::IterateRecord& rec) {
+      auto progress = [this, keep_going](const urp::IterateRecord& rec) {
         urp::PlanRelayFeedback fb;
-        fb.outer = rec.outer;
-        fb.inner = rec.inner;
-        fb.stage = rec.stage;
-        fb.avg_secrecy_rate_bps_hz = rec.avg_secrecy_rate_bps_hz;
-        fb.secrecy_rate_bits_per_hz = rec.secrecy_rate_bits_per_hz;
-        fb.max_violation = rec.max_violation;
-        fb.feasible = rec.feasible;
-        fb.elapsed_s = rec.elapsed_s;
+        fb.iterate = rb::to_msg(rec);
         action_.publishFeedback(fb);
         // Returning false stops the solve; the core then returns the best feasible plan.
-        return !action_.isPreemptRequested() && ros::ok();
+        return keep_going();
       };
-      Outcome out = run("action", [&] { return rb::plan_input_from_goal(*goal, defaults_); }, progress,
-                        [this] { return !action_.isPreemptRequested() && ros::ok(); });
+      Outcome out = plan_and_publish(goal->request, "action", progress, keep_going);
       result.success = out.success;
       result.message = out.message;
       result.plan = std::move(out.plan);
@@ -134,67 +265,30 @@ class PlannerNode {
     }
   }
 
-  // keep_waiting: false = give up waiting for the solver (the caller cancelled).
-  template <typename MakeInput>
-  Outcome run(const char* via, MakeInput make_input, const urp::ProgressCallback& progress,
-              const std::function<bool()>& keep_waiting = [] { return ros::ok(); }) {
-    Outcome out;
-    rb::PlanInput in;
-    try {
-      in = make_input();
-    } catch (const urp::InputError& e) {
-      out.message = e.what();
-      ROS_WARN_STREAM("plan (" << via << "): rejected: " << out.message);
-      return out;
-    }
-    std::unique_lock<std::timed_mutex> solver_turn(solve_mutex_, std::defer_lock);
-    while (!solver_turn.try_lock_for(std::chrono::milliseconds(50))) {
-      if (!keep_waiting()) {
-        out.cancelled = true;
-        out.message = "cancelled while waiting for the solver (another request was being planned)";
-        ROS_INFO_STREAM("plan (" << via << "): " << out.message);
-        return out;
-      }
-    }
-    const ros::Time stamp = ros::Time::now();
-    urp::SolveResult r;
-    try {
-      r = urp::plan_relay(in.scenario, in.options, in.mode, progress);
-    } catch (const urp::InputError& e) {  // validated already; kept for safety
-      out.message = e.what();
-      ROS_WARN_STREAM("plan (" << via << "): rejected: " << out.message);
-      return out;
-    }
-    solver_turn.unlock();
-    out.success = r.success();
-    out.cancelled = r.status == urp::SolveStatus::kCancelled;
-    const std::string status = urp::to_string(r.status);
-    out.message = r.message.empty() || r.message == status ? status : status + ": " + r.message;
-    out.plan = rb::to_plan_msg(urp::scenario_for_mode(in.scenario, in.mode), r, in.mode, world_frame_, stamp);
-    out.history = rb::to_msg(r.history);
-    ROS_INFO("plan (%s): mode %s, N %d, avg secrecy rate %.6f bps/Hz, %s, status %s, %.3f s", via,
-             urp::to_string(in.mode).c_str(), in.scenario.slots(), r.evaluation.avg_secrecy_rate_bps_hz,
-             r.evaluation.feasible ? "feasible" : "infeasible", urp::to_string(r.status).c_str(), r.solve_time_s);
-    if (out.success) publish(out.plan);
-    return out;
-  }
-
   void publish(const urp::RelayPlan& plan) {
     const nav_msgs::Path path = rb::to_path_msg(plan);
+    const trajectory_msgs::MultiDOFJointTrajectory trajectory = rb::to_trajectory_msg(plan);
     const visualization_msgs::MarkerArray markers = rb::to_marker_array(plan);
     std::lock_guard<std::mutex> lock(publish_mutex_);
     plan_pub_.publish(plan);
     path_pub_.publish(path);
+    trajectory_pub_.publish(trajectory);
     markers_pub_.publish(markers);
   }
 
-  const rb::NodeDefaults defaults_;  // read-only after construction
-  const std::string world_frame_;
-  std::timed_mutex solve_mutex_;     // one plan_relay() at a time (MUMPS, see the top)
+  ros::NodeHandle pnh_;
+  const NodeParams params_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  std::timed_mutex solve_mutex_;  // one plan_relay() at a time (MUMPS, see the top)
   std::mutex publish_mutex_;
-  ros::Publisher plan_pub_, path_pub_, markers_pub_;
+  std::atomic<int> waiting_{0};   // service calls in on_plan
+  ros::Publisher plan_pub_, path_pub_, trajectory_pub_, markers_pub_;
   ros::ServiceServer service_;
+  ros::CallbackQueue action_queue_;
+  ros::NodeHandle action_nh_;
   actionlib::SimpleActionServer<urp::PlanRelayAction> action_;
+  ros::AsyncSpinner action_spinner_;
 };
 
 }  // namespace
@@ -204,30 +298,38 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
 
   rb::NodeDefaults defaults;
+  NodeParams params;
   try {
     defaults = rb::load_node_defaults(pnh);
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("invalid parameters, not starting: " << e.what());
     return 1;
   }
-  std::string world_frame;
-  pnh.param<std::string>("world_frame", world_frame, "world");
-  int threads = 4;
-  pnh.param("threads", threads, 4);
-  if (world_frame.empty() || threads < 1 || threads > 64) {
-    ROS_FATAL_STREAM("invalid parameters, not starting: " << pnh.resolveName("world_frame")
-                     << " must be a non-empty frame name and " << pnh.resolveName("threads")
-                     << " an integer in [1, 64] (got '" << world_frame << "', " << threads << ")");
+  pnh.param<std::string>("base_frame", params.base_frame, params.base_frame);
+  pnh.param("threads", params.threads, params.threads);
+  pnh.param("max_waiting_requests", params.max_waiting_requests, params.max_waiting_requests);
+  // threads >= max_waiting_requests + 2: one solving, the waiting ones, and a spare thread that
+  // answers "busy" at once (otherwise extra calls would queue, unbounded, for a thread).
+  if (params.base_frame.empty() || params.threads > 64 || params.max_waiting_requests < 0 ||
+      params.threads < params.max_waiting_requests + 2) {
+    ROS_FATAL_STREAM("invalid parameters, not starting: " << pnh.resolveName("base_frame")
+                     << " must be a non-empty frame name, " << pnh.resolveName("max_waiting_requests")
+                     << " an integer >= 0 and " << pnh.resolveName("threads")
+                     << " an integer in [max_waiting_requests + 2, 64] (got '" << params.base_frame << "', "
+                     << params.max_waiting_requests << ", " << params.threads << ")");
     return 1;
   }
 
   try {
-    PlannerNode node(pnh, defaults, world_frame);
-    ROS_INFO("planner ready: service %s, action %s; defaults: mode %s, N %d, %zu eve(s), start %s, end %s; %d threads",
-             pnh.resolveName("plan").c_str(), pnh.resolveName("plan_action").c_str(), defaults.mode.c_str(),
-             defaults.scenario.slots(), defaults.scenario.eves.size(), defaults.scenario.start ? "fixed" : "free",
-             defaults.scenario.end ? "fixed" : "free", threads);
-    ros::AsyncSpinner spinner(threads);
+    PlannerNode node(pnh, params);
+    ROS_INFO("planner ready: service %s, action %s; defaults: mode %s, N %d, %zu eve(s); %d threads, at most %d "
+             "waiting calls; world frame %s, UAV frame %s",
+             pnh.resolveName("plan_relay").c_str(), pnh.resolveName("plan_action").c_str(), defaults.mode.c_str(),
+             defaults.scenario.slots(), defaults.scenario.eves.size(), params.threads, params.max_waiting_requests,
+             defaults.world_frame.c_str(), params.base_frame.c_str());
+    // Which zones and endpoints a request gets by default, so stale parameters show in the log.
+    ROS_INFO_STREAM("planner defaults (" << pnh.resolveName("scenario") << "): " << describe_scene(defaults.scenario));
+    ros::AsyncSpinner spinner(params.threads);
     spinner.start();
     ros::waitForShutdown();
     spinner.stop();

@@ -1,16 +1,19 @@
-// relay_sim_node: a simulated UAV relay that flies the planner's last plan.
+// relay_sim_node: a simulated UAV relay that flies the planner's latest plan (README "relay_sim").
 //
 //   subscribes plan (uav_relay_planner/RelayPlan; remap it to /uav_relay_planner/plan)
-//   publishes  ~state (uav_relay_planner/RelayState) at ~rate_hz, tf world -> uav at ~rate_hz,
-//              static tf world -> alice, world -> bob, world -> eve_<k> (k = 0..K-1)
-//   params     ~world_frame (world), ~uav_frame (uav), ~alice_frame (alice), ~bob_frame (bob),
-//              ~eve_frame_prefix (eve_), ~time_scale (10: mission seconds per wall second),
-//              ~rate_hz (20), ~loop (false: hold the last position at the end)
+//   publishes  ~state (uav_relay_planner/RelayState) at ~rate_hz; tf map -> base_link at ~rate_hz
+//              with the heading of motion; tf map -> eve_<k> at ~rate_hz (so the frames of eves a
+//              newer plan no longer has time out of every tf buffer); /tf_static map -> alice, bob
+//              (replaced, not accumulated, with each plan)
+//   params     ~world_frame (map), ~uav_frame (base_link): REP-105 names, REP-103 ENU axes;
+//              ~alice_frame (alice), ~bob_frame (bob), ~eve_frame_prefix (eve_),
+//              ~time_scale (10: mission seconds per ROS second), ~rate_hz (20),
+//              ~loop (false: hold the last position at the end)
 //
-// A new plan replaces the running one at once: the replay restarts at mission time 0.
+// The mission clock, plan switching at a splice and the accumulated bits are replay.h's Replay.
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
-#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <cmath>
@@ -29,18 +32,18 @@ namespace rb = uav_relay_planner::ros_bridge;
 namespace {
 
 struct SimParams {
-  std::string world_frame = "world";
-  std::string uav_frame = "uav";
+  std::string world_frame = "map";      // REP-105 world-fixed frame
+  std::string uav_frame = "base_link";  // REP-105 body frame of the UAV
   std::string alice_frame = "alice";
   std::string bob_frame = "bob";
   std::string eve_frame_prefix = "eve_";
-  double time_scale = 10.0;
-  double rate_hz = 20.0;
-  bool loop = false;
+  double time_scale = 10.0;             // mission seconds per ROS second
+  double rate_hz = 20.0;                // state and tf rate
+  bool loop = false;                    // start over at the end instead of holding
 };
 
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
-                                          const geometry_msgs::Point& at, const ros::Time& stamp) {
+                                          const geometry_msgs::Point& at, const ros::Time& stamp, double yaw = 0.0) {
   geometry_msgs::TransformStamped t;
   t.header.frame_id = parent;
   t.header.stamp = stamp;
@@ -48,44 +51,42 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   t.transform.translation.x = at.x;
   t.transform.translation.y = at.y;
   t.transform.translation.z = at.z;
-  t.transform.rotation.w = 1.0;
+  t.transform.rotation.z = std::sin(yaw / 2.0);
+  t.transform.rotation.w = std::cos(yaw / 2.0);
   return t;
 }
 
 class RelaySim {
  public:
-  RelaySim(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SimParams& params) : p_(params) {
+  RelaySim(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SimParams& params)
+      : p_(params), replay_(params.time_scale, params.loop) {
     state_pub_ = pnh.advertise<urp::RelayState>("state", 10);
-    plan_sub_ = nh.subscribe("plan", 1, &RelaySim::on_plan, this);
+    static_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf_static", 1, true);
+    plan_sub_ = nh.subscribe("plan", 2, &RelaySim::on_plan, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / p_.rate_hz), &RelaySim::on_timer, this);
   }
 
  private:
   void on_plan(const urp::RelayPlan::ConstPtr& msg) {
     try {
-      const std::string problem = rb::replay_problem(*msg);
+      const ros::Time now = ros::Time::now();
+      std::string problem;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        problem = replay_.offer(msg, now);
+      }
       if (!problem.empty()) {
         ROS_WARN_STREAM("relay_sim: ignoring a plan: " << problem);
         return;
       }
-      const ros::Time now = ros::Time::now();
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        plan_ = msg;
-        start_ = now;
-        finished_logged_ = false;
+      if (msg->valid_from_s > 0.0) {
+        ROS_INFO("relay_sim: a plan of %zu slots takes over at mission time %g s", msg->positions.size(),
+                 msg->valid_from_s);
+      } else {
+        ROS_INFO("relay_sim: replaying a plan of %zu slots of %g s (%g s of mission) at %gx%s", msg->positions.size(),
+                 msg->slot_s, rb::replay_duration(*msg), p_.time_scale, p_.loop ? ", looping" : "");
       }
-      // Static frames for the ground nodes (the broadcaster keeps every frame it was given).
-      std::vector<geometry_msgs::TransformStamped> frames;
-      frames.push_back(transform(p_.world_frame, p_.alice_frame, msg->alice, now));
-      frames.push_back(transform(p_.world_frame, p_.bob_frame, msg->bob, now));
-      for (std::size_t k = 0; k < msg->eves.size(); ++k) {
-        frames.push_back(transform(p_.world_frame, p_.eve_frame_prefix + std::to_string(k), msg->eves[k], now));
-      }
-      static_broadcaster_.sendTransform(frames);
-      ROS_INFO("relay_sim: replaying a plan of %zu slots of %g s (%g s of mission) at %gx%s", msg->positions.size(),
-               msg->slot_s, rb::replay_duration(*msg), p_.time_scale, p_.loop ? ", looping" : "");
-      tick(now);  // the new plan's first pose right away
+      tick(now);  // the new plan's pose right away (if it runs already)
     } catch (const std::exception& e) {
       ROS_ERROR_STREAM("relay_sim: " << e.what());
     }
@@ -99,59 +100,51 @@ class RelaySim {
     }
   }
 
+  // The ground nodes of the running plan on /tf_static: one message holding exactly these frames
+  // (the latched message is replaced, so a late subscriber never sees a node of an older plan).
+  void publish_static(const urp::RelayPlan& plan, const ros::Time& now) {
+    tf2_msgs::TFMessage m;
+    m.transforms.push_back(transform(p_.world_frame, p_.alice_frame, plan.alice, now));
+    m.transforms.push_back(transform(p_.world_frame, p_.bob_frame, plan.bob, now));
+    static_pub_.publish(m);
+  }
+
   void tick(const ros::Time& now) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!plan_) return;
-    const urp::RelayPlan& plan = *plan_;
-    const double duration = rb::replay_duration(plan);
-    double t = std::max(0.0, (now - start_).toSec()) * p_.time_scale;
-    bool finished = false;
-    if (t >= duration) {
-      if (p_.loop) {
-        t = std::fmod(t, duration);
-      } else {
-        t = duration;
-        finished = true;
-      }
-    }
-    const geometry_msgs::Point q = rb::position_at(plan, t);
-    broadcaster_.sendTransform(transform(p_.world_frame, p_.uav_frame, q, now));
-
     urp::RelayState s;
-    s.header.stamp = now;
-    s.header.frame_id = p_.world_frame;
-    s.plan_stamp = plan.header.stamp;
-    s.slots = static_cast<int>(plan.positions.size());
-    s.slot = rb::slot_at(plan, t);
-    s.t_s = t;
-    s.time_scale = p_.time_scale;
-    s.finished = finished;
-    s.position = q;
-    const std::size_t n = static_cast<std::size_t>(s.slot);
-    s.source_power_w = plan.source_power_w[n];
-    s.relay_power_w = plan.relay_power_w[n];
-    auto at = [n](const std::vector<double>& v) { return n < v.size() ? v[n] : 0.0; };
-    s.rate_relay = at(plan.rate_relay);
-    s.rate_bob = at(plan.rate_bob);
-    s.rate_eve = at(plan.rate_eve);
-    s.secrecy_rate_bps_hz = s.rate_bob - s.rate_eve;
-    state_pub_.publish(s);
-    if (finished && !finished_logged_) {
-      finished_logged_ = true;
-      ROS_INFO("relay_sim: replay finished after %g s of mission; holding the last position", duration);
+    rb::Replay::Tick ev;
+    if (!replay_.tick(now, s, &ev)) return;
+    const urp::RelayPlan& plan = *replay_.current();
+    if (ev.clock_reset) ROS_WARN("relay_sim: the clock jumped backwards; the replay restarts at mission time 0");
+    if (ev.switched) ROS_INFO("relay_sim: switched to the plan taking over at mission time %g s", s.t_s);
+    if (replay_.current() != static_for_) {
+      publish_static(plan, now);
+      static_for_ = replay_.current();
     }
+    std::vector<geometry_msgs::TransformStamped> frames;
+    frames.push_back(transform(p_.world_frame, p_.uav_frame, s.position, now, s.heading_rad));
+    for (std::size_t k = 0; k < plan.eves.size(); ++k) {
+      frames.push_back(transform(p_.world_frame, p_.eve_frame_prefix + std::to_string(k), plan.eves[k], now));
+    }
+    broadcaster_.sendTransform(frames);
+    s.header.frame_id = p_.world_frame;
+    state_pub_.publish(s);
+    if (s.finished && !finished_logged_) {
+      finished_logged_ = true;
+      ROS_INFO("relay_sim: replay finished after %g s of mission; holding the last position", s.t_s);
+    }
+    if (!s.finished) finished_logged_ = false;
   }
 
   const SimParams p_;
   std::mutex mutex_;
-  urp::RelayPlan::ConstPtr plan_;
-  ros::Time start_;
+  rb::Replay replay_;
+  urp::RelayPlan::ConstPtr static_for_;
   bool finished_logged_ = false;
-  ros::Publisher state_pub_;
+  ros::Publisher state_pub_, static_pub_;
   ros::Subscriber plan_sub_;
   ros::Timer timer_;
   tf2_ros::TransformBroadcaster broadcaster_;
-  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
 };
 
 }  // namespace
@@ -173,7 +166,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("relay_sim: ~time_scale must be > 0 and ~rate_hz in (0, 1000] (got %g, %g)", p.time_scale, p.rate_hz);
     return 1;
   }
-  for (const std::string* f : {&p.world_frame, &p.uav_frame, &p.alice_frame, &p.bob_frame}) {
+  for (const std::string* f : {&p.world_frame, &p.uav_frame, &p.alice_frame, &p.bob_frame, &p.eve_frame_prefix}) {
     if (f->empty()) {
       ROS_FATAL("relay_sim: frame names must not be empty");
       return 1;

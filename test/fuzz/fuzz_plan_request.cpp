@@ -1,11 +1,12 @@
-// libFuzzer target: the service request / action goal -> planning job conversion and validation
-// (ros_bridge::plan_input_from_request / plan_input_from_goal in src/ros/conversions.cpp).
+// libFuzzer target: the PlanRequest -> planning job conversion and validation
+// (ros_bridge::plan_input_from_request in src/ros/conversions.cpp), for the service and the action.
 //
-// Input: a serialized uav_relay_planner::PlanRelayRequest, i.e. the bytes a service client sends
-// (ROS serialization, as on the wire, without the 4-byte length header). Because the target
-// deserializes with ros::serialization, it follows the .srv when fields are added. Bytes that do
-// not deserialize (a StreamOverrunException) are skipped. The same bytes are also read as a
-// PlanRelayGoal (the action goal has the same fields) and converted.
+// Input: a serialized uav_relay_planner::PlanRequest, i.e. the bytes a service client sends (the
+// PlanRelay request and the action goal each hold exactly one PlanRequest, so their bytes are the
+// same; ROS serialization, as on the wire, without the 4-byte length header). read_request() reads
+// the fields in PlanRequest.msg's order: update it when a field is added. Bytes that do not
+// deserialize (a StreamOverrunException) are skipped. ENDPOINT_CURRENT is tried with and without a
+// current position.
 //
 // Contract checked: every request is either turned into a job that passes validate() again or
 // rejected with an InputError with a non-empty message. Any other exception, a crash, a sanitizer
@@ -16,10 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <string>
 
-#include "uav_relay_planner/PlanRelay.h"
-#include "uav_relay_planner/PlanRelayGoal.h"
+#include "uav_relay_planner/PlanRequest.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/scenario.h"
@@ -37,9 +38,9 @@ namespace {
 // ros::serialization::IStream that refuses a length prefix longer than the bytes left. roscpp's
 // vector deserializer resizes to the prefix before it checks the buffer, so 4 bytes claiming 2^32
 // elements would allocate ~100 GB: that is a limit of roscpp (the transport caps a message at 1 GB),
-// not of the code under test. Every uint32 in this message is a string or array length (its own
-// fields are int32 / float64 / bool / uint8), and every element takes at least one byte, so a
-// valid message never trips this check.
+// not of the code under test. Only strings and arrays are read through this stream (their uint32 is
+// a length, and every element takes at least one byte, so a valid message never trips the check);
+// the header's seq and the times are read through the plain IStream.
 struct BoundedIStream : rs::IStream {
   BoundedIStream(uint8_t* data, uint32_t count) : rs::IStream(data, count) {}
 
@@ -53,26 +54,35 @@ struct BoundedIStream : rs::IStream {
   }
 };
 
-template <typename Msg>
-bool deserialize(const uint8_t* data, size_t size, Msg& msg) {
+bool read_request(const uint8_t* data, size_t size, urp::PlanRequest& r) {
   if (size > UINT32_MAX) return false;
-  BoundedIStream stream(const_cast<uint8_t*>(data), static_cast<uint32_t>(size));
+  BoundedIStream s(const_cast<uint8_t*>(data), static_cast<uint32_t>(size));
+  rs::IStream& raw = s;  // fixed-size fields: a uint32 there is a value, not a length
   try {
-    rs::Serializer<Msg>::read(stream, msg);
+    raw.next(r.header.seq);
+    raw.next(r.header.stamp);
+    s.next(r.header.frame_id);
+    raw.next(r.mission_start);
+    raw.next(r.alice);
+    raw.next(r.bob);
+    s.next(r.eves);
+    raw.next(r.start);
+    raw.next(r.start_point);
+    raw.next(r.end);
+    raw.next(r.end_point);
+    s.next(r.mode);
+    s.next(r.overrides);
   } catch (const rs::StreamOverrunException&) {
     return false;  // malformed bytes: not a request
   }
   return true;
 }
 
-template <typename Msg, typename Convert>
-void check(const uint8_t* data, size_t size, const urp::ros_bridge::NodeDefaults& defaults, Convert convert,
-           const char* what) {
-  Msg msg;
-  if (!deserialize(data, size, msg)) return;
+void check(const urp::PlanRequest& msg, const urp::ros_bridge::NodeDefaults& defaults,
+           const std::optional<urp::Vec2>& current, const char* what) {
   urp::ros_bridge::PlanInput in;
   try {
-    in = convert(msg, defaults);
+    in = urp::ros_bridge::plan_input_from_request(msg, defaults, current);
   } catch (const urp::InputError& e) {
     if (std::string(e.what()).empty()) finding(what, "InputError with an empty message");
     return;
@@ -95,17 +105,9 @@ void check(const uint8_t* data, size_t size, const urp::ros_bridge::NodeDefaults
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The node's defaults when it runs without parameters: the built-in (paper) scenario, mode "ao".
   static const urp::ros_bridge::NodeDefaults defaults;
-  check<uav_relay_planner::PlanRelayRequest>(
-      data, size, defaults,
-      [](const uav_relay_planner::PlanRelayRequest& r, const urp::ros_bridge::NodeDefaults& d) {
-        return urp::ros_bridge::plan_input_from_request(r, d);
-      },
-      "request");
-  check<uav_relay_planner::PlanRelayGoal>(
-      data, size, defaults,
-      [](const uav_relay_planner::PlanRelayGoal& g, const urp::ros_bridge::NodeDefaults& d) {
-        return urp::ros_bridge::plan_input_from_goal(g, d);
-      },
-      "goal");
+  urp::PlanRequest msg;
+  if (!read_request(data, size, msg)) return 0;
+  check(msg, defaults, std::nullopt, "request");
+  check(msg, defaults, urp::Vec2(250.0, -80.0), "request with a current position");
   return 0;
 }

@@ -1,8 +1,8 @@
-// Writes serialized uav_relay_planner::PlanRelayRequest seeds for fuzz_plan_request, one file per
-// request: valid requests (the README's example, free endpoints, several eves, every mode) and
-// invalid ones (NaN, negative, huge N, no eves, too many eves, both endpoint flags, unknown mode,
-// bad iteration caps). Built against the current .srv, so the seeds always match its layout; only
-// the long-standing fields are set (the others stay at their defaults: 0, false, empty).
+// Writes serialized uav_relay_planner::PlanRequest seeds for fuzz_plan_request, one file per
+// request: valid requests (the README's example, free endpoints, several eves, every mode, every
+// override) and invalid ones (NaN, negative, huge N, no eves, too many eves, unknown endpoint
+// choice, unknown mode, malformed overrides, bad iteration caps). Built against the current .msg,
+// so the seeds always match its layout.
 //
 // Usage: make_request_seeds OUTDIR
 #include <ros/serialization.h>
@@ -11,13 +11,14 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/PlanRequest.h"
 
 namespace {
 
-using Request = uav_relay_planner::PlanRelayRequest;
+using Request = uav_relay_planner::PlanRequest;
 
 geometry_msgs::Point point(double x, double y, double z) {
   geometry_msgs::Point p;
@@ -59,36 +60,30 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, Request>> seeds;
 
   seeds.emplace_back("valid_paper_defaults", paper());
+  auto with = [&](const std::string& name, std::vector<std::string> overrides, uint8_t start = Request::ENDPOINT_DEFAULT,
+                  uint8_t end = Request::ENDPOINT_DEFAULT, const std::string& mode = "") {
+    Request r = paper();
+    r.overrides = std::move(overrides);
+    r.start = start;
+    r.end = end;
+    r.mode = mode;
+    seeds.emplace_back(name, r);
+  };
+  with("valid_readme_slot4", {"slot_s: 4"});
+  with("valid_free_endpoints", {}, Request::ENDPOINT_FREE, Request::ENDPOINT_FREE, "trajectory");
+  with("valid_start_current", {"slot_s: 4"}, Request::ENDPOINT_CURRENT);
   {
     Request r = paper();
-    r.slot_s = 4.0;
-    seeds.emplace_back("valid_readme_slot4", r);
-  }
-  {
-    Request r = paper();
-    r.free_start = true;
-    r.free_end = true;
-    r.mode = "trajectory";
-    seeds.emplace_back("valid_free_endpoints", r);
-  }
-  {
-    Request r = paper();
-    r.fixed_start = true;
-    r.start = point(200, -100, 0);
-    r.fixed_end = true;
-    r.end = point(1800, -100, 0);
-    r.altitude_m = 120;
-    r.horizon_s = 60;
-    r.slot_s = 1;
-    r.max_speed_mps = 40;
-    r.source_power_dbm = 15;
-    r.relay_power_dbm = 5;
-    r.ref_snr_db = 70;
-    r.max_outer_iterations = 5;
-    r.max_inner_iterations = 5;
-    r.ipopt_max_iterations = 100;
-    r.time_limit_s = 10;
+    r.start = r.end = Request::ENDPOINT_FIXED;
+    r.start_point = point(200, -100, 0);
+    r.end_point = point(1800, -100, 0);
     r.mode = "ao";
+    r.overrides = {"altitude_m: 120", "horizon_s: 60", "slot_s: 1", "max_speed_mps: 40", "source_power_dbm: 0",
+                   "relay_power_dbm: 5", "ref_snr_db: 70", "bandwidth_hz: 1e6", "clearance_m: 0",
+                   "no_fly_zones: [{center: [1000, 300], radius_m: 50}, {vertices: [[400, -400], [600, -400], [500, -250]]}]",
+                   "flight_area: {min_x: -500, max_x: 2500, min_y: -800, max_y: 800}", "initial_path.seed: 3",
+                   "solver.max_outer_iterations: 5", "solver.max_inner_iterations: 5", "solver.ipopt_max_iterations: 100",
+                   "solver.time_limit_s: 10", "solver.starts: 2"};
     seeds.emplace_back("valid_every_field", r);
   }
   {
@@ -96,34 +91,20 @@ int main(int argc, char** argv) {
     r.eves.push_back(point(500, -80, 0));
     r.eves.push_back(point(1500, 300, 10));
     r.mode = "joint";
+    r.header.frame_id = "map";
     seeds.emplace_back("valid_three_eves", r);
   }
-  for (const char* mode : {"power", "static", "ferry"}) {
-    Request r = paper();
-    r.mode = mode;
-    seeds.emplace_back(std::string("valid_mode_") + mode, r);
-  }
+  for (const char* mode : {"power", "static", "ferry"}) with(std::string("valid_mode_") + mode, {}, 0, 0, mode);
 
-  {
-    Request r = paper();
-    r.slot_s = nan;
-    seeds.emplace_back("invalid_nan_slot", r);
-  }
+  with("invalid_nan_slot", {"slot_s: .nan"});
   {
     Request r = paper();
     r.alice.x = inf;
+    r.eves[0].y = nan;
     seeds.emplace_back("invalid_inf_alice", r);
   }
-  {
-    Request r = paper();
-    r.horizon_s = -5;
-    seeds.emplace_back("invalid_negative_horizon", r);
-  }
-  {
-    Request r = paper();
-    r.slot_s = 1e-6;  // N = 1e8
-    seeds.emplace_back("invalid_huge_n", r);
-  }
+  with("invalid_negative_horizon", {"horizon_s: -5"});
+  with("invalid_huge_n", {"slot_s: 1e-6"});  // N = 1e8
   {
     Request r = paper();
     r.eves.clear();
@@ -134,43 +115,28 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 16; ++k) r.eves.push_back(point(100.0 * k, 50, 0));
     seeds.emplace_back("invalid_17_eves", r);
   }
+  with("invalid_endpoint_choice", {}, 9, Request::ENDPOINT_CURRENT);
   {
     Request r = paper();
-    r.free_start = true;
-    r.fixed_start = true;
-    seeds.emplace_back("invalid_both_start_flags", r);
-  }
-  {
-    Request r = paper();
-    r.fixed_start = true;
-    r.start = point(-1e6, 0, 0);
-    r.fixed_end = true;
-    r.end = point(1e6, 0, 0);
+    r.start = r.end = Request::ENDPOINT_FIXED;
+    r.start_point = point(-1e6, 0, 0);
+    r.end_point = point(1e6, 0, 0);
     seeds.emplace_back("invalid_unreachable_end", r);
   }
+  with("invalid_mode", {}, 0, 0, "warp");
+  with("invalid_iteration_caps", {"solver.max_outer_iterations: -1", "solver.ipopt_max_iterations: 2147483648"});
   {
     Request r = paper();
-    r.mode = "warp";
-    seeds.emplace_back("invalid_mode", r);
-  }
-  {
-    Request r = paper();
-    r.max_outer_iterations = -1;
-    r.ipopt_max_iterations = std::numeric_limits<int32_t>::max();
-    seeds.emplace_back("invalid_iteration_caps", r);
-  }
-  {
-    Request r = paper();
-    r.altitude_m = 10;
+    r.overrides = {"altitude_m: 10"};
     r.eves[0].z = 50;
     seeds.emplace_back("invalid_eve_above_uav", r);
   }
+  with("invalid_ranges", {"source_power_dbm: 1e300", "ref_snr_db: -1", "solver.time_limit_s: -1"});
+  with("invalid_overrides", {"slot_s=4", "bob: [0, 0, 0]", "solver: {starts: [1", ":", "a..b: 1"});
   {
     Request r = paper();
-    r.source_power_dbm = 1e300;
-    r.ref_snr_db = -1;
-    r.time_limit_s = -1;
-    seeds.emplace_back("invalid_ranges", r);
+    r.header.frame_id = "odom";
+    seeds.emplace_back("invalid_frame", r);
   }
 
   for (const auto& [name, r] : seeds) {

@@ -2,12 +2,18 @@
 # (Debian's python3: a pyenv/venv python3 on PATH lacks rospy.)
 """rostest client (readme_example.test).
 
-- The README's `rosservice call /uav_relay_planner/plan "..."` example, with the request read from
-  test/ros/readme_request.yaml, is in README.md verbatim and answers success with a feasible plan.
+- The README's `rosservice call /uav_relay_planner/plan_relay "..."` example, with the request read
+  from test/ros/readme_request.yaml, is in README.md verbatim and answers success with a feasible plan.
 - planner_node refuses to start on invalid parameters, with a fatal message naming the field.
+- Parameter hygiene (issue 12): a planner.launch after a launch that left no-fly zones on the
+  parameter server plans without them (clear_params), says so in its start-up log, and a
+  `rosparam set` applies to the next request.
 """
 import os
+import re
+import signal
 import subprocess
+import time
 import unittest
 
 import rospkg
@@ -16,7 +22,7 @@ import rostest
 import yaml
 
 PKG = "uav_relay_planner"
-SERVICE = "/uav_relay_planner/plan"
+SERVICE = "/uav_relay_planner/plan_relay"
 
 
 def package_dir():
@@ -67,6 +73,25 @@ class ReadmeExample(unittest.TestCase):
         self.assertEqual(res["history"][0]["stage"], "initial")
         self.assertTrue(res["message"].startswith(plan["status"]), res["message"])
 
+        # The README's example output is this run's (scripts/readme_example regenerates it).
+        with open(os.path.join(package_dir(), "README.md")) as f:
+            readme = f.read()
+        block = readme[readme.index("<!-- readme_example:begin -->"):readme.index("<!-- readme_example:end -->")]
+
+        def shown(key):
+            m = re.search(r"^  %s: (.*)$" % key, block, re.M)
+            self.assertIsNotNone(m, "README example lacks plan.%s" % key)
+            return yaml.safe_load(m.group(1))
+
+        hint = "; run bash scripts/readme_example"
+        self.assertEqual(shown("status"), plan["status"], "README example status drifted" + hint)
+        self.assertEqual(shown("iterations"), plan["iterations"], "README example outer iterations drifted" + hint)
+        self.assertEqual(shown("ipopt_iterations"), plan["ipopt_iterations"],
+                         "README example Ipopt iterations drifted" + hint)
+        self.assertAlmostEqual(shown("avg_secrecy_rate_bps_hz"), plan["avg_secrecy_rate_bps_hz"], delta=1e-6,
+                               msg="README example secrecy rate drifted" + hint)
+        self.assertEqual(len(re.findall(r"^  - $", block, re.M)) >= 2, True)
+
     def test_invalid_parameters_refuse_to_start(self):
         name = "/bad_planner"
         rospy.set_param(name + "/scenario", {"slot_s": -1.0})
@@ -88,6 +113,50 @@ class ReadmeExample(unittest.TestCase):
             rospy.delete_param(name)
         self.assertNotEqual(out.returncode, 0)
         self.assertIn("mode", out.stdout + out.stderr)
+
+
+    def test_stale_parameters_are_cleared_and_parameters_reread(self):
+        # What `demo.launch no_fly_zones:=true` leaves behind, in a namespace of its own (the
+        # rostest's planner is /uav_relay_planner).
+        ns = "/hygiene"
+        node = ns + "/uav_relay_planner"
+        rospy.set_param(node + "/scenario/no_fly_zones", [{"center": [1000.0, 0.0], "radius_m": 150.0}])
+        rospy.set_param(node + "/scenario/clearance_m", 20.0)
+        env = tool_env()
+        env["ROS_NAMESPACE"] = ns
+        launch = subprocess.Popen(["roslaunch", "--wait", PKG, "planner.launch"], stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True, env=env, start_new_session=True)
+        try:
+            service = node + "/plan_relay"
+            rospy.wait_for_service(service, timeout=60)
+            self.assertFalse(rospy.has_param(node + "/scenario/no_fly_zones"),
+                             "planner.launch kept the no-fly zones of an earlier launch")
+            out = subprocess.run(["rosservice", "call", service, readme_request()], capture_output=True, text=True,
+                                 timeout=150, env=tool_env())
+            self.assertEqual(out.returncode, 0, out.stderr)
+            plan = yaml.safe_load(out.stdout)["plan"]
+            self.assertEqual(plan["no_fly_zones"], [], "planned around zones nobody asked for")
+            self.assertEqual(plan["clearance_m"], 0.0)
+            self.assertEqual(len(plan["positions"]), 25)
+
+            # Parameters are re-read for every request.
+            rospy.set_param(node + "/scenario/slot_s", 5.0)
+            req = readme_request().replace(', overrides: ["slot_s: 4"]', "")
+            out = subprocess.run(["rosservice", "call", service, req], capture_output=True, text=True, timeout=150,
+                                 env=tool_env())
+            self.assertEqual(out.returncode, 0, out.stderr)
+            self.assertEqual(len(yaml.safe_load(out.stdout)["plan"]["positions"]), 20, "rosparam set was ignored")
+        finally:
+            os.killpg(launch.pid, signal.SIGINT)
+            try:
+                log, _ = launch.communicate(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(launch.pid, signal.SIGKILL)
+                log, _ = launch.communicate()
+            rospy.delete_param(ns)
+        # The start-up line lists what a request gets by default.
+        self.assertIn("planner defaults", log)
+        self.assertIn("0 no-fly zone(s)", log)
 
 
 if __name__ == "__main__":

@@ -4,10 +4,12 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <future>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/PlanRelay.h"
 #include "uav_relay_planner/PlanRelayAction.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/ros/conversions.h"
@@ -23,10 +25,10 @@ const char* kAction = "/uav_relay_planner/plan_action";
 
 urp::PlanRelayGoal paper_goal(double slot_s) {
   urp::PlanRelayGoal g;
-  g.alice = rb::to_point(0, 0, 0);
-  g.bob = rb::to_point(2000, 0, 0);
-  g.eves.push_back(rb::to_point(1000, 100, 0));
-  g.slot_s = slot_s;
+  g.request.alice = rb::to_point(0, 0, 0);
+  g.request.bob = rb::to_point(2000, 0, 0);
+  g.request.eves.push_back(rb::to_point(1000, 100, 0));
+  g.request.overrides.push_back(rb::override_line("slot_s", slot_s));
   return g;
 }
 
@@ -62,15 +64,16 @@ TEST(PlannerAction, FeedbackForEveryIterate) {
   const auto received = fbs.copy();
   ASSERT_EQ(received.size(), result->history.size());
   for (std::size_t i = 0; i < received.size(); ++i) {
-    EXPECT_EQ(received[i].outer, result->history[i].outer) << i;
-    EXPECT_EQ(received[i].stage, result->history[i].stage) << i;
-    EXPECT_DOUBLE_EQ(received[i].avg_secrecy_rate_bps_hz, result->history[i].avg_secrecy_rate_bps_hz) << i;
+    EXPECT_EQ(received[i].iterate.outer, result->history[i].outer) << i;
+    EXPECT_EQ(received[i].iterate.stage, result->history[i].stage) << i;
+    EXPECT_EQ(received[i].iterate.ipopt_iterations, result->history[i].ipopt_iterations) << i;
+    EXPECT_DOUBLE_EQ(received[i].iterate.avg_secrecy_rate_bps_hz, result->history[i].avg_secrecy_rate_bps_hz) << i;
   }
   // Every AO iteration that ran sent feedback.
   int max_outer = 0;
   for (const auto& h : result->history) max_outer = std::max(max_outer, h.outer);
   for (int outer = 0; outer <= max_outer; ++outer) {
-    EXPECT_TRUE(std::any_of(received.begin(), received.end(), [&](const auto& f) { return f.outer == outer; }))
+    EXPECT_TRUE(std::any_of(received.begin(), received.end(), [&](const auto& f) { return f.iterate.outer == outer; }))
         << "no feedback for outer iteration " << outer;
   }
   EXPECT_GE(max_outer, 2);
@@ -83,12 +86,12 @@ TEST(PlannerAction, CancelReturnsTheBestFeasiblePlan) {
   Feedbacks fbs;
   std::atomic<int> feasible_seen{0};
   urp::PlanRelayGoal goal = paper_goal(0.1);  // N = 1000: several seconds of AO
-  goal.max_outer_iterations = 1000;
-  goal.max_inner_iterations = 1000;
+  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
+  goal.request.overrides.push_back("solver.max_inner_iterations: 1000");
   client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                   [&](const urp::PlanRelayFeedbackConstPtr& fb) {
                     fbs.add(fb);
-                    if (fb->feasible) ++feasible_seen;
+                    if (fb->iterate.feasible) ++feasible_seen;
                   });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
   while (feasible_seen < 3 && ros::WallTime::now() < deadline) ros::WallDuration(0.005).sleep();
@@ -117,7 +120,7 @@ TEST(PlannerAction, BadGoalIsAbortedWithTheField) {
   Client client(kAction, true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   urp::PlanRelayGoal goal = paper_goal(4.0);
-  goal.source_power_dbm = 1000;
+  goal.request.overrides.push_back("source_power_dbm: 1000");
   client.sendGoal(goal);
   ASSERT_TRUE(client.waitForResult(ros::Duration(30.0)));
   EXPECT_EQ(client.getState(), SimpleClientGoalState::ABORTED);
@@ -132,15 +135,10 @@ TEST(PlannerAction, GoalWithNoFlyZonesSucceedsClearOfThem) {
   Client client(kAction, true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   urp::PlanRelayGoal goal = paper_goal(4.0);
-  urp::KeepOutZone cylinder, polygon;
-  cylinder.type = urp::KeepOutZone::CYLINDER;
-  cylinder.center = rb::to_point(700, -20, 0);
-  cylinder.radius_m = 120;
-  polygon.type = urp::KeepOutZone::POLYGON;
-  polygon.vertices = {rb::to_point(1200, -200, 0), rb::to_point(1400, -200, 0), rb::to_point(1400, 60, 0),
-                      rb::to_point(1200, 60, 0)};
-  goal.no_fly_zones = {cylinder, polygon};
-  goal.clearance_m = 20;
+  goal.request.overrides.push_back(rb::zones_override(
+      {urp::NoFlyZone::cylinder(urp::Vec2(700, -20), 120),
+       urp::NoFlyZone::polygon({urp::Vec2(1200, -200), urp::Vec2(1400, -200), urp::Vec2(1400, 60), urp::Vec2(1200, 60)})}));
+  goal.request.overrides.push_back("clearance_m: 20");
   client.sendGoal(goal);
   ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
   EXPECT_EQ(client.getState(), SimpleClientGoalState::SUCCEEDED);
@@ -152,6 +150,52 @@ TEST(PlannerAction, GoalWithNoFlyZonesSucceedsClearOfThem) {
   const urp::Evaluation ev = urp::evaluate(rb::scenario_from_msg(result->plan), rb::plan_from_msg(result->plan));
   EXPECT_TRUE(ev.feasible) << ev.violations.worst();
   EXPECT_EQ(ev.no_fly_violation_m, 0.0);
+}
+
+// Issue 14 item 1: a cancel is handled at once even when every service thread is busy (the action
+// server has its own callback queue and thread), and service calls beyond ~max_waiting_requests
+// (2 here) are refused with "busy" instead of piling up. On the single-queue node the cancel waited
+// for the running solve (145 s in the adversarial run) and the goal ended SUCCEEDED.
+TEST(PlannerAction, CancelActsAtOnceWhileServiceCallsWait) {
+  Client client(kAction, true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
+  std::atomic<int> feedbacks{0};
+  urp::PlanRelayGoal goal = paper_goal(0.02);  // N = 5000
+  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
+  goal.request.overrides.push_back("solver.time_limit_s: 90");
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const urp::PlanRelayFeedbackConstPtr&) { ++feedbacks; });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (feedbacks < 1 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  ASSERT_GE(feedbacks, 1) << "the goal did not start within 60 s";
+
+  // Five calls at once, more than the node's 4 threads: they wait for the solver behind the goal.
+  std::vector<std::future<urp::PlanRelay::Response>> calls;
+  for (int k = 0; k < 5; ++k) {
+    calls.push_back(std::async(std::launch::async, [] {
+      urp::PlanRelay srv;
+      srv.request.request = paper_goal(4.0).request;
+      srv.request.request.overrides.push_back("solver.time_limit_s: 5");
+      EXPECT_TRUE(ros::service::call("/uav_relay_planner/plan_relay", srv));
+      return srv.response;
+    }));
+  }
+  ros::WallDuration(1.5).sleep();
+  const ros::WallTime cancelled_at = ros::WallTime::now();
+  client.cancelGoal();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(30.0))) << "the cancel was not acted on within 30 s";
+  const double took_s = (ros::WallTime::now() - cancelled_at).toSec();
+  EXPECT_EQ(client.getState(), SimpleClientGoalState::PREEMPTED);
+  EXPECT_LT(took_s, 15.0) << "cancel took " << took_s << " s";
+  std::printf("cancel under load: preempted %.2f s after the cancel\n", took_s);
+  int busy = 0, planned = 0;
+  for (auto& c : calls) {
+    const urp::PlanRelay::Response r = c.get();
+    if (!r.success && r.message.rfind("busy", 0) == 0) ++busy;
+    if (r.success) ++planned;
+  }
+  EXPECT_EQ(busy, 2) << "5 calls, at most 1 solving + 2 waiting: 2 are refused as busy";
+  EXPECT_EQ(planned, 3);
 }
 
 int main(int argc, char** argv) {

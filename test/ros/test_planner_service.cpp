@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
@@ -23,24 +25,24 @@ namespace rb = uav_relay_planner::ros_bridge;
 
 namespace {
 
-const char* kService = "/uav_relay_planner/plan";
+const char* kService = "/uav_relay_planner/plan_relay";
 
 std::string paper_yaml() { return std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper.yaml"; }
 
-urp::PlanRelay::Request paper_nodes() {
-  urp::PlanRelay::Request r;
+urp::PlanRequest paper_nodes() {
+  urp::PlanRequest r;
   r.alice = rb::to_point(0, 0, 0);
   r.bob = rb::to_point(2000, 0, 0);
   r.eves.push_back(rb::to_point(1000, 100, 0));
   return r;
 }
 
-urp::PlanRelay::Response call(urp::PlanRelay::Request req) {
+urp::PlanRelay::Response call(urp::PlanRequest req) {
   ros::NodeHandle nh;
   ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>(kService);
   EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0))) << kService << " did not appear";
   urp::PlanRelay srv;
-  srv.request = std::move(req);
+  srv.request.request = std::move(req);
   EXPECT_TRUE(client.call(srv)) << "the service call itself failed (node down?)";
   return srv.response;
 }
@@ -89,15 +91,15 @@ TEST(PlannerService, PaperScenarioMatchesTheCore) {
     if (kPaperOuterIterations > 0) o.max_outer_iterations = kPaperOuterIterations;
     return urp::plan_relay(s, o, urp::PlanMode::kAlternating);
   });
-  urp::PlanRelay::Request req = paper_nodes();
-  req.max_outer_iterations = kPaperOuterIterations;  // 0 = the node's default
+  urp::PlanRequest req = paper_nodes();
+  if (kPaperOuterIterations > 0) req.overrides.push_back("solver.max_outer_iterations: " + std::to_string(kPaperOuterIterations));
   const urp::PlanRelay::Response res = call(req);
   const urp::SolveResult expected = core.get();
   ASSERT_TRUE(expected.success());
   EXPECT_TRUE(res.success) << res.message;
   EXPECT_EQ(res.plan.mode, "ao");
   EXPECT_EQ(res.plan.positions.size(), 200u);
-  EXPECT_EQ(res.plan.header.frame_id, "world");
+  EXPECT_EQ(res.plan.header.frame_id, "map");
   EXPECT_TRUE(res.plan.fixed_start && res.plan.fixed_end);
   expect_same_plan(res.plan, expected, "paper");
   expect_passes_evaluator(res.plan);
@@ -111,43 +113,42 @@ TEST(PlannerService, BadRequestsNameTheFieldAndTheNodeKeepsAnswering) {
   struct Case {
     const char* what;
     const char* field;
-    std::function<void(urp::PlanRelay::Request&)> edit;
+    std::function<void(urp::PlanRequest&)> edit;
   };
   const std::vector<Case> cases = {
-      {"NaN slot", "slot_s", [&](urp::PlanRelay::Request& r) { r.slot_s = nan; }},
-      {"NaN node", "bob", [&](urp::PlanRelay::Request& r) { r.bob.y = nan; }},
+      {"NaN slot", "slot_s", [&](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("slot_s", nan)); }},
+      {"NaN node", "bob", [&](urp::PlanRequest& r) { r.bob.y = nan; }},
       {"infinite horizon", "horizon_s",
-       [](urp::PlanRelay::Request& r) { r.horizon_s = std::numeric_limits<double>::infinity(); }},
-      {"negative budget", "relay_power_dbm", [](urp::PlanRelay::Request& r) { r.relay_power_dbm = -500; }},
-      {"negative speed", "max_speed_mps", [](urp::PlanRelay::Request& r) { r.max_speed_mps = -50; }},
-      {"zero slots", "slot_s", [](urp::PlanRelay::Request& r) { r.slot_s = 400; }},
-      {"too many slots", "slot_s", [](urp::PlanRelay::Request& r) { r.slot_s = 1e-4; }},
+       [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("horizon_s", std::numeric_limits<double>::infinity())); }},
+      {"negative budget", "relay_power_dbm", [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("relay_power_dbm", -500)); }},
+      {"negative speed", "max_speed_mps", [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("max_speed_mps", -50)); }},
+      {"zero slots", "slot_s", [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("slot_s", 400)); }},
+      {"too many slots", "slot_s", [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("slot_s", 1e-4)); }},
       {"endpoints too far apart", "start/end",
-       [](urp::PlanRelay::Request& r) {
-         r.fixed_start = r.fixed_end = true;
-         r.start = rb::to_point(0, 0, 0);
-         r.end = rb::to_point(50000, 0, 0);
+       [](urp::PlanRequest& r) {
+         r.start = r.end = urp::PlanRequest::ENDPOINT_FIXED;
+         r.start_point = rb::to_point(0, 0, 0);
+         r.end_point = rb::to_point(50000, 0, 0);
        }},
-      {"no eavesdropper", "eves", [](urp::PlanRelay::Request& r) { r.eves.clear(); }},
-      {"too many eavesdroppers", "eves", [](urp::PlanRelay::Request& r) { r.eves.resize(17); }},
-      {"unknown mode", "mode", [](urp::PlanRelay::Request& r) { r.mode = "teleport"; }},
-      {"both endpoint flags", "end", [](urp::PlanRelay::Request& r) { r.free_end = r.fixed_end = true; }},
-      {"zone without a radius", "no_fly_zones[1].radius_m", [](urp::PlanRelay::Request& r) {
-         r.no_fly_zones.resize(2);
-         r.no_fly_zones[0].radius_m = 10;
+      {"no eavesdropper", "eves", [](urp::PlanRequest& r) { r.eves.clear(); }},
+      {"too many eavesdroppers", "eves", [](urp::PlanRequest& r) { r.eves.resize(17); }},
+      {"unknown mode", "mode", [](urp::PlanRequest& r) { r.mode = "teleport"; }},
+      {"unknown endpoint choice", "end", [](urp::PlanRequest& r) { r.end = 7; }},
+      {"override of a request field", "overrides[0]", [](urp::PlanRequest& r) { r.overrides = {"bob: [0, 0, 0]"}; }},
+      {"request in another frame", "header.frame_id", [](urp::PlanRequest& r) { r.header.frame_id = "odom"; }},
+      {"zone without a radius", "no_fly_zones[1]", [](urp::PlanRequest& r) {
+         r.overrides = {"no_fly_zones: [{center: [0, 500], radius_m: 10}, {center: [0, 900]}]"};
        }},
-      {"start inside a zone", "start", [](urp::PlanRelay::Request& r) {
-         r.no_fly_zones.resize(1);
-         r.no_fly_zones[0].center = rb::to_point(200, -100, 0);  // the default start
-         r.no_fly_zones[0].radius_m = 30;
+      {"start inside a zone", "start", [](urp::PlanRequest& r) {
+         r.overrides = {"no_fly_zones: [{center: [200, -100], radius_m: 30}]"};  // the default start
        }},
       {"negative iteration cap", "max_outer_iterations",
-       [](urp::PlanRelay::Request& r) { r.max_outer_iterations = -1; }},
-      {"negative time limit", "time_limit_s", [](urp::PlanRelay::Request& r) { r.time_limit_s = -3; }},
-      {"altitude below a node", "altitude_m", [](urp::PlanRelay::Request& r) { r.eves[0].z = 150; }},
+       [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("solver.max_outer_iterations", -1)); }},
+      {"negative time limit", "time_limit_s", [](urp::PlanRequest& r) { r.overrides.push_back(rb::override_line("solver.time_limit_s", -3)); }},
+      {"altitude below a node", "altitude_m", [](urp::PlanRequest& r) { r.eves[0].z = 150; }},
   };
   for (const auto& c : cases) {
-    urp::PlanRelay::Request req = paper_nodes();
+    urp::PlanRequest req = paper_nodes();
     c.edit(req);
     const urp::PlanRelay::Response res = call(req);
     EXPECT_FALSE(res.success) << c.what;
@@ -156,8 +157,8 @@ TEST(PlannerService, BadRequestsNameTheFieldAndTheNodeKeepsAnswering) {
     EXPECT_TRUE(res.plan.positions.empty()) << c.what;
   }
   // Still answering, and correctly.
-  urp::PlanRelay::Request good = paper_nodes();
-  good.slot_s = 4.0;
+  urp::PlanRequest good = paper_nodes();
+  good.overrides.push_back(rb::override_line("slot_s", 4.0));
   good.mode = "trajectory";
   const urp::PlanRelay::Response res = call(good);
   EXPECT_TRUE(res.success) << res.message;
@@ -168,11 +169,11 @@ TEST(PlannerService, BadRequestsNameTheFieldAndTheNodeKeepsAnswering) {
 // Four clients at once get independent, correct answers (the node spins 4 threads and keeps no
 // solver state between requests).
 TEST(PlannerService, ConcurrentClientsGetIndependentAnswers) {
-  std::vector<urp::PlanRelay::Request> reqs;
+  std::vector<urp::PlanRequest> reqs;
   for (int k = 0; k < 4; ++k) {
-    urp::PlanRelay::Request r = paper_nodes();
+    urp::PlanRequest r = paper_nodes();
     r.eves[0] = rb::to_point(600.0 + 250.0 * k, 150.0 - 100.0 * k, 0);
-    r.slot_s = 4.0;
+    r.overrides.push_back(rb::override_line("slot_s", 4.0));
     r.mode = k % 2 ? "power" : "trajectory";
     reqs.push_back(r);
   }
@@ -196,8 +197,8 @@ TEST(PlannerService, ConcurrentClientsGetIndependentAnswers) {
 
 // ~plan, ~path and ~markers are latched and describe the last feasible plan.
 TEST(PlannerService, LatchedTopicsCarryTheLastPlan) {
-  urp::PlanRelay::Request req = paper_nodes();
-  req.slot_s = 4.0;
+  urp::PlanRequest req = paper_nodes();
+  req.overrides.push_back(rb::override_line("slot_s", 4.0));
   req.mode = "power";
   req.eves.push_back(rb::to_point(1500, -200, 0));
   const urp::PlanRelay::Response res = call(req);
@@ -211,9 +212,18 @@ TEST(PlannerService, LatchedTopicsCarryTheLastPlan) {
   ASSERT_TRUE(plan && path && markers);
   EXPECT_EQ(plan->header.stamp, res.plan.header.stamp);
   EXPECT_EQ(plan->eves.size(), 2u);
-  ASSERT_EQ(path->poses.size(), 25u);
-  EXPECT_DOUBLE_EQ(path->poses[7].pose.position.x, res.plan.positions[7].x);
-  EXPECT_EQ(path->header.frame_id, "world");
+  ASSERT_EQ(path->poses.size(), 27u) << "25 slots plus the fixed start and end";
+  EXPECT_DOUBLE_EQ(path->poses[0].pose.position.x, res.plan.start.x);
+  EXPECT_DOUBLE_EQ(path->poses[8].pose.position.x, res.plan.positions[7].x);
+  EXPECT_DOUBLE_EQ(path->poses[26].pose.position.x, res.plan.end.x);
+  EXPECT_EQ(path->header.stamp, res.plan.header.stamp);
+  auto flight = ros::topic::waitForMessage<trajectory_msgs::MultiDOFJointTrajectory>(
+      "/uav_relay_planner/trajectory", nh, ros::Duration(10.0));
+  ASSERT_TRUE(flight);
+  ASSERT_EQ(flight->points.size(), 27u);
+  EXPECT_DOUBLE_EQ(flight->points[8].transforms[0].translation.y, res.plan.positions[7].y);
+  EXPECT_DOUBLE_EQ(flight->points[26].time_from_start.toSec(), 26 * 4.0);
+  EXPECT_EQ(path->header.frame_id, "map");
   int nodes = 0, trajectory = 0;
   for (const auto& m : markers->markers) {
     nodes += m.ns == "nodes";
@@ -230,10 +240,10 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   urp::Scenario zoned;
   urp::PlannerOptions opts;
   urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper_obstacles.yaml", zoned, opts);
-  urp::PlanRelay::Request req = paper_nodes();
-  req.slot_s = 2.0;
-  req.no_fly_zones = rb::zones_to_msg(zoned.no_fly_zones);
-  req.clearance_m = zoned.clearance_m;
+  urp::PlanRequest req = paper_nodes();
+  req.overrides.push_back(rb::override_line("slot_s", 2.0));
+  req.overrides.push_back(rb::zones_override(zoned.no_fly_zones));
+  req.overrides.push_back(rb::override_line("clearance_m", zoned.clearance_m));
   const urp::PlanRelay::Response res = call(req);
   ASSERT_TRUE(res.success) << res.message;
   EXPECT_EQ(res.plan.no_fly_zones.size(), 3u);
@@ -255,21 +265,68 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   for (const auto& m : markers->markers) zones += m.ns == "no_fly_zones";
   EXPECT_EQ(zones, 3);
 
-  urp::PlanRelay::Request walled = paper_nodes();
-  walled.slot_s = 2.0;
+  urp::PlanRequest walled = paper_nodes();
+  walled.overrides.push_back(rb::override_line("slot_s", 2.0));
+  std::vector<urp::NoFlyZone> wall;
   for (int k = 0; k < 12; ++k) {
-    urp::KeepOutZone z;
-    z.center = rb::to_point(1800 + 150 * std::cos(k * M_PI / 6), -100 + 150 * std::sin(k * M_PI / 6), 0);
-    z.radius_m = 50;
-    walled.no_fly_zones.push_back(z);
+    wall.push_back(urp::NoFlyZone::cylinder(
+        urp::Vec2(1800 + 150 * std::cos(k * M_PI / 6), -100 + 150 * std::sin(k * M_PI / 6)), 50));
   }
+  walled.overrides.push_back(rb::zones_override(wall));
   const urp::PlanRelay::Response blocked = call(walled);
   EXPECT_FALSE(blocked.success);
   EXPECT_NE(blocked.message.find("no obstacle-free path"), std::string::npos) << blocked.message;
-  urp::PlanRelay::Request good = paper_nodes();
-  good.slot_s = 4.0;
+  urp::PlanRequest good = paper_nodes();
+  good.overrides.push_back(rb::override_line("slot_s", 4.0));
   good.mode = "power";
   EXPECT_TRUE(call(good).success);
+}
+
+// ENDPOINT_CURRENT: the plan starts where tf says the UAV (base_link in map) is at the request
+// stamp; moving the frame moves the start. No tf at all is a clear failure.
+TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 4"};
+  req.mode = urp::PlanRequest::MODE_TRAJECTORY;
+  req.start = urp::PlanRequest::ENDPOINT_CURRENT;
+  const urp::PlanRelay::Response none = call(req);
+  EXPECT_FALSE(none.success);
+  EXPECT_NE(none.message.find("start: ENDPOINT_CURRENT"), std::string::npos) << none.message;
+
+  tf2_ros::StaticTransformBroadcaster tf;
+  for (const auto& at : {urp::Vec2(150.0, -40.0), urp::Vec2(420.0, 130.0)}) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = ros::Time::now();
+    t.header.frame_id = "map";
+    t.child_frame_id = "base_link";
+    t.transform.translation.x = at.x();
+    t.transform.translation.y = at.y();
+    t.transform.translation.z = 100;
+    t.transform.rotation.w = 1;
+    tf.sendTransform(t);
+    ros::Duration(0.5).sleep();  // the planner's listener receives it
+    const urp::PlanRelay::Response res = call(req);
+    ASSERT_TRUE(res.success) << res.message;
+    ASSERT_TRUE(res.plan.fixed_start);
+    EXPECT_DOUBLE_EQ(res.plan.start.x, at.x());
+    EXPECT_DOUBLE_EQ(res.plan.start.y, at.y());
+    const double first_move = std::hypot(res.plan.positions[0].x - at.x(), res.plan.positions[0].y - at.y());
+    EXPECT_LE(first_move, res.plan.max_speed_mps * res.plan.slot_s * (1 + 1e-6))
+        << "the first slot is one move from the UAV";
+    expect_passes_evaluator(res.plan);
+  }
+}
+
+// The mission start in the request stamps the plan (and its Path and trajectory).
+TEST(PlannerService, MissionStartStampsThePlan) {
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 4"};
+  req.mode = urp::PlanRequest::MODE_POWER;
+  req.mission_start = ros::Time::now() + ros::Duration(30.0);
+  const urp::PlanRelay::Response res = call(req);
+  ASSERT_TRUE(res.success) << res.message;
+  EXPECT_EQ(res.plan.header.stamp, req.mission_start);
+  EXPECT_LE(res.plan.planned_at, ros::Time::now());
 }
 
 int main(int argc, char** argv) {

@@ -7,8 +7,11 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <tf2_msgs/TFMessage.h>
+
 #include <cmath>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,31 +42,53 @@ struct States {
   }
 };
 
-// Independent of the node's code: slot n sits at its midpoint (n + 0.5) * slot_s; linear between.
+// Independent of the node's code: the flown path (fixed start, the slots, fixed end), point k at
+// k * slot_s, linear between.
+std::vector<geometry_msgs::Point> flown(const urp::RelayPlan& p) {
+  std::vector<geometry_msgs::Point> w;
+  if (p.fixed_start) w.push_back(p.start);
+  for (const auto& q : p.positions) w.push_back(q);
+  if (p.fixed_end) w.push_back(p.end);
+  for (auto& q : w) q.z = p.altitude_m;
+  return w;
+}
+
 geometry_msgs::Point expected_position(const urp::RelayPlan& p, double t) {
-  const int n = static_cast<int>(p.positions.size());
-  const double u = t / p.slot_s - 0.5;
-  if (u <= 0) return p.positions.front();
-  if (u >= n - 1) return p.positions.back();
+  const std::vector<geometry_msgs::Point> w = flown(p);
+  const int n = static_cast<int>(w.size());
+  const double u = t / p.slot_s;
+  if (u <= 0) return w.front();
+  if (u >= n - 1) return w.back();
   const int i = static_cast<int>(u);
   const double f = u - i;
   geometry_msgs::Point q;
-  q.x = (1 - f) * p.positions[i].x + f * p.positions[i + 1].x;
-  q.y = (1 - f) * p.positions[i].y + f * p.positions[i + 1].y;
-  q.z = (1 - f) * p.positions[i].z + f * p.positions[i + 1].z;
+  q.x = (1 - f) * w[i].x + f * w[i + 1].x;
+  q.y = (1 - f) * w[i].y + f * w[i + 1].y;
+  q.z = (1 - f) * w[i].z + f * w[i + 1].z;
   return q;
 }
 
+// The direction of the straight flight at t (between waypoints floor(t / slot_s) and the next).
+double expected_heading(const urp::RelayPlan& p, double t) {
+  const std::vector<geometry_msgs::Point> w = flown(p);
+  const int i = std::min(static_cast<int>(w.size()) - 2, std::max(0, static_cast<int>(t / p.slot_s)));
+  return std::atan2(w[i + 1].y - w[i].y, w[i + 1].x - w[i].x);
+}
+
+double yaw_of(const geometry_msgs::Quaternion& q) { return 2.0 * std::atan2(q.z, q.w); }
+
+double angle_diff(double a, double b) { return std::remainder(a - b, 2.0 * M_PI); }
+
 urp::PlanRelay::Response plan(const std::vector<geometry_msgs::Point>& eves) {
   ros::NodeHandle nh;
-  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan");
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
   EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
   urp::PlanRelay srv;
-  srv.request.alice = rb::to_point(0, 0, 0);
-  srv.request.bob = rb::to_point(2000, 0, 0);
-  srv.request.eves = eves;
-  srv.request.slot_s = 4.0;  // N = 25, T = 100 s: 5 s of replay at 20x
-  srv.request.mode = "trajectory";
+  srv.request.request.alice = rb::to_point(0, 0, 0);
+  srv.request.request.bob = rb::to_point(2000, 0, 0);
+  srv.request.request.eves = eves;
+  srv.request.request.overrides = {"slot_s: 4"};  // N = 25, 104 s of flight: 5.2 s of replay at 20x
+  srv.request.request.mode = urp::PlanRequest::MODE_TRAJECTORY;
   EXPECT_TRUE(client.call(srv));
   return srv.response;
 }
@@ -78,8 +103,8 @@ std::vector<urp::RelayState> wait_for_states(States& states, const ros::Time& st
 
 void expect_static_frame(tf2_ros::Buffer& buffer, const std::string& frame, const geometry_msgs::Point& at) {
   std::string error;
-  ASSERT_TRUE(buffer.canTransform("world", frame, ros::Time(0), ros::Duration(5.0), &error)) << frame << ": " << error;
-  const geometry_msgs::TransformStamped t = buffer.lookupTransform("world", frame, ros::Time(0));
+  ASSERT_TRUE(buffer.canTransform("map", frame, ros::Time(0), ros::Duration(5.0), &error)) << frame << ": " << error;
+  const geometry_msgs::TransformStamped t = buffer.lookupTransform("map", frame, ros::Time(0));
   EXPECT_DOUBLE_EQ(t.transform.translation.x, at.x) << frame;
   EXPECT_DOUBLE_EQ(t.transform.translation.y, at.y) << frame;
   EXPECT_DOUBLE_EQ(t.transform.translation.z, at.z) << frame;
@@ -113,6 +138,7 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
     last_t = s.t_s;
     EXPECT_EQ(s.slots, 25);
     EXPECT_EQ(s.slot, std::min(24, static_cast<int>(std::floor(s.t_s / p.slot_s))));
+    EXPECT_EQ(s.mission_time, p.header.stamp + ros::Duration(s.t_s)) << "states carry mission time";
     const geometry_msgs::Point want = expected_position(p, s.t_s);
     EXPECT_NEAR(s.position.x, want.x, 1e-6);
     EXPECT_NEAR(s.position.y, want.y, 1e-6);
@@ -120,11 +146,17 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
     EXPECT_DOUBLE_EQ(s.rate_bob, p.rate_bob[s.slot]);
     // The transform stamped with the state's stamp is the plan's position at the state's t.
     std::string error;
-    if (!buffer.canTransform("world", "uav", s.header.stamp, ros::Duration(1.0), &error)) {
-      ADD_FAILURE() << "no world -> uav at " << s.header.stamp << ": " << error;
+    if (!buffer.canTransform("map", "base_link", s.header.stamp, ros::Duration(1.0), &error)) {
+      ADD_FAILURE() << "no map -> base_link at " << s.header.stamp << ": " << error;
       continue;
     }
-    const geometry_msgs::TransformStamped t = buffer.lookupTransform("world", "uav", s.header.stamp);
+    const geometry_msgs::TransformStamped t = buffer.lookupTransform("map", "base_link", s.header.stamp);
+    // REP-103: the body frame's x axis points along the motion (ENU yaw), as in the state.
+    const double fraction = std::fmod(s.t_s / p.slot_s, 1.0);
+    if (fraction > 0.05 && fraction < 0.95) {  // not at a corner, where the heading turns
+      EXPECT_NEAR(angle_diff(yaw_of(t.transform.rotation), expected_heading(p, s.t_s)), 0.0, 1e-6) << "t = " << s.t_s;
+      EXPECT_NEAR(angle_diff(s.heading_rad, expected_heading(p, s.t_s)), 0.0, 1e-6) << "t = " << s.t_s;
+    }
     EXPECT_NEAR(t.transform.translation.x, want.x, 1e-6) << "t = " << s.t_s;
     EXPECT_NEAR(t.transform.translation.y, want.y, 1e-6) << "t = " << s.t_s;
     EXPECT_NEAR(t.transform.translation.z, 100.0, 1e-9);
@@ -137,7 +169,7 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
   expect_static_frame(buffer, "bob", p.bob);
   expect_static_frame(buffer, "eve_0", p.eves[0]);
 
-  // The replay ends: at 20x the 100 s mission takes 5 s; the last state holds the last slot.
+  // The replay ends: at 20x the 104 s flight takes 5.2 s; the last state holds the fixed end.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(15.0);
   bool finished = false;
   while (!finished && ros::WallTime::now() < deadline) {
@@ -146,9 +178,13 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
   }
   ASSERT_TRUE(finished) << "the replay did not finish";
   const auto last = states.of(p.header.stamp).back();
-  EXPECT_DOUBLE_EQ(last.t_s, p.horizon_s);
+  EXPECT_DOUBLE_EQ(last.t_s, 26 * p.slot_s) << "the fixed start, 25 slots, the fixed end";
   EXPECT_EQ(last.slot, 24);
-  EXPECT_DOUBLE_EQ(last.position.x, p.positions.back().x);
+  EXPECT_DOUBLE_EQ(last.position.x, p.end.x);
+  EXPECT_DOUBLE_EQ(last.position.y, p.end.y);
+  // The totals are the plan's: everything received was forwarded, and the secrecy is the plan's sum.
+  EXPECT_NEAR(last.secrecy_bits_per_hz, p.secrecy_rate_bits_per_hz * p.slot_s, 1e-6 * std::max(1.0, p.secrecy_rate_bits_per_hz));
+  EXPECT_GE(last.buffer_bits_per_hz, -1e-6);
 
   // A new plan (two eves) replaces the running one: replay restarts, eve_1 appears.
   const urp::PlanRelay::Response res2 = plan({rb::to_point(700, 150, 0), rb::to_point(1300, -150, 0)});
@@ -163,6 +199,28 @@ TEST(RelaySim, TfFollowsThePlanInReplayTime) {
     const geometry_msgs::Point want = expected_position(res2.plan, s.t_s);
     EXPECT_NEAR(s.position.x, want.x, 1e-6);
   }
+
+  // Issue 14 item 7: back to one eve. eve_1 is gone: not on /tf_static (a fresh subscriber gets the
+  // latched set) and no longer sent on /tf, so it times out of every buffer.
+  const urp::PlanRelay::Response res3 = plan({rb::to_point(900, 120, 0)});
+  ASSERT_TRUE(res3.success) << res3.message;
+  ASSERT_GE(wait_for_states(states, res3.plan.header.stamp, 3, 10.0).size(), 3u);
+  auto latched = ros::topic::waitForMessage<tf2_msgs::TFMessage>("/tf_static", nh, ros::Duration(5.0));
+  ASSERT_TRUE(latched);
+  for (const auto& t : latched->transforms) {
+    EXPECT_EQ(t.child_frame_id.rfind("eve_", 0), std::string::npos) << "stale frame on /tf_static: " << t.child_frame_id;
+  }
+  std::mutex seen_mutex;
+  std::set<std::string> seen;
+  ros::Subscriber tf_sub = nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(seen_mutex);
+    for (const auto& t : m->transforms) seen.insert(t.child_frame_id);
+  });
+  ros::WallDuration(1.0).sleep();
+  std::lock_guard<std::mutex> lock(seen_mutex);
+  EXPECT_TRUE(seen.count("eve_0")) << "the remaining eve is published";
+  EXPECT_FALSE(seen.count("eve_1")) << "the removed eve is still published";
+  EXPECT_TRUE(seen.count("base_link"));
 }
 
 // A plan arriving mid-replay replaces the running one at once, and the simulator survives its
@@ -181,7 +239,7 @@ TEST(RelaySim, SurvivesAPlanMidReplayAndAPlannerRestart) {
 
   // A second planner publishes mid-replay.
   urp::RelayPlan second = first.plan;
-  second.header.stamp = first.plan.header.stamp + ros::Duration(1.0);
+  second.header.stamp = ros::Time::now();  // a new mission, starting now
   for (auto& q : second.positions) q.y += 50.0;
   {
     ros::Publisher restarted = nh.advertise<urp::RelayPlan>("/uav_relay_planner/plan", 1, true);
@@ -197,7 +255,7 @@ TEST(RelaySim, SurvivesAPlanMidReplayAndAPlannerRestart) {
   ros::WallDuration(0.5).sleep();
   EXPECT_GT(states.of(second.header.stamp).size(), before) << "the replay stopped when its publisher left";
   urp::RelayPlan third = first.plan;
-  third.header.stamp = first.plan.header.stamp + ros::Duration(2.0);
+  third.header.stamp = ros::Time::now();
   for (auto& q : third.positions) q.y -= 50.0;
   ros::Publisher again = nh.advertise<urp::RelayPlan>("/uav_relay_planner/plan", 1, true);
   again.publish(third);

@@ -1,15 +1,19 @@
 // ROS-side unit tests without a master: the rosparam loader and the msg <-> core conversions.
 #include <gtest/gtest.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replay.h"
+#include "uav_relay_planner/ros/trajectory.h"
 #include "uav_relay_planner/scenario_io.h"
 
 namespace urp = uav_relay_planner;
@@ -65,23 +69,21 @@ std::string load_error(XmlRpc::XmlRpcValue t) {
 }
 
 rb::NodeDefaults paper_defaults() {
-  rb::NodeDefaults d;
   XmlRpc::XmlRpcValue t = paper_tree();
-  rb::load_scenario_xmlrpc(t, d.scenario, d.options);
-  return d;
+  return rb::node_defaults_from_xmlrpc(t);
 }
 
-urp::PlanRelayRequest basic_request() {
-  urp::PlanRelayRequest r;
+urp::PlanRequest basic_request() {
+  urp::PlanRequest r;
   r.alice = rb::to_point(0, 0, 0);
   r.bob = rb::to_point(2000, 0, 0);
   r.eves.push_back(rb::to_point(1000, 100, 0));
   return r;
 }
 
-std::string request_error(const urp::PlanRelayRequest& r) {
+std::string request_error(const urp::PlanRequest& r, const std::optional<urp::Vec2>& current = std::nullopt) {
   try {
-    rb::plan_input_from_request(r, paper_defaults());
+    rb::plan_input_from_request(r, paper_defaults(), current);
   } catch (const urp::InputError& e) {
     return e.what();
   }
@@ -163,82 +165,180 @@ TEST(Parameters, InvalidValuesNameTheField) {
   EXPECT_NE(load_error(not_a_map).find("mapping"), std::string::npos);
 }
 
-TEST(Conversions, ZeroFieldsTakeTheDefaults) {
+TEST(Conversions, ARequestWithOnlyTheSceneGetsTheNodesScenario) {
   const rb::PlanInput in = rb::plan_input_from_request(basic_request(), paper_defaults());
   EXPECT_EQ(in.scenario.slots(), 200);
   EXPECT_DOUBLE_EQ(in.scenario.altitude_m, 100.0);
   EXPECT_DOUBLE_EQ(in.scenario.source_power_dbm, 10.0);
   ASSERT_TRUE(in.scenario.start);
   EXPECT_EQ(*in.scenario.start, urp::Vec2(200, -100));
+  ASSERT_TRUE(in.scenario.end);
   EXPECT_EQ(in.mode, urp::PlanMode::kAlternating);
   EXPECT_EQ(in.options.max_outer_iterations, 30);
+  EXPECT_FALSE(in.options.verbose);
 }
 
-TEST(Conversions, RequestFieldsOverrideTheDefaults) {
-  urp::PlanRelayRequest r = basic_request();
-  r.eves.push_back(rb::to_point(500, -80, 0));
-  r.slot_s = 2.0;
-  r.altitude_m = 120;
-  r.free_start = true;
-  r.fixed_end = true;
-  r.end = rb::to_point(1900, 50, 7);
-  r.mode = "trajectory";
-  r.max_outer_iterations = 3;
-  r.time_limit_s = 5;
+// Interface v2: every setting the core has can be sent, including the values v1 could not say
+// (0 dBm budgets, clearance 0, starts, initial_path, bandwidth, a free flight area), and each one
+// arrives in the planning job unchanged.
+TEST(Conversions, EveryV2RequestFieldRoundTrips) {
+  urp::PlanRequest r = basic_request();
+  r.header.frame_id = "map";
+  r.alice = rb::to_point(10, -20, 0);
+  r.bob = rb::to_point(1990, 15, 5);
+  r.eves = {rb::to_point(900, 120, 0), rb::to_point(0.1 + 0.2, -300, 1)};
+  r.start = urp::PlanRequest::ENDPOINT_FIXED;
+  r.start_point = rb::to_point(150, -90, 42);  // z ignored
+  r.end = urp::PlanRequest::ENDPOINT_FREE;
+  r.mode = urp::PlanRequest::MODE_JOINT;
+  r.overrides = {"altitude_m: 120",
+                 "horizon_s: 80",
+                 "slot_s: 4",
+                 "max_speed_mps: 45",
+                 "source_power_dbm: 0",
+                 "relay_power_dbm: 0",
+                 "ref_snr_db: 75.5",
+                 "bandwidth_hz: 1e6",
+                 "clearance_m: 0",
+                 "no_fly_zones: [{center: [1000, 400], radius_m: 60}, {vertices: [[400, -400], [600, -400], [500, -250]]}]",
+                 "flight_area: {min_x: -500, max_x: 2500, min_y: -800, max_y: 800}",
+                 "initial_path.seed: 7",
+                 "initial_path.max_iterations: 1234",
+                 "solver.max_outer_iterations: 3",
+                 "solver.max_inner_iterations: 4",
+                 "solver.inner_iterations_per_outer: 2",
+                 "solver.relative_tolerance: 1e-5",
+                 "solver.ipopt_max_iterations: 77",
+                 "solver.ipopt_tolerance: 1e-7",
+                 "solver.time_limit_s: 12.5",
+                 "solver.starts: 3",
+                 "solver.warm_start: false"};
   const rb::PlanInput in = rb::plan_input_from_request(r, paper_defaults());
-  EXPECT_EQ(in.scenario.eves.size(), 2u);
-  EXPECT_EQ(in.scenario.slots(), 50);
-  EXPECT_DOUBLE_EQ(in.scenario.altitude_m, 120.0);
+  const urp::Scenario& s = in.scenario;
+  const urp::PlannerOptions& o = in.options;
+  EXPECT_EQ(s.alice, urp::Vec3(10, -20, 0));
+  EXPECT_EQ(s.bob, urp::Vec3(1990, 15, 5));
+  ASSERT_EQ(s.eves.size(), 2u);
+  EXPECT_EQ(s.eves[1].x(), 0.1 + 0.2) << "coordinates travel at full precision";
+  ASSERT_TRUE(s.start);
+  EXPECT_EQ(*s.start, urp::Vec2(150, -90));
+  EXPECT_FALSE(s.end);
+  EXPECT_EQ(in.mode, urp::PlanMode::kJoint);
+  EXPECT_EQ(s.altitude_m, 120.0);
+  EXPECT_EQ(s.horizon_s, 80.0);
+  EXPECT_EQ(s.slots(), 20);
+  EXPECT_EQ(s.max_speed_mps, 45.0);
+  EXPECT_EQ(s.source_power_dbm, 0.0) << "0 dBm is a budget, not 'the default'";
+  EXPECT_EQ(s.relay_power_dbm, 0.0);
+  EXPECT_EQ(s.ref_snr_db, 75.5);
+  ASSERT_TRUE(s.bandwidth_hz);
+  EXPECT_EQ(*s.bandwidth_hz, 1e6);
+  EXPECT_EQ(s.clearance_m, 0.0);
+  ASSERT_EQ(s.no_fly_zones.size(), 2u);
+  EXPECT_EQ(s.no_fly_zones[0].radius_m, 60.0);
+  EXPECT_EQ(s.no_fly_zones[1].shape, urp::NoFlyZone::Shape::kPolygon);
+  ASSERT_TRUE(s.flight_area);
+  EXPECT_EQ(s.flight_area->min_m, urp::Vec2(-500, -800));
+  EXPECT_EQ(o.initial_path.seed, 7u);
+  EXPECT_EQ(o.initial_path.max_iterations, 1234);
+  EXPECT_EQ(o.max_outer_iterations, 3);
+  EXPECT_EQ(o.max_inner_iterations, 4);
+  EXPECT_EQ(o.inner_iterations_per_outer, 2);
+  EXPECT_EQ(o.relative_tolerance, 1e-5);
+  EXPECT_EQ(o.ipopt_max_iterations, 77);
+  EXPECT_EQ(o.ipopt_tolerance, 1e-7);
+  EXPECT_EQ(o.time_limit_s, 12.5);
+  EXPECT_EQ(o.starts, 3);
+  EXPECT_FALSE(o.warm_start);
+
+  // And back out: the plan message of this job carries the scenario values.
+  urp::SolveResult res;
+  res.plan = urp::hover_plan(s.slots(), urp::Vec2(1000, 0));
+  res.evaluation = urp::evaluate(s, res.plan);
+  const urp::RelayPlan m = rb::to_plan_msg(s, res, in.mode, "map", ros::Time(3, 0), ros::Time(2, 0));
+  const urp::Scenario back = rb::scenario_from_msg(m);
+  EXPECT_EQ(back.source_power_dbm, 0.0);
+  EXPECT_EQ(back.clearance_m, 0.0);
+  EXPECT_EQ(back.no_fly_zones.size(), 2u);
+  EXPECT_EQ(m.mode, "joint");
+  EXPECT_EQ(m.header.stamp, ros::Time(3, 0));
+  EXPECT_EQ(m.planned_at, ros::Time(2, 0));
+
+  // An override list can also take a setting away: no zones, no flight area, no bandwidth.
+  r.overrides = {"no_fly_zones: []", "flight_area: null", "bandwidth_hz: null"};
+  XmlRpc::XmlRpcValue t = paper_tree();
+  rb::NodeDefaults zoned = rb::node_defaults_from_xmlrpc(t);
+  urp::load_scenario_string(zoned.scenario_yaml, zoned.scenario, zoned.options,
+                            {"no_fly_zones=[{center: [1000, 500], radius_m: 50}]"});
+  const rb::PlanInput cleared = rb::plan_input_from_request(r, zoned);
+  EXPECT_TRUE(cleared.scenario.no_fly_zones.empty());
+  EXPECT_FALSE(cleared.scenario.flight_area);
+  EXPECT_FALSE(cleared.scenario.bandwidth_hz);
+}
+
+TEST(Conversions, EndpointChoices) {
+  urp::PlanRequest r = basic_request();
+  r.start = urp::PlanRequest::ENDPOINT_FREE;
+  r.end = urp::PlanRequest::ENDPOINT_FIXED;
+  r.end_point = rb::to_point(1900, 50, 7);
+  rb::PlanInput in = rb::plan_input_from_request(r, paper_defaults());
   EXPECT_FALSE(in.scenario.start);
   ASSERT_TRUE(in.scenario.end);
   EXPECT_EQ(*in.scenario.end, urp::Vec2(1900, 50));
-  EXPECT_EQ(in.mode, urp::PlanMode::kTrajectory);
-  EXPECT_EQ(in.options.max_outer_iterations, 3);
-  EXPECT_DOUBLE_EQ(in.options.time_limit_s, 5.0);
+
+  r.start = urp::PlanRequest::ENDPOINT_CURRENT;
+  EXPECT_NE(request_error(r).find("start: ENDPOINT_CURRENT"), std::string::npos) << request_error(r);
+  in = rb::plan_input_from_request(r, paper_defaults(), urp::Vec2(321, -45));
+  ASSERT_TRUE(in.scenario.start);
+  EXPECT_EQ(*in.scenario.start, urp::Vec2(321, -45));
+
+  r.end = urp::PlanRequest::ENDPOINT_CURRENT;
+  EXPECT_NE(request_error(r, urp::Vec2(0, 0)).find("end: ENDPOINT_CURRENT (3) is for start only"), std::string::npos);
+  r.end = 9;
+  EXPECT_NE(request_error(r, urp::Vec2(0, 0)).find("end: must be ENDPOINT_DEFAULT"), std::string::npos);
 }
 
 TEST(Conversions, BadRequestsNameTheField) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
     const char* field;
-    std::function<void(urp::PlanRelayRequest&)> edit;
+    std::function<void(urp::PlanRequest&)> edit;
   };
   const std::vector<Case> cases = {
-      {"slot_s", [&](urp::PlanRelayRequest& r) { r.slot_s = nan; }},
-      {"alice", [&](urp::PlanRelayRequest& r) { r.alice.x = nan; }},
-      {"source_power_dbm", [](urp::PlanRelayRequest& r) { r.source_power_dbm = -1000; }},
-      {"slot_s", [](urp::PlanRelayRequest& r) { r.slot_s = 1000; }},     // N = 0 slots
-      {"slot_s", [](urp::PlanRelayRequest& r) { r.slot_s = 0.001; }},    // N = 100000 > cap
-      {"start/end", [](urp::PlanRelayRequest& r) {
-         r.fixed_start = r.fixed_end = true;
-         r.end.x = 1e6;
+      {"slot_s", [](urp::PlanRequest& r) { r.overrides = {"slot_s: .nan"}; }},
+      {"alice", [&](urp::PlanRequest& r) { r.alice.x = nan; }},
+      {"eves[0]", [&](urp::PlanRequest& r) { r.eves[0].y = nan; }},
+      {"source_power_dbm", [](urp::PlanRequest& r) { r.overrides = {"source_power_dbm: -1000"}; }},
+      {"slot_s", [](urp::PlanRequest& r) { r.overrides = {"slot_s: 1000"}; }},   // N = 0 slots
+      {"slot_s", [](urp::PlanRequest& r) { r.overrides = {"slot_s: 0.001"}; }},  // N = 100000 > cap
+      {"slot_s", [](urp::PlanRequest& r) { r.overrides = {"slot_s: four"}; }},
+      {"start/end", [](urp::PlanRequest& r) {
+         r.start = r.end = urp::PlanRequest::ENDPOINT_FIXED;
+         r.end_point.x = 1e6;
        }},
-      {"eves", [](urp::PlanRelayRequest& r) { r.eves.clear(); }},
-      {"mode", [](urp::PlanRelayRequest& r) { r.mode = "static-ish"; }},
-      {"start", [](urp::PlanRelayRequest& r) { r.free_start = r.fixed_start = true; }},
-      {"no_fly_zones[0].radius_m", [](urp::PlanRelayRequest& r) { r.no_fly_zones.resize(1); }},  // radius 0
-      {"no_fly_zones[0].type", [](urp::PlanRelayRequest& r) {
-         r.no_fly_zones.resize(1);
-         r.no_fly_zones[0].type = 7;
+      {"eves", [](urp::PlanRequest& r) { r.eves.clear(); }},
+      {"eves", [](urp::PlanRequest& r) { r.eves.resize(17); }},
+      {"mode", [](urp::PlanRequest& r) { r.mode = "static-ish"; }},
+      {"start: must be ENDPOINT_DEFAULT", [](urp::PlanRequest& r) { r.start = 4; }},
+      {"no_fly_zones[0]", [](urp::PlanRequest& r) { r.overrides = {"no_fly_zones: [{center: [5, 5]}]"}; }},
+      {"no_fly_zones[0]", [](urp::PlanRequest& r) {
+         r.overrides = {"no_fly_zones: [{vertices: [[0, 0], [1, 1], [2, 2]]}]"};
        }},
-      {"no_fly_zones[0].vertices", [](urp::PlanRelayRequest& r) {
-         r.no_fly_zones.resize(1);
-         r.no_fly_zones[0].type = urp::KeepOutZone::POLYGON;
-         r.no_fly_zones[0].vertices = {rb::to_point(0, 0, 0), rb::to_point(1, 1, 0), rb::to_point(2, 2, 0)};
-       }},
-      {"no_fly_zones", [](urp::PlanRelayRequest& r) {
-         r.clear_zones = true;
-         r.no_fly_zones.resize(1);
-       }},
-      {"flight_area", [](urp::PlanRelayRequest& r) { r.free_flight_area = r.fixed_flight_area = true; }},
-      {"flight_area", [](urp::PlanRelayRequest& r) { r.fixed_flight_area = true; }},  // min == max
-      {"clearance_m", [](urp::PlanRelayRequest& r) { r.clearance_m = -4; }},
-      {"max_outer_iterations", [](urp::PlanRelayRequest& r) { r.max_outer_iterations = -2; }},
-      {"time_limit_s", [](urp::PlanRelayRequest& r) { r.time_limit_s = -1; }},
-      {"altitude_m", [](urp::PlanRelayRequest& r) { r.altitude_m = -5; }},
+      {"flight_area", [](urp::PlanRequest& r) { r.overrides = {"flight_area: {min_x: 0, max_x: 0, min_y: 0, max_y: 1}"}; }},
+      {"clearance_m", [](urp::PlanRequest& r) { r.overrides = {"clearance_m: -4"}; }},
+      {"solver.max_outer_iterations", [](urp::PlanRequest& r) { r.overrides = {"solver.max_outer_iterations: -2"}; }},
+      {"solver.time_limit_s", [](urp::PlanRequest& r) { r.overrides = {"solver.time_limit_s: -1"}; }},
+      {"altitude_m", [](urp::PlanRequest& r) { r.overrides = {"altitude_m: -5"}; }},
+      {"unknown key", [](urp::PlanRequest& r) { r.overrides = {"speed: 3"}; }},
+      {"overrides[1]: expected a `key: value`", [](urp::PlanRequest& r) { r.overrides = {"slot_s: 4", "slot_s=4"}; }},
+      {"overrides[0]: slot_s has no value", [](urp::PlanRequest& r) { r.overrides = {"slot_s:"}; }},
+      {"overrides[0]: eves is a request field", [](urp::PlanRequest& r) { r.overrides = {"eves: [[1, 2, 3]]"}; }},
+      {"overrides[0]: start is a request field", [](urp::PlanRequest& r) { r.overrides = {"start: null"}; }},
+      {"overrides", [](urp::PlanRequest& r) { r.overrides = {"solver.starts: [1"}; }},  // not YAML
+      {"header.frame_id", [](urp::PlanRequest& r) { r.header.frame_id = "odom"; }},
   };
   for (const auto& c : cases) {
-    urp::PlanRelayRequest r = basic_request();
+    urp::PlanRequest r = basic_request();
     c.edit(r);
     const std::string e = request_error(r);
     EXPECT_NE(e.find(c.field), std::string::npos) << "expected '" << c.field << "' in: '" << e << "'";
@@ -270,31 +370,26 @@ TEST(Conversions, PlanMessageRoundTrip) {
   EXPECT_EQ(s2.slots(), 25);
 
   const nav_msgs::Path path = rb::to_path_msg(m);
-  ASSERT_EQ(path.poses.size(), 25u);
-  EXPECT_DOUBLE_EQ((path.poses[2].header.stamp - m.header.stamp).toSec(), 2.5 * 4.0);
+  ASSERT_EQ(path.poses.size(), 25u);  // free endpoints: one pose per slot, slot n at n * slot_s
+  EXPECT_DOUBLE_EQ((path.poses[2].header.stamp - m.header.stamp).toSec(), 2 * 4.0);
   const visualization_msgs::MarkerArray markers = rb::to_marker_array(m);
   ASSERT_FALSE(markers.markers.empty());
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETEALL);
 }
 
-// Zones and the flight area travel in the request and in the plan, the plan's evaluation counts
+// Zones travel in the request (as an override line) and in the plan, the plan's evaluation counts
 // them, and the markers draw each zone and its clearance ring.
 TEST(Conversions, NoFlyZonesRoundTripThroughRequestPlanAndMarkers) {
-  urp::PlanRelayRequest req = basic_request();
-  urp::KeepOutZone cylinder, polygon;
-  cylinder.type = urp::KeepOutZone::CYLINDER;
-  cylinder.center = rb::to_point(1000, 300, 0);
-  cylinder.radius_m = 50;
-  polygon.type = urp::KeepOutZone::POLYGON;
-  polygon.vertices = {rb::to_point(400, -400, 0), rb::to_point(600, -400, 0), rb::to_point(500, -250, 0)};
-  req.no_fly_zones = {cylinder, polygon};
-  req.clearance_m = 15;
-  req.fixed_flight_area = true;
-  req.flight_area_min = rb::to_point(-500, -800, 0);
-  req.flight_area_max = rb::to_point(2500, 800, 0);
+  urp::PlanRequest req = basic_request();
+  const std::vector<urp::NoFlyZone> sent = {
+      urp::NoFlyZone::cylinder(urp::Vec2(1000, 300), 50),
+      urp::NoFlyZone::polygon({urp::Vec2(400, -400), urp::Vec2(600, -400), urp::Vec2(500, -250)})};
+  req.overrides = {rb::zones_override(sent), rb::override_line("clearance_m", 15),
+                   "flight_area: {min_x: -500, max_x: 2500, min_y: -800, max_y: 800}"};
   const rb::PlanInput in = rb::plan_input_from_request(req, rb::NodeDefaults{});
   ASSERT_EQ(in.scenario.no_fly_zones.size(), 2u);
   EXPECT_EQ(in.scenario.no_fly_zones[1].shape, urp::NoFlyZone::Shape::kPolygon);
+  EXPECT_EQ(in.scenario.no_fly_zones[1].vertices, sent[1].vertices);
   EXPECT_DOUBLE_EQ(in.scenario.clearance_m, 15.0);
   ASSERT_TRUE(in.scenario.flight_area.has_value());
   EXPECT_DOUBLE_EQ(in.scenario.flight_area->min_m.y(), -800.0);
@@ -304,7 +399,7 @@ TEST(Conversions, NoFlyZonesRoundTripThroughRequestPlanAndMarkers) {
   r.plan = urp::hover_plan(in.scenario.slots(), urp::Vec2(1000, 300));
   r.evaluation = urp::evaluate(in.scenario, r.plan);
   EXPECT_NEAR(r.evaluation.no_fly_violation_m, 65.0, 1e-9);
-  const urp::RelayPlan m = rb::to_plan_msg(in.scenario, r, urp::PlanMode::kStatic, "world", ros::Time(1, 0));
+  const urp::RelayPlan m = rb::to_plan_msg(in.scenario, r, urp::PlanMode::kStatic, "map", ros::Time(1, 0));
   EXPECT_EQ(m.no_fly_zones.size(), 2u);
   EXPECT_NEAR(m.no_fly_violation_m, 65.0, 1e-9);
   const urp::Evaluation again = urp::evaluate(rb::scenario_from_msg(m), rb::plan_from_msg(m));
@@ -329,31 +424,189 @@ TEST(Conversions, NoFlyZonesRoundTripThroughRequestPlanAndMarkers) {
   }
   EXPECT_EQ(zones, 2);
   EXPECT_EQ(rings, 2);
-
-  // clear_zones drops the node's default zones.
-  rb::NodeDefaults defaults;
-  defaults.scenario.no_fly_zones = in.scenario.no_fly_zones;
-  urp::PlanRelayRequest plain = basic_request();
-  EXPECT_EQ(rb::plan_input_from_request(plain, defaults).scenario.no_fly_zones.size(), 2u);
-  plain.clear_zones = true;
-  EXPECT_TRUE(rb::plan_input_from_request(plain, defaults).scenario.no_fly_zones.empty());
 }
 
-TEST(Replay, InterpolatesBetweenSlotMidpoints) {
+namespace {
+
+// A 3-slot plan with fixed start (0, 0) and end (40, -20): waypoints 0, slots 1..3, 4 at k * 2 s.
+urp::RelayPlan small_plan() {
   urp::RelayPlan p;
+  p.header.frame_id = "map";
+  p.header.stamp = ros::Time(100, 0);
   p.slot_s = 2.0;
-  for (int i = 0; i < 3; ++i) p.positions.push_back(rb::to_point(10.0 * i, -5.0 * i, 100));
+  p.altitude_m = 100;
+  p.max_speed_mps = 10;
+  p.fixed_start = p.fixed_end = true;
+  p.start = rb::to_point(0, 0, 100);
+  p.end = rb::to_point(40, -20, 100);
+  for (int i = 1; i <= 3; ++i) p.positions.push_back(rb::to_point(10.0 * i, -5.0 * i, 100));
   p.source_power_w = {1, 1, 0};
   p.relay_power_w = {0, 1, 1};
+  p.rate_relay = {3, 2, 0};
+  p.rate_bob = {0, 2, 3};
+  p.rate_eve = {0, 0.5, 1};
+  p.alice = rb::to_point(0, 0, 0);
+  p.bob = rb::to_point(50, 0, 0);
+  p.eves = {rb::to_point(20, 10, 0)};
+  return p;
+}
+
+urp::RelayPlan::ConstPtr shared(const urp::RelayPlan& p) { return boost::make_shared<urp::RelayPlan>(p); }
+
+}  // namespace
+
+// The flight-stack outputs match the plan: the fixed start and end are included, waypoint k is at
+// k * slot_s, and the velocities are the finite differences of the positions.
+TEST(Trajectory, PathAndTrajectoryMatchThePlanIncludingTheFixedEndpoints) {
+  const urp::RelayPlan p = small_plan();
+  const nav_msgs::Path path = rb::to_path_msg(p);
+  const trajectory_msgs::MultiDOFJointTrajectory traj = rb::to_trajectory_msg(p);
+  std::vector<geometry_msgs::Point> expected = {p.start};
+  for (const auto& q : p.positions) expected.push_back(q);
+  expected.push_back(p.end);
+  ASSERT_EQ(path.poses.size(), expected.size());
+  ASSERT_EQ(traj.points.size(), expected.size());
+  ASSERT_EQ(traj.joint_names.size(), 1u);
+  EXPECT_EQ(traj.header.stamp, p.header.stamp);
+  EXPECT_EQ(traj.header.frame_id, "map");
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const double t = 2.0 * k;
+    EXPECT_DOUBLE_EQ((path.poses[k].header.stamp - p.header.stamp).toSec(), t) << "pose " << k;
+    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.x, expected[k].x) << "pose " << k;
+    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.y, expected[k].y) << "pose " << k;
+    const auto& pt = traj.points[k];
+    ASSERT_EQ(pt.transforms.size(), 1u);
+    ASSERT_EQ(pt.velocities.size(), 1u);
+    EXPECT_TRUE(pt.accelerations.empty()) << "the plan model has no accelerations";
+    EXPECT_DOUBLE_EQ(pt.time_from_start.toSec(), t) << "point " << k;
+    EXPECT_DOUBLE_EQ(pt.transforms[0].translation.x, expected[k].x);
+    EXPECT_DOUBLE_EQ(pt.transforms[0].translation.z, 100.0);
+    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, expected.size() - 1);
+    const double vx = (expected[b].x - expected[a].x) / (2.0 * (b - a));
+    const double vy = (expected[b].y - expected[a].y) / (2.0 * (b - a));
+    EXPECT_NEAR(pt.velocities[0].linear.x, vx, 1e-12) << "point " << k;
+    EXPECT_NEAR(pt.velocities[0].linear.y, vy, 1e-12) << "point " << k;
+    EXPECT_LE(std::hypot(vx, vy), p.max_speed_mps + 1e-9) << "a feasible plan keeps the speed limit";
+    // Heading along the motion (every move here is (10, -5)).
+    const double yaw = 2.0 * std::atan2(pt.transforms[0].rotation.z, pt.transforms[0].rotation.w);
+    EXPECT_NEAR(yaw, std::atan2(-5.0, 10.0), 1e-12);
+  }
+}
+
+TEST(Replay, FliesTheWaypointsOnTheMissionClock) {
+  const urp::RelayPlan p = small_plan();
   EXPECT_EQ(rb::replay_problem(p), "");
-  EXPECT_DOUBLE_EQ(rb::position_at(p, 0.0).x, 0.0);   // held before the first midpoint (t = 1)
-  EXPECT_DOUBLE_EQ(rb::position_at(p, 1.0).x, 0.0);
-  EXPECT_DOUBLE_EQ(rb::position_at(p, 2.0).x, 5.0);   // halfway between midpoints 1 and 3
-  EXPECT_DOUBLE_EQ(rb::position_at(p, 3.0).y, -5.0);
-  EXPECT_DOUBLE_EQ(rb::position_at(p, 6.0).x, 20.0);  // held after the last midpoint (t = 5)
+  EXPECT_DOUBLE_EQ(rb::replay_duration(p), 8.0);
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 0.0).x, 0.0);   // the fixed start
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 1.0).x, 5.0);   // halfway to slot 0's waypoint (t = 2)
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 2.0).x, 10.0);
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 3.0).y, -7.5);
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 8.0).x, 40.0);  // the fixed end
+  EXPECT_DOUBLE_EQ(rb::position_at(p, 9.0).x, 40.0);  // held
   EXPECT_EQ(rb::slot_at(p, 0.0), 0);
   EXPECT_EQ(rb::slot_at(p, 3.9), 1);
-  EXPECT_EQ(rb::slot_at(p, 6.0), 2);
-  p.relay_power_w.pop_back();
-  EXPECT_NE(rb::replay_problem(p), "");
+  EXPECT_EQ(rb::slot_at(p, 7.0), 2);
+  EXPECT_NEAR(rb::heading_at(p, 3.0), std::atan2(-5.0, 10.0), 1e-12);
+  urp::RelayPlan bad = p;
+  bad.relay_power_w.pop_back();
+  EXPECT_NE(rb::replay_problem(bad), "");
+}
+
+// Issue 14 item 7: a plan with a NaN Alice or eve is refused, not replayed.
+TEST(Replay, RefusesNonFiniteNodes) {
+  urp::RelayPlan p = small_plan();
+  p.alice.x = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(rb::replay_problem(p).find("alice"), std::string::npos);
+  p = small_plan();
+  p.eves[0].y = std::numeric_limits<double>::infinity();
+  EXPECT_NE(rb::replay_problem(p).find("eve"), std::string::npos);
+  rb::Replay replay(1.0, false);
+  EXPECT_NE(replay.offer(shared(p), ros::Time(100, 0)), "");
+  EXPECT_FALSE(replay.current());
+}
+
+// The buffer and secrecy totals are the integrals of the rates: at the end of the replay they
+// equal the plan's sums times slot_s, and the buffer is what the relay received but not forwarded.
+TEST(Replay, AccumulatesBufferAndSecrecyBits) {
+  urp::RelayPlan p = small_plan();
+  p.bandwidth_hz = 1e6;
+  rb::Replay replay(2.0, false);  // 2 mission seconds per ROS second
+  ASSERT_EQ(replay.offer(shared(p), ros::Time(100, 0)), "");
+  urp::RelayState s;
+  ASSERT_TRUE(replay.tick(ros::Time(101, 0), s));  // mission time 2: slot 0 done
+  EXPECT_DOUBLE_EQ(s.t_s, 2.0);
+  EXPECT_DOUBLE_EQ(s.received_bits_per_hz, 3 * 2.0);
+  EXPECT_DOUBLE_EQ(s.buffer_bits_per_hz, 3 * 2.0);
+  EXPECT_EQ(s.mission_time, ros::Time(102, 0)) << "the stamp of the Path pose the UAV is at";
+  for (int k = 1; k <= 10; ++k) replay.tick(ros::Time(101, 0) + ros::Duration(0.37 * k), s);
+  ASSERT_TRUE(replay.tick(ros::Time(110, 0), s));
+  EXPECT_TRUE(s.finished);
+  EXPECT_NEAR(s.received_bits_per_hz, (3 + 2 + 0) * 2.0, 1e-12);
+  EXPECT_NEAR(s.buffer_bits_per_hz, (5 - 5) * 2.0, 1e-12);
+  EXPECT_NEAR(s.secrecy_bits_per_hz, ((0 - 0) + (2 - 0.5) + (3 - 1)) * 2.0, 1e-12);
+  EXPECT_NEAR(s.secrecy_bits, s.secrecy_bits_per_hz * 1e6, 1e-3);
+}
+
+// A replan with a later valid time takes over from that time on; a plain plan replaces at once.
+TEST(Replay, SwitchesToAReplanAtItsSpliceTime) {
+  const urp::RelayPlan a = small_plan();
+  urp::RelayPlan b = small_plan();
+  for (auto& q : b.positions) q.y += 100;  // the replan flies elsewhere after the splice
+  b.valid_from_s = 4.0;
+  rb::Replay replay(1.0, false);
+  urp::RelayState s;
+  rb::Replay::Tick ev;
+  ASSERT_EQ(replay.offer(shared(a), ros::Time(100, 0)), "");
+  replay.tick(ros::Time(101, 0), s);
+  ASSERT_EQ(replay.offer(shared(b), ros::Time(101, 0)), "");
+  ASSERT_TRUE(replay.pending());
+  replay.tick(ros::Time(103, 500000000), s, &ev);  // mission time 3.5: still the old plan
+  EXPECT_FALSE(ev.switched);
+  EXPECT_DOUBLE_EQ(s.position.y, rb::position_at(a, 3.5).y);
+  const double secrecy_before = s.secrecy_bits_per_hz;
+  replay.tick(ros::Time(104, 500000000), s, &ev);  // 4.5: the replan
+  EXPECT_TRUE(ev.switched);
+  EXPECT_DOUBLE_EQ(s.t_s, 4.5) << "the same mission clock across the splice";
+  EXPECT_DOUBLE_EQ(s.position.y, rb::position_at(b, 4.5).y);
+  EXPECT_GE(s.secrecy_bits_per_hz, secrecy_before) << "the totals carry on across the splice";
+  EXPECT_FALSE(replay.pending());
+
+  urp::RelayPlan c = small_plan();
+  c.header.stamp = ros::Time(105, 0);  // a new mission: replaces at once, from its own start
+  ASSERT_EQ(replay.offer(shared(c), ros::Time(105, 0)), "");
+  replay.tick(ros::Time(105, 0), s);
+  EXPECT_DOUBLE_EQ(s.t_s, 0.0);
+  EXPECT_EQ(s.plan_stamp, ros::Time(105, 0));
+}
+
+// Issue 14 item 7: with use_sim_time, a clock jumping back (1002 s to 10 s) restarts the replay at
+// the new time instead of freezing at slot 0 until the clock catches up.
+TEST(Replay, ResetsOnABackwardClockJump) {
+  urp::RelayPlan p = small_plan();
+  p.header.stamp = ros::Time(1000, 0);
+  rb::Replay replay(1.0, false);
+  urp::RelayState s;
+  rb::Replay::Tick ev;
+  ASSERT_EQ(replay.offer(shared(p), ros::Time(1000, 0)), "");
+  replay.tick(ros::Time(1002, 0), s);
+  EXPECT_DOUBLE_EQ(s.t_s, 2.0);
+  replay.tick(ros::Time(10, 0), s, &ev);
+  EXPECT_TRUE(ev.clock_reset);
+  EXPECT_DOUBLE_EQ(s.t_s, 0.0);
+  EXPECT_DOUBLE_EQ(s.received_bits_per_hz, 0.0);
+  replay.tick(ros::Time(13, 0), s, &ev);
+  EXPECT_FALSE(ev.clock_reset);
+  EXPECT_DOUBLE_EQ(s.t_s, 3.0) << "the replay runs on from the jump, not frozen at slot 0";
+  EXPECT_EQ(s.slot, 1);
+}
+
+TEST(Parameters, NodeDefaultsKeepTheScenarioText) {
+  XmlRpc::XmlRpcValue t = paper_tree();
+  const rb::NodeDefaults d = rb::node_defaults_from_xmlrpc(t);
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  urp::load_scenario_string(d.scenario_yaml, s, o);
+  EXPECT_EQ(s.slots(), d.scenario.slots());
+  EXPECT_EQ(*s.start, *d.scenario.start);
+  EXPECT_EQ(d.world_frame, "map");
 }

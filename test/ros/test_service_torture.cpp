@@ -28,9 +28,10 @@ namespace rb = uav_relay_planner::ros_bridge;
 
 namespace {
 
-const char* kService = "/uav_relay_planner/plan";
+const char* kService = "/uav_relay_planner/plan_relay";
 constexpr int kDefaultRequests = 300;  // UAV_RELAY_TORTURE_REQUESTS overrides (longer soak runs)
 constexpr double kMemoryMarginMb = 16.0;
+constexpr double kLargeRequestMarginMb = 40.0;  // RSS kept after N = 10000 returned
 
 // The planner_node process on this machine (rostest runs everything locally).
 int planner_pid() {
@@ -58,43 +59,39 @@ double rss_mb(int pid) {
   return -1.0;
 }
 
-urp::PlanRelay::Request small_valid(std::mt19937& rng) {
+urp::PlanRequest small_valid(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  urp::PlanRelay::Request r;
+  urp::PlanRequest r;
   r.alice = rb::to_point(0, 0, 0);
   r.bob = rb::to_point(2000, 0, 0);
   r.eves.push_back(rb::to_point(400 + 1200 * u(rng), -300 + 600 * u(rng), 0));
-  r.slot_s = u(rng) < 0.5 ? 4.0 : 5.0;  // N = 25 or 20: quick
+  r.overrides = {rb::override_line("slot_s", u(rng) < 0.5 ? 4.0 : 5.0),  // N = 25 or 20: quick
+                 "solver.max_outer_iterations: 5", "solver.time_limit_s: 20"};
   const char* modes[] = {"power", "trajectory", "ao", "static", "ferry"};
   r.mode = modes[std::uniform_int_distribution<int>(0, 4)(rng)];
-  r.max_outer_iterations = 5;
-  r.time_limit_s = 20;
   return r;
 }
 
-urp::KeepOutZone cylinder(double x, double y, double r) {
-  urp::KeepOutZone z;
-  z.type = urp::KeepOutZone::CYLINDER;
-  z.center = rb::to_point(x, y, 0);
-  z.radius_m = r;
-  return z;
-}
+urp::NoFlyZone cylinder(double x, double y, double r) { return urp::NoFlyZone::cylinder(urp::Vec2(x, y), r); }
+
+void set(urp::PlanRequest& r, const std::string& key, double value) { r.overrides.push_back(rb::override_line(key, value)); }
+void zones(urp::PlanRequest& r, const std::vector<urp::NoFlyZone>& z) { r.overrides.push_back(rb::zones_override(z)); }
 
 // Each mutation turns a valid request into a valid, boundary or invalid one.
-std::vector<std::pair<std::string, std::function<void(urp::PlanRelay::Request&, std::mt19937&)>>> mutations() {
+std::vector<std::pair<std::string, std::function<void(urp::PlanRequest&, std::mt19937&)>>> mutations() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   return {
       {"valid", [](auto&, auto&) {}},
-      {"nan slot", [=](auto& r, auto&) { r.slot_s = nan; }},
-      {"inf horizon", [=](auto& r, auto&) { r.horizon_s = inf; }},
-      {"-inf speed", [=](auto& r, auto&) { r.max_speed_mps = -inf; }},
+      {"nan slot", [=](auto& r, auto&) { set(r, "slot_s", nan); }},
+      {"inf horizon", [=](auto& r, auto&) { set(r, "horizon_s", inf); }},
+      {"-inf speed", [=](auto& r, auto&) { set(r, "max_speed_mps", -inf); }},
       {"nan eve", [=](auto& r, auto&) { r.eves[0].y = nan; }},
-      {"negative slot", [](auto& r, auto&) { r.slot_s = -1; }},
-      {"negative altitude", [](auto& r, auto&) { r.altitude_m = -100; }},
-      {"huge altitude", [](auto& r, auto&) { r.altitude_m = 1e300; }},
-      {"huge budget", [](auto& r, auto&) { r.relay_power_dbm = 1e308; }},
-      {"tiny budget", [](auto& r, auto&) { r.source_power_dbm = -100; }},
+      {"negative slot", [](auto& r, auto&) { set(r, "slot_s", -1); }},
+      {"negative altitude", [](auto& r, auto&) { set(r, "altitude_m", -100); }},
+      {"huge altitude", [](auto& r, auto&) { set(r, "altitude_m", 1e300); }},
+      {"huge budget", [](auto& r, auto&) { set(r, "relay_power_dbm", 1e308); }},
+      {"tiny budget", [](auto& r, auto&) { set(r, "source_power_dbm", -100); }},
       {"empty eves", [](auto& r, auto&) { r.eves.clear(); }},
       {"17 eves", [](auto& r, auto&) { r.eves.resize(17); }},
       {"coincident nodes", [](auto& r, auto&) {
@@ -102,59 +99,59 @@ std::vector<std::pair<std::string, std::function<void(urp::PlanRelay::Request&, 
          r.eves[0] = r.alice;
        }},
       {"eve on bob", [](auto& r, auto&) { r.eves[0] = r.bob; }},
-      {"two slots", [](auto& r, auto&) { r.slot_s = 50; }},
-      {"one slot", [](auto& r, auto&) { r.slot_s = 80; }},
-      {"over the slot cap", [](auto& r, auto&) { r.slot_s = 0.004; }},
+      {"two slots", [](auto& r, auto&) { set(r, "slot_s", 50); }},
+      {"one slot", [](auto& r, auto&) { set(r, "slot_s", 80); }},
+      {"over the slot cap", [](auto& r, auto&) { set(r, "slot_s", 0.004); }},
       {"endpoints out of reach", [](auto& r, auto&) {
-         r.fixed_start = r.fixed_end = true;
-         r.start = rb::to_point(-10000, 0, 0);
-         r.end = rb::to_point(10000, 0, 0);
+         r.start = r.end = urp::PlanRequest::ENDPOINT_FIXED;
+         r.start_point = rb::to_point(-10000, 0, 0);
+         r.end_point = rb::to_point(10000, 0, 0);
        }},
-      {"free endpoints", [](auto& r, auto&) { r.free_start = r.free_end = true; }},
-      {"contradicting flags", [](auto& r, auto&) { r.free_start = r.fixed_start = true; }},
+      {"free endpoints", [](auto& r, auto&) { r.start = r.end = urp::PlanRequest::ENDPOINT_FREE; }},
+      {"unknown endpoint choice", [](auto& r, auto&) { r.start = 200; }},
+      {"start current without tf", [](auto& r, auto&) { r.start = urp::PlanRequest::ENDPOINT_CURRENT; }},
+      {"malformed override", [](auto& r, auto&) { r.overrides.push_back("slot_s = 4"); }},
+      {"override of a request field", [](auto& r, auto&) { r.overrides.push_back("eves: []"); }},
+      {"unknown override key", [](auto& r, auto&) { r.overrides.push_back("solver.warp: 9"); }},
       {"unknown mode", [](auto& r, auto&) { r.mode = "warp"; }},
-      {"negative cap", [](auto& r, auto&) { r.ipopt_max_iterations = -7; }},
-      {"ipopt cap 1", [](auto& r, auto&) { r.ipopt_max_iterations = 1; }},
-      {"tiny time limit", [](auto& r, auto&) { r.time_limit_s = 1e-6; }},
+      {"negative cap", [](auto& r, auto&) { set(r, "solver.ipopt_max_iterations", -7); }},
+      {"ipopt cap 1", [](auto& r, auto&) { set(r, "solver.ipopt_max_iterations", 1); }},
+      {"tiny time limit", [](auto& r, auto&) { set(r, "solver.time_limit_s", 1e-6); }},
       {"overlapping zones", [](auto& r, auto& rng) {
          std::uniform_real_distribution<double> x(500, 1500), y(-300, 300);
          const double cx = x(rng), cy = y(rng);
-         r.no_fly_zones = {cylinder(cx, cy, 120), cylinder(cx + 60, cy + 30, 100)};
-         r.clearance_m = 10;
+         zones(r, {cylinder(cx, cy, 120), cylinder(cx + 60, cy + 30, 100)});
+         set(r, "clearance_m", 10);
        }},
-      {"zone on the start", [](auto& r, auto&) { r.no_fly_zones = {cylinder(200, -100, 50)}; }},
+      {"zone on the start", [](auto& r, auto&) { zones(r, {cylinder(200, -100, 50)}); }},
       {"walled-off end", [](auto& r, auto&) {
+         std::vector<urp::NoFlyZone> wall;
          for (int k = 0; k < 12; ++k)
-           r.no_fly_zones.push_back(cylinder(1800 + 150 * std::cos(k * M_PI / 6), -100 + 150 * std::sin(k * M_PI / 6), 50));
+           wall.push_back(cylinder(1800 + 150 * std::cos(k * M_PI / 6), -100 + 150 * std::sin(k * M_PI / 6), 50));
+         zones(r, wall);
        }},
-      {"zero radius", [](auto& r, auto&) { r.no_fly_zones = {cylinder(1000, 0, 0)}; }},
-      {"nan zone", [=](auto& r, auto&) { r.no_fly_zones = {cylinder(nan, 0, 10)}; }},
+      {"zero radius", [](auto& r, auto&) { zones(r, {cylinder(1000, 0, 0)}); }},
+      {"nan zone", [=](auto& r, auto&) { zones(r, {cylinder(nan, 0, 10)}); }},
       {"non-convex polygon", [](auto& r, auto&) {
-         urp::KeepOutZone z;
-         z.type = urp::KeepOutZone::POLYGON;
-         z.vertices = {rb::to_point(900, -50, 0), rb::to_point(1100, -50, 0), rb::to_point(1000, 0, 0),
-                       rb::to_point(1100, 50, 0), rb::to_point(900, 50, 0)};
-         r.no_fly_zones = {z};
+         r.overrides.push_back("no_fly_zones: [{vertices: [[900, -50], [1100, -50], [1000, 0], [1100, 50], [900, 50]]}]");
        }},
       {"polygon zone", [](auto& r, auto&) {
-         urp::KeepOutZone z;
-         z.type = urp::KeepOutZone::POLYGON;
-         z.vertices = {rb::to_point(900, 0, 0), rb::to_point(1100, 0, 0), rb::to_point(1000, 150, 0)};
-         r.no_fly_zones = {z};
+         r.overrides.push_back("no_fly_zones: [{vertices: [[900, 0], [1100, 0], [1000, 150]]}]");
        }},
       {"33 zones", [](auto& r, auto&) {
-         for (int k = 0; k < 33; ++k) r.no_fly_zones.push_back(cylinder(5000 + 100 * k, 5000, 10));
+         std::vector<urp::NoFlyZone> many;
+         for (int k = 0; k < 33; ++k) many.push_back(cylinder(5000 + 100 * k, 5000, 10));
+         zones(r, many);
        }},
-      {"bad zone type", [](auto& r, auto&) {
-         r.no_fly_zones = {cylinder(1000, 500, 10)};
-         r.no_fly_zones[0].type = 9;
-       }},
+      {"bad zone key", [](auto& r, auto&) { r.overrides.push_back("no_fly_zones: [{centre: [1000, 500], radius_m: 10}]"); }},
       {"flight area excluding the start", [](auto& r, auto&) {
-         r.fixed_flight_area = true;
-         r.flight_area_min = rb::to_point(500, -500, 0);
-         r.flight_area_max = rb::to_point(2500, 500, 0);
+         r.overrides.push_back("flight_area: {min_x: 500, max_x: 2500, min_y: -500, max_y: 500}");
        }},
-      {"negative clearance", [](auto& r, auto&) { r.clearance_m = -5; }},
+      {"zero budgets", [](auto& r, auto&) {
+         set(r, "source_power_dbm", 0);
+         set(r, "relay_power_dbm", 0);
+       }},
+      {"negative clearance", [](auto& r, auto&) { set(r, "clearance_m", -5); }},
   };
 }
 
@@ -178,8 +175,8 @@ TEST(ServiceTorture, EveryAnswerIsAGoodPlanOrAClearRefusalAndMemoryStaysFlat) {
     // Every mutation at least once, then at random.
     const size_t m = i < static_cast<int>(muts.size()) ? i : std::uniform_int_distribution<size_t>(0, muts.size() - 1)(rng);
     urp::PlanRelay srv;
-    srv.request = small_valid(rng);
-    muts[m].second(srv.request, rng);
+    srv.request.request = small_valid(rng);
+    muts[m].second(srv.request.request, rng);
     ASSERT_TRUE(client.call(srv)) << "request " << i << " (" << muts[m].first << "): the call failed: node down?";
     const auto& res = srv.response;
     if (res.success) {
@@ -209,10 +206,39 @@ TEST(ServiceTorture, EveryAnswerIsAGoodPlanOrAClearRefusalAndMemoryStaysFlat) {
                                                      << rss_end << " MB";
   // Still up, still right.
   urp::PlanRelay good;
-  good.request = small_valid(rng);
-  good.request.mode = "ao";
+  good.request.request = small_valid(rng);
+  good.request.request.mode = "ao";
   ASSERT_TRUE(client.call(good));
   EXPECT_TRUE(good.response.success) << good.response.message;
+}
+
+// Issue 14 item 8: a large solve's memory goes back to the system when the request returns (the
+// node calls malloc_trim after every solve; glibc kept hundreds of MB otherwise, no leak involved).
+TEST(ServiceTorture, MemoryReturnsAfterALargeRequest) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>(kService);
+  ASSERT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  const int pid = planner_pid();
+  ASSERT_GT(pid, 0);
+  const double before = rss_mb(pid);
+  double peak = before;
+  for (const double slot_s : {0.02, 0.01}) {  // N = 5000, 10000
+    urp::PlanRelay srv;
+    std::mt19937 rng(1);
+    srv.request.request = small_valid(rng);
+    srv.request.request.mode = urp::PlanRequest::MODE_POWER;
+    srv.request.request.overrides = {rb::override_line("slot_s", slot_s), "solver.max_outer_iterations: 2",
+                                     "solver.time_limit_s: 60"};
+    ASSERT_TRUE(client.call(srv));
+    EXPECT_TRUE(srv.response.success) << srv.response.message;
+    peak = std::max(peak, rss_mb(pid));
+  }
+  ros::Duration(0.5).sleep();
+  const double after = rss_mb(pid);
+  std::printf("large requests: planner_node RSS %.1f MB before, %.1f MB after N = 5000 and 10000 (seen up to %.1f MB)\n",
+              before, after, peak);
+  EXPECT_LE(after, before + kLargeRequestMarginMb)
+      << "planner_node kept " << after - before << " MB after the large requests returned";
 }
 
 int main(int argc, char** argv) {

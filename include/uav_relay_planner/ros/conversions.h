@@ -2,10 +2,10 @@
 #pragma once
 
 #include <geometry_msgs/Point.h>
-#include <nav_msgs/Path.h>
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +13,7 @@
 #include "uav_relay_planner/PlanIterate.h"
 #include "uav_relay_planner/PlanRelay.h"
 #include "uav_relay_planner/PlanRelayAction.h"
+#include "uav_relay_planner/PlanRequest.h"
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/parameters.h"
@@ -29,12 +30,21 @@ struct PlanInput {
   PlanMode mode = PlanMode::kAlternating;
 };
 
-// Service request / action goal (same fields) -> a planning job. Node positions come from the
-// request; a scalar left at 0 (mode "") takes the default; start / end follow the free_* and
-// fixed_* flags, neither flag keeps the default. The result passes validate(Scenario) and
-// validate(PlannerOptions). Throws InputError naming the field on any bad input.
-PlanInput plan_input_from_request(const PlanRelayRequest& request, const NodeDefaults& defaults);
-PlanInput plan_input_from_goal(const PlanRelayGoal& goal, const NodeDefaults& defaults);
+// A PlanRequest -> a planning job: the node's scenario (defaults.scenario_yaml), then the request's
+// overrides in order, then its nodes, start and end (see PlanRequest.msg). current_xy is the UAV's
+// position for ENDPOINT_CURRENT (the node looks it up in tf); without it that choice is refused.
+// The result passes validate(Scenario) and validate(PlannerOptions). Throws InputError naming the
+// field on any bad input.
+PlanInput plan_input_from_request(const PlanRequest& request, const NodeDefaults& defaults,
+                                  const std::optional<Vec2>& current_xy = std::nullopt);
+
+// The request's `key: value` override lines as the core's key=value form. Refuses (InputError
+// naming overrides[i]) a line that is not `key: value`, and the keys that are request fields.
+std::vector<std::string> overrides_from_request(const std::vector<std::string>& lines);
+
+// Override lines for clients: `key: value` with the value as YAML.
+std::string override_line(const std::string& key, double value);
+std::string zones_override(const std::vector<NoFlyZone>& zones);  // "no_fly_zones: [...]"
 
 // Core zones <-> KeepOutZone messages. zones_from_msg throws InputError naming `field` for what the
 // message can say but the core cannot (unknown type, more than kMaxNoFlyZones zones).
@@ -46,9 +56,10 @@ geometry_msgs::Point to_point(const Vec3& v);
 geometry_msgs::Point to_point(double x, double y, double z);
 Vec3 to_vec3(const geometry_msgs::Point& p);
 
-// A solve result -> RelayPlan (scenario, schedule, evaluation, status).
+// A solve result -> RelayPlan (scenario, schedule, evaluation, status). stamp: the mission start;
+// planned_at: when the solve began.
 RelayPlan to_plan_msg(const Scenario& scenario, const SolveResult& result, PlanMode mode,
-                      const std::string& frame_id, const ros::Time& stamp);
+                      const std::string& frame_id, const ros::Time& stamp, const ros::Time& planned_at = ros::Time());
 PlanIterate to_msg(const IterateRecord& record);
 std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history);
 
@@ -57,8 +68,6 @@ std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history);
 Scenario scenario_from_msg(const RelayPlan& plan);
 Plan plan_from_msg(const RelayPlan& plan);
 
-// The UAV path (one pose per slot, stamped plan stamp + slot midpoint, heading along the motion).
-nav_msgs::Path to_path_msg(const RelayPlan& plan);
 // Alice, Bob, the eves, start / end, the no-fly zones (prisms and clearance rings) and the
 // trajectory coloured by relay power (blue = 0, red =
 // the plan's largest relay power). Starts with a DELETEALL so older markers disappear.

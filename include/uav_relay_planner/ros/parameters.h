@@ -25,12 +25,22 @@ class NodeHandle;
 namespace uav_relay_planner {
 namespace ros_bridge {
 
-// What a request field left at 0 falls back to.
+// What a request builds on: the node's scenario and mode, and its world frame.
 struct NodeDefaults {
-  Scenario scenario;
-  PlannerOptions options;
-  std::string mode = "ao";  // a name parse_plan_mode() accepts
+  std::string scenario_yaml;  // the ~scenario mapping as YAML; "" = the built-in (paper) defaults.
+                              // Requests apply their overrides to this text.
+  Scenario scenario;          // scenario_yaml, loaded and validated
+  PlannerOptions options;     // its solver settings
+  std::string mode = "ao";    // a name parse_plan_mode() accepts
+  std::string world_frame = "map";  // REP-105 name of the frame every point is in
 };
+
+// The YAML text of a double as the core's loader reads it back exactly (%.17g, .nan, .inf).
+std::string yaml_double(double v);
+
+// NodeDefaults from a scenario mapping (the XmlRpc form of config/paper.yaml): scenario_yaml,
+// scenario and options set, validated. Throws InputError prefixed with `where`.
+NodeDefaults node_defaults_from_xmlrpc(XmlRpc::XmlRpcValue& tree, const std::string& where = "");
 
 // The YAML text (flow style, one line) of an XmlRpc value. Doubles keep full precision
 // (%.17g, .nan, .inf); strings are quoted, except "null", "free" and "none", which become null.
@@ -45,7 +55,9 @@ void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, Planner
 
 // The node defaults from parameters under `pnh`: <scenario_param> (a mapping, default name
 // "scenario"; when absent the built-in defaults, i.e. the paper's scenario with fixed endpoints,
-// are kept) and "mode" (string, default "ao", checked with parse_plan_mode()).
+// are kept), "mode" (string, default "ao", checked with parse_plan_mode()) and "world_frame"
+// (default "map"). planner_node calls it for every request, so `rosparam set` takes effect on the
+// next request.
 // Throws InputError with a message naming the parameter.
 NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& scenario_param = "scenario");
 
