@@ -67,8 +67,9 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.
 add_library(uav_relay_planner_core ${CORE_SOURCES})
 target_include_directories(uav_relay_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Third-party headers as system headers: their warnings are not ours.
-target_include_directories(uav_relay_planner_core SYSTEM PUBLIC
+# Third-party headers as system headers: their warnings are not ours. PRIVATE: no public header
+# includes Ipopt or OMPL, and Eigen's path reaches dependents through the Eigen3::Eigen target.
+target_include_directories(uav_relay_planner_core SYSTEM PRIVATE
     ${EIGEN3_INCLUDE_DIRS}
     ${IPOPT_INCLUDE_DIRS}
     ${UAV_RELAY_OMPL_INCLUDE_DIRS}
@@ -88,8 +89,11 @@ target_link_libraries(uav_relay_planner_core
 add_executable(relay_plan src/tools/relay_plan.cpp)
 target_link_libraries(relay_plan uav_relay_planner_core)
 set(UAV_RELAY_EXECUTABLES relay_plan)
+add_executable(relay_campaign src/tools/relay_campaign.cpp)
+target_link_libraries(relay_campaign uav_relay_planner_core)
+list(APPEND UAV_RELAY_EXECUTABLES relay_campaign)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp")
   add_executable(relay_bench src/tools/relay_bench.cpp)
   target_link_libraries(relay_bench uav_relay_planner_core)
   # Google Benchmark, when the benchmark uses it:
@@ -103,11 +107,13 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
+# The ROS targets from here on (not the core library and the CLI above) see the ROS headers and
+# the generated message headers, which only exist in the devel space.
+include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
+#catkin_lint: ignore_once external_directory
+include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
 add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp)
-target_include_directories(uav_relay_planner_ros PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${UAV_RELAY_MSG_INCLUDE_DIR}>)
-target_include_directories(uav_relay_planner_ros SYSTEM PUBLIC ${UAV_RELAY_ROS_INCLUDE_DIRS})
+target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
 add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
@@ -133,6 +139,17 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(core_tests PRIVATE
         UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()
+  endif()
+
+  # The relay_plan command line as a user runs it (exit codes, SIGINT, --out), in child processes.
+  catkin_add_gtest(cli_tests test/cli/test_relay_plan_cli.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET cli_tests)
+    target_link_libraries(cli_tests GTest::gtest_main)
+    add_dependencies(cli_tests relay_plan)
+    target_compile_definitions(cli_tests PRIVATE
+      UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>")
   endif()
 
   # ROS unit tests without a master: conversions and the parameter loader.
@@ -174,7 +191,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
 foreach(_dir config launch)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir})
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}")
     install(DIRECTORY ${_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   endif()
 endforeach()

@@ -13,6 +13,7 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>pkg-config</buildtool_depend>
 
   <!-- System dependencies of the core library (rosdep keys). -->
   <depend>eigen</depend>
@@ -34,10 +35,12 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <exec_depend>roslaunch</exec_depend>
-  <!-- rviz is optional: only `roslaunch uav_relay_planner demo.launch rviz:=true` starts it. -->
+  <!-- demo.launch rviz:=true starts it (scripts/setup does not install it: the demo and tests are headless). -->
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rosservice</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

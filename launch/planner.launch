@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The planner alone: service /uav_relay_planner/plan_relay, action /uav_relay_planner/plan_action,
      latched topics /uav_relay_planner/{plan,path,trajectory,markers}.
-       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=ao|trajectory|power|...]
+       roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=best|ao|trajectory|power|static|ferry|joint]
                                                   [free_endpoints:=true] [world_frame:=map]
                                                   [base_frame:=base_link]
      The scenario file holds the defaults every request builds on (the keys of config/paper.yaml).
@@ -10,7 +10,7 @@
      "none" (bandwidth_hz); free_endpoints:=true does that for start and end. -->
 <launch>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml"/>
-  <arg name="mode" default="ao"/>
+  <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="world_frame" default="map"/>
   <arg name="base_frame" default="base_link"/>

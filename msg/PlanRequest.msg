@@ -12,12 +12,14 @@ uint8 ENDPOINT_CURRENT=3   # start only: where the UAV is, from tf (planner ~bas
                            # header.frame_id) at header.stamp
 
 # Plan modes (the `mode` field); MODE_DEFAULT takes the node's ~mode. (ROS allows no comment on a
-# string constant's line.) ao: power DC and trajectory SCP in turn (paper Algorithm 1);
+# string constant's line.) best: the best feasible plan of a portfolio of the modes below (the
+# core's default); ao: power DC and trajectory SCP in turn (paper Algorithm 1);
 # trajectory: SCP with the equal initial power kept (paper Sec. V-A); power: DC power allocation on
 # the initial trajectory; static: the best fixed hover point (baseline; ignores start / end);
 # ferry: hover over Alice, fly to Bob, hover over Bob (baseline; ignores start / end); joint: AO,
 # then the full nonconvex problem from the AO plan, the better one wins.
 string MODE_DEFAULT=
+string MODE_BEST=best
 string MODE_AO=ao
 string MODE_TRAJECTORY=trajectory
 string MODE_POWER=power

@@ -19,6 +19,7 @@
 
 #include "uav_relay_planner/format.h"
 #include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/limits.h"
 #include "uav_relay_planner/problems/shared_blocks.h"
 
 namespace ob = ompl::base;
@@ -27,6 +28,12 @@ namespace og = ompl::geometric;
 namespace uav_relay_planner {
 
 namespace {
+
+// Relative slack on the reach: a path of exactly moves * V (a free segment shrunk to the reach,
+// fixed endpoints at the reach) fits; each move then exceeds V by at most this, far inside the
+// evaluator's kFeasibilityTolerance.
+constexpr double kReachSlack = 1e-9;
+
 
 std::string point(const Vec2& p) { return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")"; }
 
@@ -170,12 +177,13 @@ std::string to_string(PathStatus status) {
     case PathStatus::kGoalBlocked: return "goal_blocked";
     case PathStatus::kNoPath: return "no_path";
     case PathStatus::kTooLong: return "too_long";
+    case PathStatus::kStopped: return "stopped";
   }
   return "unknown";
 }
 
 PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, const Vec2& to,
-                                   const InitialPathOptions& options) {
+                                   const InitialPathOptions& options, const StopCondition& should_stop) {
   const auto began = std::chrono::steady_clock::now();
   const Airspace airspace{scenario};
   PathResult result;
@@ -223,10 +231,17 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
 
     int iterations = 0;
     const int cap = options.max_iterations;
+    // The caller's condition (overall time limit, cancel) ends the search too, not only OMPL's own budget.
     const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
-        ob::timedPlannerTerminationCondition(options.time_budget_s),
-        ob::PlannerTerminationCondition([&iterations, cap] { return ++iterations > cap; }));
+        ob::plannerOrTerminationCondition(
+            ob::timedPlannerTerminationCondition(options.time_budget_s),
+            ob::PlannerTerminationCondition([&iterations, cap] { return ++iterations > cap; })),
+        ob::PlannerTerminationCondition([&should_stop] { return should_stop && should_stop(); }));
     setup.solve(stop);
+    if (!setup.haveExactSolutionPath() && should_stop && should_stop()) {
+      return done(PathStatus::kStopped, "initial path: OMPL " + options.planner +
+                                            " stopped (time limit or cancel) before it found a path");
+    }
     if (!setup.haveExactSolutionPath()) {
       return done(PathStatus::kNoPath, "initial path: OMPL " + options.planner + " found no obstacle-free path from " +
                                            point(from) + " to " + point(to) + " within " +
@@ -249,7 +264,7 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
   }
   result.length_m = path_length_m(result.waypoints);
   const double reach = scenario.moves() * scenario.step_m();
-  if (result.length_m > reach) {
+  if (result.length_m > reach * (1.0 + kReachSlack)) {
     return done(PathStatus::kTooLong, "initial path: the shortest obstacle-free path found is " +
                                           format_number(result.length_m) + " m, longer than the " +
                                           format_number(reach) +
@@ -263,7 +278,7 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   if (path.empty()) return std::nullopt;
   const int slots = scenario.slots();
   const int moves = scenario.moves();
-  const double step = scenario.step_m() * (1.0 - 1e-9);
+  const double step = scenario.step_m();
   std::vector<Vec2> corners{path.front()};
   for (size_t i = 1; i < path.size(); ++i)
     if ((path[i] - corners.back()).norm() > 0.0) corners.push_back(path[i]);
@@ -274,10 +289,13 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   int used = 0;
   for (size_t e = 0; e < edges; ++e) {
     length[e] = (corners[e + 1] - corners[e]).norm();
-    count[e] = std::max(1, static_cast<int>(std::ceil(length[e] / step)));
+    // An edge of exactly k moves (a straight line shrunk to the reach) needs k, not k + 1.
+    const int needed = checked_count(std::ceil(length[e] / step * (1.0 - kReachSlack)), moves);  // -1: more than the horizon has
+    if (needed < 0) return std::nullopt;
+    count[e] = std::max(1, needed);
     used += count[e];
+    if (used > moves) return std::nullopt;
   }
-  if (used > moves) return std::nullopt;
   for (int spare = moves - used; spare > 0 && edges > 0; --spare) {
     size_t longest = 0;
     for (size_t e = 1; e < edges; ++e)
@@ -299,7 +317,8 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
 }
 
 std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const InitialPathOptions& options, int count,
-                                            std::string& failure, std::vector<Vec2>* first_path) {
+                                            std::string& failure, std::vector<Vec2>* first_path,
+                                            const StopCondition& should_stop) {
   const Airspace airspace{scenario};
   const Plan line = straight_line_trajectory(scenario);
   auto endpoint = [&](const std::optional<Vec2>& fixed, const Vec2& fallback) -> std::optional<Vec2> {
@@ -317,7 +336,8 @@ std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const Init
   for (int i = 0; i < std::max(1, count); ++i) {
     InitialPathOptions o = options;
     if (o.seed != 0) o.seed += static_cast<unsigned>(i);
-    const PathResult path = plan_obstacle_free_path(scenario, *from, *to, o);
+    if (i > 0 && should_stop && should_stop()) break;  // keep the paths found so far
+    const PathResult path = plan_obstacle_free_path(scenario, *from, *to, o, should_stop);
     if (!path.found()) {
       if (plans.empty()) failure = path.message;
       break;
@@ -333,6 +353,12 @@ std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const Init
     if (plans.empty() && first_path) *first_path = path.waypoints;
     plans.push_back(std::move(*plan));
     if (path.waypoints.size() == 2) break;  // the straight line is clear: other seeds give the same
+  }
+  // With a free endpoint, hovering at a clear point (the fixed one, if any) is always feasible.
+  if (plans.empty() && (!scenario.start || !scenario.end)) {
+    Plan hover = hover_plan(scenario.slots(), scenario.start ? *from : *to);
+    set_equal_power(scenario, hover);
+    plans.push_back(std::move(hover));
   }
   return plans;
 }

@@ -117,14 +117,20 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
 
   PlanInput in;
   try {
-    load_scenario_string(d.scenario_yaml, in.scenario, in.options, overrides);  // validates both
+    load_scenario_string(d.scenario_yaml, in.scenario, in.options, overrides);  // validate_scene, validate(options)
   } catch (const InputError& e) {
-    // apply_override speaks of the CLI's --set; here the lines came from `overrides`.
-    const std::string what = e.what();
-    if (what.rfind("--set ", 0) == 0) throw InputError("overrides: " + what.substr(6));
-    throw;
+    // The core speaks of the CLI's --set; here a line came from `overrides` or is a request field.
+    std::string what = e.what();
+    if (what.rfind("--set ", 0) != 0) throw;
+    what = what.substr(6);
+    for (const std::string& line : r.overrides) {
+      const std::string key = trim(line.substr(0, line.find(':')));
+      if (what.rfind(key, 0) == 0) throw InputError("overrides: " + what);
+    }
+    throw InputError(what);
   }
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
+  validate(scenario_for_mode(in.scenario, in.mode));  // where fixed endpoints lie (static and ferry ignore them)
   return in;
 }
 
@@ -353,6 +359,7 @@ visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {
     out.markers.push_back(m);
     Marker t = base_marker(p, "labels", id, Marker::TEXT_VIEW_FACING);
     t.pose.position = at;
+    t.pose.position.y += 2.0 * node_size;  // north of the node: its tf frame name is drawn at the node
     t.pose.position.z += 1.5 * node_size;
     t.scale.z = node_size;
     t.color = color(1, 1, 1);

@@ -125,7 +125,7 @@ NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& s
     d = node_defaults_from_xmlrpc(tree, "parameter " + scenario_name);
   }
   // else: the built-in defaults (the paper's scenario), already valid.
-  validate(d.scenario);
+  validate_scene(d.scenario);  // endpoints are checked per request and mode
   validate(d.options);
 
   if (!pnh.getParam("world_frame", d.world_frame) || d.world_frame.empty()) {

@@ -6,7 +6,7 @@
 //   latched ~plan (RelayPlan), ~path (nav_msgs/Path), ~trajectory
 //           (trajectory_msgs/MultiDOFJointTrajectory), ~markers (visualization_msgs/MarkerArray):
 //           the last feasible plan
-//   params  ~scenario/* (the keys of config/paper.yaml), ~mode ("ao"), ~world_frame ("map"):
+//   params  ~scenario/* (the keys of config/paper.yaml), ~mode ("best"), ~world_frame ("map"):
 //           re-read for every request, so `rosparam set` applies to the next one;
 //           ~base_frame ("base_link": the UAV frame for ENDPOINT_CURRENT), ~threads (4),
 //           ~max_waiting_requests (2; threads >= max_waiting_requests + 2): read at start-up

@@ -27,7 +27,7 @@ namespace ros_bridge {
 struct PlanInput {
   Scenario scenario;
   PlannerOptions options;
-  PlanMode mode = PlanMode::kAlternating;
+  PlanMode mode = PlanMode::kBest;
 };
 
 // A PlanRequest -> a planning job: the node's scenario (defaults.scenario_yaml), then the request's

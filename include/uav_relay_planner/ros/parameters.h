@@ -31,7 +31,7 @@ struct NodeDefaults {
                               // Requests apply their overrides to this text.
   Scenario scenario;          // scenario_yaml, loaded and validated
   PlannerOptions options;     // its solver settings
-  std::string mode = "ao";    // a name parse_plan_mode() accepts
+  std::string mode = "best";  // a name parse_plan_mode() accepts
   std::string world_frame = "map";  // REP-105 name of the frame every point is in
 };
 
@@ -55,7 +55,7 @@ void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, Planner
 
 // The node defaults from parameters under `pnh`: <scenario_param> (a mapping, default name
 // "scenario"; when absent the built-in defaults, i.e. the paper's scenario with fixed endpoints,
-// are kept), "mode" (string, default "ao", checked with parse_plan_mode()) and "world_frame"
+// are kept), "mode" (string, default "best", checked with parse_plan_mode()) and "world_frame"
 // (default "map"). planner_node calls it for every request, so `rosparam set` takes effect on the
 // next request.
 // Throws InputError with a message naming the parameter.
