@@ -10,7 +10,7 @@
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replay.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -170,7 +170,7 @@ TEST(Conversions, ZeroFieldsTakeTheDefaults) {
   EXPECT_DOUBLE_EQ(in.scenario.source_power_dbm, 10.0);
   ASSERT_TRUE(in.scenario.start);
   EXPECT_EQ(*in.scenario.start, urp::Vec2(200, -100));
-  EXPECT_EQ(in.mode, urp::kDefaultPlanMode);
+  EXPECT_EQ(in.mode, urp::default_plan_mode());
   EXPECT_EQ(in.options.max_outer_iterations, 30);
 }
 
