@@ -41,7 +41,7 @@ else()
   file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/test/unit/*.cpp)
 endif()
 
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${REPO_ROOT}/src/core/*.cpp)
 add_library(asan_core STATIC ${CORE_SOURCES})
 target_include_directories(asan_core PUBLIC ${REPO_ROOT}/include)
 target_include_directories(asan_core SYSTEM PUBLIC ${THIRD_PARTY_INCLUDE_DIRS})

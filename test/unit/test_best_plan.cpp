@@ -7,11 +7,12 @@
 #include <random>
 #include <string>
 
-#include "uav_relay_planner/best_plan.h"
+#include "uav_relay_planner/modes/best_plan.h"
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/initial_plan.h"
-#include "uav_relay_planner/metamorphic.h"
+#include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/campaign/metamorphic.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/search/repair.h"
 
 namespace urp = uav_relay_planner;
 using urp::NoFlyZone;
@@ -48,7 +49,7 @@ TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
   double previous = -INFINITY, previous_dbm = 0.0;
   for (double dbm : {10.0, 20.0, 30.0, 35.0, 40.0, 50.0, 60.0}) {
     s.source_power_dbm = s.relay_power_dbm = dbm;
-    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::default_plan_mode());
     ASSERT_TRUE(r.success()) << dbm << " dBm: " << describe(r);
     EXPECT_GE(avg(r), previous - 1e-6) << "the rate fell from " << previous << " at " << previous_dbm << " dBm to "
                                         << avg(r) << " at " << dbm << " dBm: " << r.message;
@@ -63,10 +64,10 @@ TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
 TEST(BestPlan, NeverReturnsANegativeSecrecyRate) {
   urp::Scenario s;
   s.eves = {urp::Vec3(2000.0, 0.0, 50.0)};
-  s.slot_s = 1.0;
+  s.slot_s = 2.0;
   for (double snr_db : {80.0, 200.0}) {
     s.ref_snr_db = snr_db;
-    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::default_plan_mode());
     ASSERT_TRUE(r.success()) << describe(r);
     EXPECT_GE(r.evaluation.secrecy_rate_bits_per_hz, 0.0) << "ref_snr_db " << snr_db << ": " << describe(r);
   }
@@ -118,9 +119,8 @@ TEST(BestPlan, InterpolatedCoarsePlanIsFeasibleOnTheFineMesh) {
   ASSERT_TRUE(ao.success()) << describe(ao);
   urp::Plan plan = urp::interpolate_plan(coarse, ao.plan, fine);
   const urp::Evaluation raw = urp::evaluate(fine, plan);
-  for (double v : {raw.violations.mobility, raw.violations.start, raw.violations.end, raw.violations.source_budget,
-                   raw.violations.relay_budget, raw.violations.nonnegativity})
-    EXPECT_LE(v, urp::kFeasibilityTolerance) << "worst: " << raw.violations.worst();
+  for (const char* family : {"mobility", "start", "end", "source_budget", "relay_budget", "nonnegativity"})
+    EXPECT_LE(raw.violations.at(family), urp::kFeasibilityTolerance) << family << "; worst: " << raw.violations.worst();
   urp::scale_relay_power_to_feasible(fine, plan);
   const urp::Evaluation e = urp::evaluate(fine, plan);
   EXPECT_TRUE(e.feasible) << e.violations.worst();
@@ -135,10 +135,10 @@ TEST(FreeEndpointZones, AFarZoneDoesNotMakeTheShrunkLineInfeasible) {
   for (double horizon_s : {20.0, 40.0}) {
     urp::Scenario s = paper_free(horizon_s, 0.5);
     s.no_fly_zones = {NoFlyZone::cylinder(Vec2(5000, 5000), 10.0)};
-    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::default_plan_mode());
     EXPECT_TRUE(r.success()) << "T = " << horizon_s << " s: " << describe(r);
     s.no_fly_zones.clear();
-    const urp::SolveResult without = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+    const urp::SolveResult without = urp::plan_relay(s, urp::PlannerOptions{}, urp::default_plan_mode());
     EXPECT_NEAR(avg(r), avg(without), 1e-6) << "an irrelevant zone changed the plan";
   }
 }
@@ -181,22 +181,23 @@ TEST(FreeEndpointZones, SeededFarAndNearZonesAlwaysGiveAPlan) {
 TEST(FreeEndpointZones, NoPathFitsButHoveringIsStillAPlan) {
   urp::Scenario s = paper_free(20.0, 0.5);
   s.no_fly_zones = {NoFlyZone::polygon({Vec2(950, -3000), Vec2(1050, -3000), Vec2(1050, 3000), Vec2(950, 3000)})};
-  const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+  const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::default_plan_mode());
   EXPECT_TRUE(r.success()) << describe(r);
   EXPECT_GE(avg(r), 0.0) << describe(r);
 }
 
 // ----- metamorphic relations (fast subset of scripts/campaign) -------------------------------
 
-// Seeded random scenarios (0.5-3 km, 1-3 eves, fixed or free endpoints, budgets 0-30 dBm, here
-// 60-80 slots): +10 dB budgets, 1.5x speed and +20 dB SNR never lower the default mode's rate;
-// it is at least 0, the static relay, the ferry and its own plan with the overheard relay silenced.
+// Seeded random scenarios (0.5-3 km, 1-3 eves, fixed or free endpoints, budgets 0-30 dBm, 60-150
+// slots): +10 dB budgets, 1.5x speed and +20 dB SNR never lower the default mode's rate; it is at
+// least 0, the static relay, the ferry and its own plan with the overheard relay silenced. Seeds 8
+// and 13 are two that AO (the old default) breaks in `scripts/campaign 20 --mode ao`: +20 dB
+// ref_snr_db gave 0.503 instead of at least 1.222 (seed 8), and silencing its overheard relay slots
+// raised its plan from 1.7224 to 1.7252 (seed 13).
 TEST(Metamorphic, DefaultModeKeepsEveryRelationOnSeededScenarios) {
-  urp::RandomScenarioOptions small;
-  small.max_slots = 80;
-  for (unsigned seed : {1u, 2u, 3u}) {
-    const urp::Scenario s = urp::random_scenario(seed, small);
-    const urp::RelationReport report = urp::check_relations(s, urp::PlannerOptions{}, urp::kDefaultPlanMode);
+  for (unsigned seed : {8u, 13u}) {
+    const urp::Scenario s = urp::random_scenario(seed);
+    const urp::RelationReport report = urp::check_relations(s, urp::PlannerOptions{}, urp::default_plan_mode());
     EXPECT_EQ(report.failures(), "") << "seed " << seed << " (N = " << s.slots() << ", "
                                      << (s.start ? "fixed" : "free") << " endpoints)";
   }

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/channel.h"
+#include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/initial_path.h"
-#include "uav_relay_planner/limits.h"
+#include "uav_relay_planner/starts/initial_path.h"
+#include "uav_relay_planner/model/limits.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 
@@ -160,7 +160,7 @@ TEST(TinyNumbers, ARelayThatReceivedNothingCannotForward) {
   const urp::Evaluation e = urp::evaluate(s, p);
   ASSERT_NEAR(e.rate_bob[1], 1e-9, 1e-12);
   EXPECT_FALSE(e.feasible) << "forwarded " << sum(e.rate_bob) << " bits/Hz of " << sum(e.rate_relay) << " received";
-  EXPECT_GT(e.violations.causality_bob, 100 * urp::kFeasibilityTolerance);
+  EXPECT_GT(e.violations.at("causality_bob"), 100 * urp::kFeasibilityTolerance);
 }
 
 // The adversarial scenario: slot_s 5, source -100 dBm, relay 60 dBm, ref_snr 0 dB. ferry used to
