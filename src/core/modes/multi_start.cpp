@@ -25,6 +25,15 @@ SolveResult no_plan_result(const std::string& reason) {
   return r;
 }
 
+// The starts are independent solves: they run side by side, one thread per core at most (LDL^T
+// solves run concurrently, ipopt_solver.cpp; MUMPS ones take turns). The progress callback is
+// never called from two threads at once, and once it (or options.stop_requested) asks to stop,
+// every start stops. Without a time limit the answer is the sequential one: each start's result
+// depends on nothing but its own plan (test_concurrency.cpp, also under ThreadSanitizer).
+std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const PlannerOptions& options,
+                                              const SearchRunner& improve, const std::vector<Plan>& starts,
+                                              const ProgressCallback& progress);
+
 SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reason) {
   SolveResult r = no_plan_result(reason);
   r.status = clock.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
@@ -33,14 +42,9 @@ SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reas
   return r;
 }
 
-// The starts are independent solves: they run side by side, one thread per core at most (LDL^T
-// solves run concurrently, ipopt_solver.cpp; MUMPS ones would take turns). The progress callback
-// is never called from two threads at once, and once it (or options.stop_requested) asks to stop,
-// every start stops. Without a time limit the answer is the sequential one: each start's result
-// depends on nothing but its own plan.
-std::vector<SolveResult> plan_starts_side_by_side(const Scenario& scenario, const PlannerOptions& options,
-                                                  SearchRunner improve, const std::vector<Plan>& starts,
-                                                  const ProgressCallback& progress) {
+std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const PlannerOptions& options,
+                                              const SearchRunner& improve, const std::vector<Plan>& starts,
+                                              const ProgressCallback& progress) {
   std::mutex progress_mutex;
   std::atomic<bool> stop{false};
   ProgressCallback serial;
@@ -99,7 +103,7 @@ SolveResult plan_from_starts(const Scenario& scenario, const PlannerOptions& opt
   if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
   if (starts.size() == 1) return improve_plan(scenario, clock.remaining(options), improve, starts.front(), progress);
   const std::vector<SolveResult> results =
-      plan_starts_side_by_side(scenario, clock.remaining(options), improve, starts, progress);
+      improve_side_by_side(scenario, clock.remaining(options), improve, starts, progress);
   SolveResult best;
   size_t best_index = 0;
   for (size_t i = 0; i < results.size(); ++i) {
