@@ -38,7 +38,8 @@ def abbreviate(text):
             out.append(line)
             out.extend(items[0])
             if line.startswith("history: ") and len(items) > 1:
-                out.append(f"  # ... {len(items) - 2} more iterates, the last one:")
+                if len(items) > 2:
+                    out.append(f"  # ... {len(items) - 2} more iterates, the last one:")
                 out.extend(items[-1])
             elif len(items) > 1:
                 out.append(" " * (indent + 2) + f"# ... {len(items) - 1} more positions")

@@ -65,7 +65,7 @@ class ReadmeExample(unittest.TestCase):
         self.assertIs(res["success"], True, res.get("message"))
         plan = res["plan"]
         self.assertIs(plan["feasible"], True)
-        self.assertEqual(plan["mode"], "ao")
+        self.assertEqual(plan["mode"], "best")  # the node's default mode
         self.assertEqual(len(plan["positions"]), 25)  # 100 s in slots of 4 s
         self.assertEqual(len(plan["relay_power_w"]), 25)
         self.assertEqual(plan["positions"][0]["z"], 100.0)
@@ -94,7 +94,8 @@ class ReadmeExample(unittest.TestCase):
 
     def test_invalid_parameters_refuse_to_start(self):
         name = "/bad_planner"
-        rospy.set_param(name + "/scenario", {"slot_s": -1.0})
+        scene = {"alice": [0.0, 0.0, 0.0], "bob": [2000.0, 0.0, 0.0], "eves": [[1000.0, 100.0, 0.0]]}
+        rospy.set_param(name + "/scenario", dict(scene, slot_s=-1.0))
         try:
             out = subprocess.run(["rosrun", PKG, "planner_node", "__name:=bad_planner"], capture_output=True,
                                  text=True, timeout=30, env=tool_env())

@@ -29,6 +29,7 @@ urp::PlanRelayGoal paper_goal(double slot_s) {
   g.request.bob = rb::to_point(2000, 0, 0);
   g.request.eves.push_back(rb::to_point(1000, 100, 0));
   g.request.overrides.push_back(rb::override_line("slot_s", slot_s));
+  g.request.mode = urp::PlanRequest::MODE_AO;  // the AO history these tests read
   return g;
 }
 

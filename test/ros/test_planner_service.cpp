@@ -242,6 +242,7 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   urp::PlannerOptions opts;
   urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper_obstacles.yaml", zoned, opts);
   urp::PlanRequest req = paper_nodes();
+  req.mode = urp::PlanRequest::MODE_AO;
   req.overrides.push_back(rb::override_line("slot_s", 2.0));
   req.overrides.push_back(rb::zones_override(zoned.no_fly_zones));
   req.overrides.push_back(rb::override_line("clearance_m", zoned.clearance_m));

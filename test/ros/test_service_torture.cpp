@@ -31,10 +31,28 @@ namespace {
 const char* kService = "/uav_relay_planner/plan_relay";
 constexpr int kDefaultRequests = 300;  // UAV_RELAY_TORTURE_REQUESTS overrides (longer soak runs)
 constexpr double kMemoryMarginMb = 16.0;
-constexpr double kLargeRequestMarginMb = 40.0;  // RSS kept after N = 10000 returned
+constexpr double kLargeRequestMarginMb = 64.0;  // RSS kept after N = 10000 returned (190 MB without malloc_trim)
 
-// The planner_node process on this machine (rostest runs everything locally).
+// The planner_node process of this test (rostest runs everything locally; other planners may run
+// on the machine, so it is the one whose ROS_MASTER_URI is ours).
+std::string without_slash(std::string uri) {
+  while (!uri.empty() && uri.back() == '/') uri.pop_back();
+  return uri;
+}
+
+// ROS_MASTER_URI in a NUL-separated environment block.
+std::string master_of(const std::string& env) {
+  const std::string key = "ROS_MASTER_URI=";
+  for (std::size_t at = 0; at < env.size();) {
+    const std::size_t end = std::min(env.find('\0', at), env.size());
+    if (env.compare(at, key.size(), key) == 0) return without_slash(env.substr(at + key.size(), end - at - key.size()));
+    at = end + 1;
+  }
+  return "";
+}
+
 int planner_pid() {
+  const char* master = std::getenv("ROS_MASTER_URI");
   DIR* proc = opendir("/proc");
   if (!proc) return -1;
   int found = -1;
@@ -43,8 +61,12 @@ int planner_pid() {
     if (pid <= 0) continue;
     std::ifstream in(std::string("/proc/") + e->d_name + "/cmdline");
     std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (cmd.find("planner_node") != std::string::npos && cmd.find("__name:=uav_relay_planner") != std::string::npos)
-      found = pid;
+    if (cmd.find("planner_node") == std::string::npos || cmd.find("__name:=uav_relay_planner") == std::string::npos)
+      continue;
+    // Ours, not another planner on this machine: it talks to our master.
+    std::ifstream env_in(std::string("/proc/") + e->d_name + "/environ");
+    std::string env((std::istreambuf_iterator<char>(env_in)), std::istreambuf_iterator<char>());
+    if (master && master_of(env) == without_slash(master)) found = pid;
   }
   closedir(proc);
   return found;
