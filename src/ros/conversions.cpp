@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/evaluator.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {

@@ -18,9 +18,12 @@
 // is answered at once with success = false, "busy: ...".
 //
 // Every request builds its own Scenario / PlannerOptions and the core keeps its solver state per
-// plan_relay() call. Debian's Ipopt 3.11 solves with the sequential MUMPS, which keeps global state,
-// so the plan_relay() calls themselves take turns on solve_mutex_ (requests still parse, validate,
-// convert and publish concurrently, and a waiting action can be cancelled).
+// plan_relay() call. Debian's sequential MUMPS keeps global state and crashes when two Ipopt solves run at once in
+// one process; the core already serialises every Ipopt call (ipopt_solver.cpp, ipopt_mutex), so
+// the node needs no lock for safety. It keeps solve_mutex_ for scheduling: whole plan_relay()
+// calls take turns, so a queued action goal can be cancelled before it starts and its wait does
+// not count toward its time_limit_s (requests still parse, validate, convert and publish
+// concurrently).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <malloc.h>
@@ -280,7 +283,7 @@ class PlannerNode {
   const NodeParams params_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::timed_mutex solve_mutex_;  // one plan_relay() at a time (MUMPS, see the top)
+  std::timed_mutex solve_mutex_;  // one plan_relay() at a time (scheduling, see the top)
   std::mutex publish_mutex_;
   std::atomic<int> waiting_{0};   // service calls in on_plan
   ros::Publisher plan_pub_, path_pub_, trajectory_pub_, markers_pub_;

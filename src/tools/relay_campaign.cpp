@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "uav_relay_planner/metamorphic.h"
+#include "uav_relay_planner/campaign/metamorphic.h"
 
 using namespace uav_relay_planner;
 

@@ -23,7 +23,7 @@
 #include "uav_relay_planner/PlanRequest.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
-#include "uav_relay_planner/scenario.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace urp = uav_relay_planner;
 namespace rs = ros::serialization;

@@ -18,7 +18,7 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -89,16 +89,15 @@ TEST(PlannerService, PaperScenarioMatchesTheCore) {
     urp::PlannerOptions o;
     urp::load_scenario_file(paper_yaml(), s, o);
     if (kPaperOuterIterations > 0) o.max_outer_iterations = kPaperOuterIterations;
-    return urp::plan_relay(s, o, urp::PlanMode::kAlternating);
+    return urp::plan_relay(s, o, urp::default_plan_mode());
   });
   urp::PlanRequest req = paper_nodes();
-  req.mode = urp::PlanRequest::MODE_AO;
   if (kPaperOuterIterations > 0) req.overrides.push_back("solver.max_outer_iterations: " + std::to_string(kPaperOuterIterations));
   const urp::PlanRelay::Response res = call(req);
   const urp::SolveResult expected = core.get();
   ASSERT_TRUE(expected.success());
   EXPECT_TRUE(res.success) << res.message;
-  EXPECT_EQ(res.plan.mode, "ao");
+  EXPECT_EQ(res.plan.mode, urp::to_string(urp::default_plan_mode()));
   EXPECT_EQ(res.plan.positions.size(), 200u);
   EXPECT_EQ(res.plan.header.frame_id, "map");
   EXPECT_TRUE(res.plan.fixed_start && res.plan.fixed_end);
@@ -242,7 +241,6 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   urp::PlannerOptions opts;
   urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper_obstacles.yaml", zoned, opts);
   urp::PlanRequest req = paper_nodes();
-  req.mode = urp::PlanRequest::MODE_AO;
   req.overrides.push_back(rb::override_line("slot_s", 2.0));
   req.overrides.push_back(rb::zones_override(zoned.no_fly_zones));
   req.overrides.push_back(rb::override_line("clearance_m", zoned.clearance_m));
@@ -257,7 +255,7 @@ TEST(PlannerService, NoFlyZonesInTheRequestArePlannedAroundAndShown) {
   s.slot_s = 2.0;
   s.no_fly_zones = zoned.no_fly_zones;
   s.clearance_m = zoned.clearance_m;
-  expect_same_plan(res.plan, urp::plan_relay(s, opts, urp::PlanMode::kAlternating), "zones");
+  expect_same_plan(res.plan, urp::plan_relay(s, opts, urp::default_plan_mode()), "zones");
 
   ros::NodeHandle nh;
   auto markers =

@@ -14,7 +14,7 @@
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replay.h"
 #include "uav_relay_planner/ros/trajectory.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -173,7 +173,7 @@ TEST(Conversions, ARequestWithOnlyTheSceneGetsTheNodesScenario) {
   ASSERT_TRUE(in.scenario.start);
   EXPECT_EQ(*in.scenario.start, urp::Vec2(200, -100));
   ASSERT_TRUE(in.scenario.end);
-  EXPECT_EQ(in.mode, urp::PlanMode::kBest) << "the node's ~mode, \"best\" by default";
+  EXPECT_EQ(in.mode, urp::default_plan_mode()) << "the node's ~mode, the mode table's default";
   EXPECT_EQ(in.options.max_outer_iterations, 30);
   EXPECT_FALSE(in.options.verbose);
 }
@@ -609,4 +609,29 @@ TEST(Parameters, NodeDefaultsKeepTheScenarioText) {
   EXPECT_EQ(s.slots(), d.scenario.slots());
   EXPECT_EQ(*s.start, *d.scenario.start);
   EXPECT_EQ(d.world_frame, "map");
+}
+
+// Issue 14 item 5: `alice = [1e200, 0, 0]` with free endpoints made the service answer "internal
+// error" (a std::length_error); it is a request error naming the field now.
+TEST(Conversions, HugeCoordinatesAreRefusedNamingTheField) {
+  urp::PlanRequest r = basic_request();
+  r.alice = rb::to_point(1e200, 0, 0);
+  r.start = r.end = urp::PlanRequest::ENDPOINT_FREE;
+  EXPECT_NE(request_error(r).find("alice: every coordinate must be a finite number in"), std::string::npos) << request_error(r);
+  r = basic_request();
+  r.overrides = {"altitude_m: 1e-300"};
+  EXPECT_NE(request_error(r).find("altitude_m: must be at least 1 m above"), std::string::npos) << request_error(r);
+}
+
+// Issue 14 item 10: static and ferry ignore the endpoints, so a start inside a zone is accepted.
+TEST(Conversions, StaticAndFerryAcceptAStartInsideAZone) {
+  urp::PlanRequest r = basic_request();
+  r.start = urp::PlanRequest::ENDPOINT_FIXED;
+  r.start_point = rb::to_point(200, -100, 0);
+  r.overrides = {"no_fly_zones: [{center: [200, -100], radius_m: 50}]"};
+  EXPECT_NE(request_error(r).find("start: [200, -100] lies inside no_fly_zones[0]"), std::string::npos) << request_error(r);
+  for (const char* mode : {"static", "ferry"}) {
+    r.mode = mode;
+    EXPECT_EQ(request_error(r), "") << mode;
+  }
 }
