@@ -29,6 +29,7 @@ urp::PlanRelayGoal paper_goal(double slot_s) {
   g.request.bob = rb::to_point(2000, 0, 0);
   g.request.eves.push_back(rb::to_point(1000, 100, 0));
   g.request.overrides.push_back(rb::override_line("slot_s", slot_s));
+  g.request.mode = urp::PlanRequest::MODE_AO;  // the AO history these tests read
   return g;
 }
 
@@ -55,7 +56,7 @@ TEST(PlannerAction, FeedbackForEveryIterate) {
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   Feedbacks fbs;
   urp::PlanRelayGoal goal = paper_goal(4.0);
-  goal.request.mode = "ao";
+  goal.request.mode = urp::PlanRequest::MODE_AO;
   client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                   [&](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
   ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));

@@ -92,7 +92,6 @@ TEST(PlannerService, PaperScenarioMatchesTheCore) {
     return urp::plan_relay(s, o, urp::default_plan_mode());
   });
   urp::PlanRequest req = paper_nodes();
-  req.mode = urp::PlanRequest::MODE_AO;
   if (kPaperOuterIterations > 0) req.overrides.push_back("solver.max_outer_iterations: " + std::to_string(kPaperOuterIterations));
   const urp::PlanRelay::Response res = call(req);
   const urp::SolveResult expected = core.get();

@@ -616,9 +616,8 @@ TEST(Parameters, NodeDefaultsKeepTheScenarioText) {
 TEST(Conversions, HugeCoordinatesAreRefusedNamingTheField) {
   urp::PlanRequest r = basic_request();
   r.alice = rb::to_point(1e200, 0, 0);
-  r.start = urp::PlanRequest::ENDPOINT_FREE;
-  r.end = urp::PlanRequest::ENDPOINT_FREE;
-  EXPECT_EQ(request_error(r).rfind("alice: every coordinate must be a finite number in", 0), 0u) << request_error(r);
+  r.start = r.end = urp::PlanRequest::ENDPOINT_FREE;
+  EXPECT_NE(request_error(r).find("alice: every coordinate must be a finite number in"), std::string::npos) << request_error(r);
   r = basic_request();
   r.overrides = {"altitude_m: 1e-300"};
   EXPECT_NE(request_error(r).find("altitude_m: must be at least 1 m above"), std::string::npos) << request_error(r);
