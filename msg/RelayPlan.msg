@@ -25,6 +25,7 @@ float64 clearance_m                # margin kept from every zone [m]
 bool has_flight_area               # the plan stays inside flight_area_min .. flight_area_max
 geometry_msgs/Point flight_area_min
 geometry_msgs/Point flight_area_max
+float64 max_accel_mps2             # the acceleration limit it was planned with [m/s^2]; 0 = none
 
 # The schedule, one entry per slot.
 geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)
@@ -41,6 +42,7 @@ float64 secrecy_bits               # avg * bandwidth * T; 0 without a bandwidth
 bool feasible                      # every constraint holds (evaluator tolerance 1e-6)
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
 float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear
+float64 worst_accel_mps2           # largest |q[n+1]-2q[n]+q[n-1]|/slot_s^2 of the flown path, fixed start and end included [m/s^2]
 string worst_constraint            # the worst constraint family, "" when nothing is violated
 string status                      # converged | max_iterations | time_limit | solver_failure | cancelled | infeasible
 string status_message              # detail of the status

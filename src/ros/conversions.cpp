@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/model/format.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -86,6 +87,12 @@ PlanInput plan_input(const Request& r, const NodeDefaults& d) {
   if (r.free_flight_area) s.flight_area.reset();
   if (r.fixed_flight_area)
     s.flight_area = FlightArea{Vec2(r.flight_area_min.x, r.flight_area_min.y), Vec2(r.flight_area_max.x, r.flight_area_max.y)};
+  if (r.no_accel_limit && r.max_accel_mps2 != 0.0) {
+    throw InputError("max_accel_mps2: no_accel_limit is true but max_accel_mps2 is " + format_number(r.max_accel_mps2) +
+                     " (set one or the other)");
+  }
+  if (r.no_accel_limit) s.max_accel_mps2.reset();
+  if (r.max_accel_mps2 != 0.0) s.max_accel_mps2 = r.max_accel_mps2;  // validate() checks it
 
   if (r.max_outer_iterations != 0) o.max_outer_iterations = r.max_outer_iterations;
   if (r.max_inner_iterations != 0) o.max_inner_iterations = r.max_inner_iterations;
@@ -215,6 +222,8 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.feasible = e.feasible;
   m.max_violation = e.max_violation;
   m.no_fly_violation_m = e.no_fly_violation_m;
+  m.max_accel_mps2 = s.max_accel_mps2.value_or(0.0);
+  m.worst_accel_mps2 = e.measures.empty() ? 0.0 : e.measures[family_index("accel")];
   m.worst_constraint = e.max_violation > 0.0 ? e.violations.worst() : "";
   m.status = to_string(r.status);
   m.status_message = r.message;
@@ -269,6 +278,8 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   s.flight_area.reset();
   if (m.has_flight_area)
     s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
+  s.max_accel_mps2.reset();
+  if (m.max_accel_mps2 > 0.0) s.max_accel_mps2 = m.max_accel_mps2;
   return s;
 }
 

@@ -34,6 +34,8 @@ struct Scenario {
   std::optional<double> bandwidth_hz;    // optional, only to report bits
   std::vector<NoFlyZone> no_fly_zones;   // airspace the UAV must not enter; none by default
   std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
+  std::optional<double> max_accel_mps2;  // bound on |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 over the
+                                         // flown path [m/s^2]; empty = none (families/accel.cpp)
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
 
   int slots() const;                     // N

@@ -60,7 +60,8 @@ Plan static_initial_plan(const Scenario& scenario, const Vec2& point);
 // of them), hover above Bob transmitting (the last transmit_slots slots).
 struct FerryTimeline {
   int slots = 0;           // N
-  int trip_moves = 0;      // ceil(|bob - alice| / V): slot-to-slot moves from Alice to Bob
+  int trip_moves = 0;      // ceil(|bob - alice| / V), or with max_accel_mps2 the moves of the
+                           // speed ramp up and down: slot-to-slot moves from Alice to Bob
   int receive_slots = 0;   // n1 >= 1
   int transit_slots = 0;   // max(trip_moves - 1, 0)
   int transmit_slots = 0;  // n2 = N - n1 - transit_slots >= 1

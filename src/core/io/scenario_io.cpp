@@ -1,6 +1,8 @@
 // YAML -> Scenario + PlannerOptions (scenario_io.h).
 #include "uav_relay_planner/io/scenario_io.h"
 
+#include "uav_relay_planner/families/registry.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -255,6 +257,18 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   h["no_fly_zones"] = [&](const YAML::Node& n) { s.no_fly_zones = read_zones(n); };
   h["flight_area"] = [&](const YAML::Node& n) { s.flight_area = read_flight_area(n); };
   h["clearance_m"] = [&](const YAML::Node& n) { s.clearance_m = read_double(n, "clearance_m"); };
+  // The constraint families' own keys (families/*.cpp): a number, or null for none.
+  for (const ConstraintFamily* family : families()) {
+    for (const ScenarioKey& key : family->keys()) {
+      h[key.name] = [&s, key](const YAML::Node& n) {
+        if (n.IsNull()) {
+          (s.*key.field).reset();
+        } else {
+          s.*key.field = read_double(n, key.name, "a number or null");
+        }
+      };
+    }
+  }
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);

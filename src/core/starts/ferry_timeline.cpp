@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <vector>
 
 #include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/model/channel.h"
@@ -19,9 +20,33 @@ double unit_snr(const Scenario& s, const Vec3& node, const Vec2& q, double budge
   return budget_w * s.ref_snr() / GroundLink(node, s.altitude_m).distance_sq_m2(q);
 }
 
+// With an acceleration limit A the trip cannot jump from hover to Vmax: its move lengths ramp up
+// by at most a = A slot_s^2 per move from 0 (hover), cruise at no more than V, and ramp down to 0,
+// d_k = min(k a, V, (M + 1 - k) a) for the fewest moves M that cover the distance, scaled down to
+// it exactly (which keeps every bound). So every second difference of the flown path, hover
+// points included, is at most a. Empty without a limit or for no distance; more than N + 1 moves
+// when the trip cannot fit the horizon.
+std::vector<double> ramped_moves_m(const Scenario& s) {
+  const double distance = (ground_xy(s.bob) - ground_xy(s.alice)).norm();
+  if (!s.max_accel_mps2 || !(distance > 0.0)) return {};
+  const double a = *s.max_accel_mps2 * s.slot_s * s.slot_s, v = s.step_m();
+  const int cap = s.slots() + 1;
+  for (int m = 1; m <= cap; ++m) {
+    std::vector<double> d(m);
+    double sum = 0.0;
+    for (int k = 1; k <= m; ++k) sum += d[k - 1] = std::min({k * a, v, (m + 1 - k) * a});
+    if (sum >= distance * (1.0 - 1e-12)) {
+      for (double& x : d) x *= distance / sum;
+      return d;
+    }
+  }
+  return std::vector<double>(cap + 1, 0.0);  // does not fit: longer than any timeline
+}
+
 }  // namespace
 
 int ferry_trip_moves(const Scenario& s) {
+  if (s.max_accel_mps2) return static_cast<int>(ramped_moves_m(s).size());
   const double distance = (ground_xy(s.bob) - ground_xy(s.alice)).norm();
   const double moves = std::ceil(distance / s.step_m() - 1e-9);  // an exact multiple needs no extra move
   if (moves <= 0.0) return 0;
@@ -77,7 +102,21 @@ Plan ferry_initial_plan(const Scenario& s, const FerryTimeline& t) {
   Plan plan = hover_plan(s.slots(), alice);
   if (!t.fits()) return plan;
   const int arrive = t.first_transmit_slot();
-  for (int n = t.receive_slots; n < t.slots; ++n) {
+  if (s.max_accel_mps2) {  // the ramped trip (ramped_moves_m)
+    const std::vector<double> d = ramped_moves_m(s);
+    const Vec2 direction = d.empty() ? Vec2(0.0, 0.0) : Vec2((bob - alice).normalized());
+    double flown = 0.0;
+    for (int n = t.receive_slots; n < t.slots; ++n) {
+      const size_t k = n - t.receive_slots;  // the move into slot n
+      if (n >= arrive || k >= d.size()) {
+        plan.set_position(n, bob);
+      } else {
+        flown += d[k];
+        plan.set_position(n, alice + flown * direction);
+      }
+    }
+  }
+  for (int n = t.receive_slots; n < t.slots && !s.max_accel_mps2; ++n) {
     const int moves = n - (t.receive_slots - 1);  // moves made since leaving Alice
     plan.set_position(n, n >= arrive || t.trip_moves == 0
                              ? bob

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
 
 namespace uav_relay_planner {
@@ -70,8 +71,12 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
   std::vector<Plan> plans{initial_plan(scenario)};
   const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
+  // A start that breaks the acceleration limit (a polyline's corners) is left out: no stage
+  // repairs it. The straight line (constant velocity) and a hover always respect it.
   auto add = [&](std::optional<Plan> plan) {
-    if (plan && static_cast<int>(plans.size()) < count) plans.push_back(std::move(*plan));
+    if (!plan || static_cast<int>(plans.size()) >= count) return;
+    if (scenario.max_accel_mps2 && evaluate(scenario, *plan).violations.at("accel") > 0.0) return;
+    plans.push_back(std::move(*plan));
   };
   if (scenario.start || scenario.end) add(polyline_plan(scenario, {alice, bob}));
   if (!scenario.start && !scenario.end) {

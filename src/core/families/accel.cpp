@@ -1,0 +1,117 @@
+// Acceleration limit: |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 <= max_accel_mps2 over the flown
+// path, the fixed start and end included (a plan a real multirotor can follow). Off unless
+// max_accel_mps2 is set. A convex second-order constraint, enforced exactly (not linearised) in
+// the trajectory SCP and the joint NLP, so an accel-feasible current plan stays feasible there.
+#include "uav_relay_planner/families/family.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/model/input_error.h"
+#include "common.h"
+
+namespace uav_relay_planner {
+namespace {
+
+using families_detail::positive_part;
+
+// Half-width of the band each linear second-difference row is held in [km], times max(1, |bound|)
+// (the fixed endpoints' part, at most kMaxBandScale km here).
+constexpr double kBand_km = 1e-7;
+constexpr double kMaxBandScale = 10.0;
+
+class Accel final : public ConstraintFamily {
+ public:
+  const char* name() const override { return "accel"; }
+  const char* scale() const override { return "max_accel_mps2"; }
+  const char* measure_name() const override { return "worst_accel_mps2"; }
+
+  // (worst - A)+ / A; the measure is the worst second difference [m/s^2], reported with or
+  // without a limit.
+  double violation(const EvalContext& c, double* measure) const override {
+    const double dt2 = c.scenario.slot_s * c.scenario.slot_s;
+    double worst = 0.0;
+    for (size_t i = 1; i + 1 < c.path.size(); ++i)
+      worst = std::max(worst, (c.path[i + 1] - 2.0 * c.path[i] + c.path[i - 1]).norm() / dt2);
+    if (measure) *measure = worst;
+    if (!c.scenario.max_accel_mps2) return 0.0;
+    return positive_part(worst - *c.scenario.max_accel_mps2) / *c.scenario.max_accel_mps2;
+  }
+
+  RowPhase phase() const override { return RowPhase::kPositions; }
+
+  // Per interior point i of the path (start?, q[0..N-1], end?): a normalised second difference
+  // (ax, ay) in [-1, 1]^2 with s * a = p[i+1] - 2 p[i] + p[i-1] (linear rows; a fixed endpoint's
+  // coordinates go to the bound), s = A slot_s^2 in km, and ax^2 + ay^2 <= 1.
+  void add_rows(const RowContext& c) const override {
+    const Scenario& sc = c.scenario;
+    if (!c.positions || !sc.max_accel_mps2) return;
+    const int slots = c.positions->slots();
+    const double scale_km = *sc.max_accel_mps2 * sc.slot_s * sc.slot_s / kMetresPerUnit;
+    // Path points: -1 = fixed start, slots = fixed end, else a slot.
+    std::vector<int> points;
+    if (sc.start) points.push_back(-1);
+    for (int n = 0; n < slots; ++n) points.push_back(n);
+    if (sc.end) points.push_back(slots);
+    auto fixed = [&](int p) { return p < 0 ? *sc.start : *sc.end; };
+    auto where = [&](int p) { return p < 0 || p >= slots ? fixed(p) : c.current.position(p); };
+    if (points.size() < 3) return;
+    const int count = static_cast<int>(points.size()) - 2;
+    const int a = c.problem.add_variables("accel", 2 * count, -1.0, 1.0, 0.0);
+    c.problem.begin_constraints("accel");
+    for (int j = 0; j < count; ++j) {
+      const int prev = points[j], mid = points[j + 1], next = points[j + 2];
+      const Vec2 d0 = where(next) - 2.0 * where(mid) + where(prev);
+      for (int axis = 0; axis < 2; ++axis) {
+        const int v = a + 2 * j + axis;
+        c.problem.set_variable(v, -1.0, 1.0, std::clamp(d0[axis] / kMetresPerUnit / scale_km, -1.0, 1.0));
+        nlp::Row row;
+        double constant_km = 0.0;  // fixed endpoints' part, moved to the bound
+        const double weights[3] = {1.0, -2.0, 1.0};
+        const int at[3] = {prev, mid, next};
+        for (int k = 0; k < 3; ++k) {
+          if (at[k] < 0 || at[k] >= slots) {
+            constant_km += weights[k] * fixed(at[k])[axis] / kMetresPerUnit;
+          } else {
+            row.terms.push_back(nlp::linear(axis == 0 ? c.positions->x(at[k]) : c.positions->y(at[k]), weights[k]));
+          }
+        }
+        row.terms.push_back(nlp::linear(v, -scale_km));
+        // Ipopt relaxes every bound by 1e-8 relative, so an exact equality row would have crossed
+        // bounds: a band of kBand_km instead, paid for by the tighter norm row below.
+        const double band = kBand_km * std::max(1.0, std::abs(constant_km));
+        row.lower = -constant_km - band;
+        row.upper = -constant_km + band;
+        c.problem.add_row(std::move(row));
+      }
+      nlp::Row norm;
+      norm.terms.push_back(nlp::sq_dist(a + 2 * j, a + 2 * j + 1, 1.0, 0.0, 0.0));
+      const double shrink = std::max(0.0, 1.0 - 2.0 * std::sqrt(2.0) * kBand_km * kMaxBandScale / scale_km);
+      norm.upper = shrink * shrink;
+      c.problem.add_row(std::move(norm));
+    }
+  }
+
+  std::vector<ScenarioKey> keys() const override {
+    return {{"max_accel_mps2", &Scenario::max_accel_mps2, "acceleration limit [m/s^2], null = none"}};
+  }
+
+  void validate(const Scenario& s) const override {
+    if (!s.max_accel_mps2) return;
+    const double a = *s.max_accel_mps2;
+    if (!std::isfinite(a) || a <= 0.0)
+      throw InputError("max_accel_mps2: must be a finite number > 0 [m/s^2] or null for none (got " + format_number(a) +
+                       ")");
+  }
+};
+
+}  // namespace
+
+const ConstraintFamily& accel_family() {
+  static const Accel family;
+  return family;
+}
+
+}  // namespace uav_relay_planner
