@@ -7,9 +7,9 @@
 #include <thread>
 #include <vector>
 
-#include "uav_relay_planner/initial_plan.h"
+#include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/scenario_io.h"
+#include "uav_relay_planner/io/scenario_io.h"
 
 namespace urp = uav_relay_planner;
 
