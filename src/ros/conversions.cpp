@@ -6,6 +6,7 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/model/format.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -265,6 +266,8 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.feasible = e.feasible;
   m.max_violation = e.max_violation;
   m.no_fly_violation_m = e.no_fly_violation_m;
+  m.max_accel_mps2 = s.max_accel_mps2.value_or(0.0);
+  m.worst_accel_mps2 = e.measures.empty() ? 0.0 : e.measures[family_index("accel")];
   m.worst_constraint = e.max_violation > 0.0 ? e.violations.worst() : "";
   m.status = to_string(r.status);
   m.status_message = r.message;
@@ -319,6 +322,8 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   s.flight_area.reset();
   if (m.has_flight_area)
     s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
+  s.max_accel_mps2.reset();
+  if (m.max_accel_mps2 > 0.0) s.max_accel_mps2 = m.max_accel_mps2;
   return s;
 }
 
