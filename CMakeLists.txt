@@ -18,7 +18,7 @@ add_compile_options(-Wall -Wextra)
 # ROS: the core library and the CLI need none of these; the ROS targets below (messages, nodes,
 # the uav_relay_planner_ros library and the rostests) do.
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros
+  roscpp std_msgs geometry_msgs nav_msgs trajectory_msgs visualization_msgs tf2_msgs tf2_ros
   actionlib actionlib_msgs message_generation)
 
 find_package(Eigen3 REQUIRED)      # /usr/share/eigen3/cmake, target Eigen3::Eigen
@@ -36,7 +36,7 @@ list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 # ---------------------------------------------------------------------------------------------
 # ROS interfaces
 # ---------------------------------------------------------------------------------------------
-add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg RelayPlan.msg RelayState.msg)
+add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg PlanRequest.msg RelayPlan.msg RelayState.msg)
 add_service_files(DIRECTORY srv FILES PlanRelay.srv)
 add_action_files(DIRECTORY action FILES PlanRelay.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
@@ -47,8 +47,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES uav_relay_planner_core uav_relay_planner_ros
-  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros
-                 actionlib actionlib_msgs
+  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs trajectory_msgs visualization_msgs
+                 tf2_msgs tf2_ros actionlib actionlib_msgs
   DEPENDS EIGEN3
 )
 
@@ -68,19 +68,22 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(uav_relay_planner_core ${CORE_SOURCES})
 target_include_directories(uav_relay_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Third-party headers as system headers: their warnings are not ours.
-target_include_directories(uav_relay_planner_core SYSTEM PUBLIC
+# Third-party headers as system headers: their warnings are not ours. PRIVATE: no public header
+# includes Ipopt or OMPL, and Eigen's path reaches dependents through the Eigen3::Eigen target.
+target_include_directories(uav_relay_planner_core SYSTEM PRIVATE
     ${EIGEN3_INCLUDE_DIRS}
     ${IPOPT_INCLUDE_DIRS}
     ${UAV_RELAY_OMPL_INCLUDE_DIRS}
 )
 target_compile_options(uav_relay_planner_core PUBLIC ${IPOPT_CFLAGS_OTHER})
+find_package(Threads REQUIRED)  # multi-start runs its starts side by side
 target_link_libraries(uav_relay_planner_core
   PUBLIC
     Eigen3::Eigen
     yaml-cpp
     ${IPOPT_LINK_LIBRARIES}
     ${OMPL_LIBRARIES}
+    Threads::Threads
 )
 
 # ---------------------------------------------------------------------------------------------
@@ -93,7 +96,7 @@ add_executable(relay_campaign src/tools/relay_campaign.cpp)
 target_link_libraries(relay_campaign uav_relay_planner_core)
 list(APPEND UAV_RELAY_EXECUTABLES relay_campaign)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp")
   add_executable(relay_bench src/tools/relay_bench.cpp)
   target_link_libraries(relay_bench uav_relay_planner_core)
   list(APPEND UAV_RELAY_EXECUTABLES relay_bench)
@@ -102,11 +105,13 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
-add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp)
-target_include_directories(uav_relay_planner_ros PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${UAV_RELAY_MSG_INCLUDE_DIR}>)
-target_include_directories(uav_relay_planner_ros SYSTEM PUBLIC ${UAV_RELAY_ROS_INCLUDE_DIRS})
+# The ROS targets from here on (not the core library and the CLI above) see the ROS headers and
+# the generated message headers, which only exist in the devel space.
+include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
+#catkin_lint: ignore_once external_directory
+include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp)
+target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
 add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
@@ -184,7 +189,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
 foreach(_dir config launch)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir})
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_dir}")
     install(DIRECTORY ${_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   endif()
 endforeach()

@@ -59,8 +59,7 @@ TEST(ModeTable, ScenarioForModeFreesTheEndpointsExactlyWhereTheTableSaysSo) {
 TEST(ModeTable, InterfaceFilesListExactlyTheTablesModes) {
   const std::string expected = mode_names(" | ");
   const std::regex list("modes: ([a-z_]+(?: \\| [a-z_]+)*)");
-  for (const char* file : {"srv/PlanRelay.srv", "action/PlanRelay.action", "msg/RelayPlan.msg",
-                           "launch/planner.launch"}) {
+  for (const char* file : {"msg/RelayPlan.msg", "launch/planner.launch"}) {
     const std::string text = read_source(file);
     ASSERT_FALSE(text.empty()) << file << " not found";
     int lists = 0;
@@ -70,6 +69,16 @@ TEST(ModeTable, InterfaceFilesListExactlyTheTablesModes) {
     }
     EXPECT_EQ(lists, 1) << file << " must hold one mode list \"modes: " << expected << "\"";
   }
+  // PlanRequest.msg (the request of the service and the action goal) names each mode as a constant.
+  const std::string request = read_source("msg/PlanRequest.msg");
+  ASSERT_FALSE(request.empty()) << "msg/PlanRequest.msg not found";
+  const std::regex constant("\\nstring MODE_([A-Z_]+)=([a-z_]*)");
+  std::string constants;
+  for (auto it = std::sregex_iterator(request.begin(), request.end(), constant); it != std::sregex_iterator(); ++it) {
+    if ((*it)[1].str() == "DEFAULT") continue;
+    constants += (constants.empty() ? "" : " | ") + (*it)[2].str();
+  }
+  EXPECT_EQ(constants, expected) << "msg/PlanRequest.msg's MODE_* constants are stale";
   const std::string launch = read_source("launch/planner.launch");
   EXPECT_NE(launch.find("<arg name=\"mode\" default=\"" + to_string(default_plan_mode()) + "\"/>"),
             std::string::npos)

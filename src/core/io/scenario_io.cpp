@@ -1,6 +1,8 @@
 // YAML -> Scenario + PlannerOptions (scenario_io.h).
 #include "uav_relay_planner/io/scenario_io.h"
 
+#include "uav_relay_planner/families/registry.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -255,7 +257,7 @@ void require_scene(const YAML::Node& root) {
 }
 
 void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
-  if (!root.IsDefined() || root.IsNull()) require_scene(root);  // empty document
+  if (!root.IsDefined() || root.IsNull()) return;  // empty document: require_scene() names alice
   if (!root.IsMap()) fail("top level", "must be a mapping of scenario keys (got " + describe(root) + ")");
   std::map<std::string, Handler> h;
   h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
@@ -280,10 +282,21 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   h["no_fly_zones"] = [&](const YAML::Node& n) { s.no_fly_zones = read_zones(n); };
   h["flight_area"] = [&](const YAML::Node& n) { s.flight_area = read_flight_area(n); };
   h["clearance_m"] = [&](const YAML::Node& n) { s.clearance_m = read_double(n, "clearance_m"); };
+  // The constraint families' own keys (families/*.cpp): a number, or null for none.
+  for (const ConstraintFamily* family : families()) {
+    for (const ScenarioKey& key : family->keys()) {
+      h[key.name] = [&s, key](const YAML::Node& n) {
+        if (n.IsNull()) {
+          (s.*key.field).reset();
+        } else {
+          s.*key.field = read_double(n, key.name, "a number or null");
+        }
+      };
+    }
+  }
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);
-  require_scene(root);  // after the keys, so a misspelt or mistyped key is named first
 }
 
 YAML::Node parse(const std::string& text) {
@@ -316,6 +329,7 @@ void read_and_validate(const YAML::Node& root, Scenario& scenario, PlannerOption
   }
   validate_scene(s);  // where fixed endpoints lie is checked per mode by plan_relay()
   validate(o);
+  require_scene(root);  // last, so a misspelt, mistyped or out-of-range key is named first
   scenario = s;
   options = o;
 }
