@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -638,11 +639,25 @@ TEST(ScenarioIo, TaggedScalarsAreNotNumbers) {
 
 TEST(ScenarioIo, MultiDocumentFilesAreRefused) {
   const std::string msg = load_error("slot_s: 0.5\n---\nslot_s: 4\n");
-  EXPECT_NE(msg.find("top level: holds 2 YAML documents"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("top level: holds more than one YAML document"), std::string::npos) << msg;
   urp::Scenario s;
   urp::PlannerOptions o;
   EXPECT_NO_THROW(urp::load_scenario_string("---\n" + with_scene("slot_s: 0.5\n") + "...\n", s, o))
       << "one document with explicit markers is fine";
+}
+
+// fuzz_scenario_yaml found that yaml-cpp's LoadAll never returns on a stray top-level ',': the
+// loader must answer with an error naming the byte, and quickly.
+TEST(ScenarioIo, AStrayFlowIndicatorIsMalformedNotAHang) {
+  for (const std::string yaml : {",", ", 0]\neves: [[1000, 100, 0]]\nhorizon_s: 2001\nslot_s: 0.1\n",
+                                 "slot_s: 0.5\n,\n"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string msg = load_error(yaml);
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_NE(msg.find("malformed YAML"), std::string::npos) << "for " << yaml << ": " << msg;
+    EXPECT_LT(elapsed_s, 5.0) << "the loader took " << elapsed_s << " s on " << yaml;
+  }
 }
 
 // --set errors are about the command line, not the file: no "paper.yaml:" prefix.

@@ -3,6 +3,7 @@
 
 #include "uav_relay_planner/families/registry.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -299,13 +300,52 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   read_mapping(root, "", h);
 }
 
+// Walks the event stream only to count documents. yaml-cpp 0.7's LoadAll never returns on some
+// malformed input (a stray ',' at the top level yields one null document after another at the
+// same mark, found by fuzz_scenario_yaml), so the count stops at two and a document that starts
+// where the previous one did is reported as malformed instead of looping.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int last_start = -1;
+  bool stalled = false;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    stalled = documents > 0 && mark.pos == last_start;
+    last_start = mark.pos;
+    ++documents;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+void require_one_document(const std::string& text) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentCounter counter;
+  while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
+  }
+  if (counter.stalled)
+    throw InputError("malformed YAML at byte " + std::to_string(counter.last_start) +
+                     ": the parser makes no progress there (a stray ',', ']' or '}' outside a "
+                     "[...] or {...} list?)");
+  if (counter.documents > 1)
+    fail("top level",
+         "holds more than one YAML document (--- separators); a scenario is exactly one document");
+}
+
 YAML::Node parse(const std::string& text) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      fail("top level", "holds " + std::to_string(documents.size()) +
-                            " YAML documents (--- separators); a scenario is exactly one document");
-    return documents.empty() ? YAML::Node() : documents.front();
+    require_one_document(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << "malformed YAML";
