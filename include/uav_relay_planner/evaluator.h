@@ -40,6 +40,13 @@ struct Evaluation {
   double secrecy_rate_bits_per_hz = 0.0;  // Rs = sum_n (R_b - max_k R_e,k)
   double avg_secrecy_rate_bps_hz = 0.0;   // Rs / N
   double secrecy_bits = 0.0;               // avg * bandwidth * T, 0 without bandwidth
+  // The guarantee over the eves' uncertainty disks: in every slot each eve at its disk point
+  // nearest the UAV (eve_disk.h). It holds for any eves in the disks, even moving ones, and equals
+  // the nominal values above, number for number, when every radius is 0.
+  std::vector<std::vector<double>> rate_eve_guaranteed_each;  // [k][n] worst-case R_e,k[n]
+  std::vector<double> rate_eve_guaranteed;                    // max_k of those
+  double guaranteed_secrecy_rate_bits_per_hz = 0.0;           // sum_n (R_b - max_k worst R_e,k)
+  double avg_guaranteed_secrecy_rate_bps_hz = 0.0;            // the same / N
   Violations violations;
   // Physical measures of the families that define one (ConstraintFamily::measure_name()), in
   // registry order, 0 where none: e.g. the deepest no-fly incursion [m].
@@ -48,6 +55,10 @@ struct Evaluation {
   double max_violation = 0.0;
   bool feasible = false;
 };
+
+// The secrecy rate sum of a plan with the eves fixed at `eve_positions` (one per scenario eve):
+// what an eve that stays at one point sees. Used for the fixed-position worst case and Monte Carlo.
+double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::vector<Vec3>& eve_positions);
 
 // Throws InputError if the plan's shape does not match the scenario or holds non-finite values.
 Evaluation evaluate(const Scenario& scenario, const Plan& plan);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "uav_relay_planner/model/eve_disk.h"
 #include "uav_relay_planner/model/channel.h"
 
 namespace uav_relay_planner {
@@ -53,6 +54,22 @@ std::vector<Vec2> flown_path(const Scenario& scenario, const Plan& plan) {
   return path;
 }
 
+double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::vector<Vec3>& eve_positions) {
+  const double g0 = scenario.ref_snr();
+  const GroundLink bob(scenario.bob, scenario.altitude_m);
+  std::vector<GroundLink> eves;
+  for (const Vec3& e : eve_positions) eves.emplace_back(e, scenario.altitude_m);
+  double total = 0.0;
+  for (int n = 0; n < plan.slots(); ++n) {
+    const Vec2 q = plan.position(n);
+    const double pr = std::max(0.0, plan.relay_power_w[n]);
+    double worst_eve = 0.0;
+    for (const GroundLink& eve : eves) worst_eve = std::max(worst_eve, link_rate(pr, g0, eve.distance_sq_m2(q)));
+    total += link_rate(pr, g0, bob.distance_sq_m2(q)) - worst_eve;
+  }
+  return total;
+}
+
 Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   check_shape(scenario, plan);
   const int slots = scenario.slots();
@@ -65,6 +82,10 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   ev.rate_bob.assign(slots, 0.0);
   ev.rate_eve.assign(slots, 0.0);
   ev.rate_eve_each.assign(scenario.eves.size(), std::vector<double>(slots, 0.0));
+  ev.rate_eve_guaranteed.assign(slots, 0.0);
+  ev.rate_eve_guaranteed_each.assign(scenario.eves.size(), std::vector<double>(slots, 0.0));
+  std::vector<EveDisk> disks;
+  for (size_t k = 0; k < scenario.eves.size(); ++k) disks.emplace_back(scenario, k);
   // Negative powers are reported as violations; rates use the clipped value so logs stay defined.
   for (int n = 0; n < slots; ++n) {
     const Vec2 q = plan.position(n);
@@ -72,22 +93,28 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
     const double pr = std::max(0.0, plan.relay_power_w[n]);
     ev.rate_relay[n] = link_rate(ps, g0, alice.distance_sq_m2(q));
     ev.rate_bob[n] = link_rate(pr, g0, bob.distance_sq_m2(q));
-    double worst_eve = 0.0;
+    double worst_eve = 0.0, guaranteed_eve = 0.0;
     for (size_t k = 0; k < scenario.eves.size(); ++k) {
       const GroundLink eve(scenario.eves[k], scenario.altitude_m);
       ev.rate_eve_each[k][n] = link_rate(pr, g0, eve.distance_sq_m2(q));
       worst_eve = std::max(worst_eve, ev.rate_eve_each[k][n]);
+      ev.rate_eve_guaranteed_each[k][n] = link_rate(pr, g0, disks[k].worst_distance_sq_m2(q));
+      guaranteed_eve = std::max(guaranteed_eve, ev.rate_eve_guaranteed_each[k][n]);
     }
     ev.rate_eve[n] = worst_eve;
+    ev.rate_eve_guaranteed[n] = guaranteed_eve;
     ev.secrecy_rate_bits_per_hz += ev.rate_bob[n] - worst_eve;
+    ev.guaranteed_secrecy_rate_bits_per_hz += ev.rate_bob[n] - guaranteed_eve;
   }
+  ev.avg_guaranteed_secrecy_rate_bps_hz = ev.guaranteed_secrecy_rate_bits_per_hz / slots;
   ev.avg_secrecy_rate_bps_hz = ev.secrecy_rate_bits_per_hz / slots;
   if (scenario.bandwidth_hz)
     ev.secrecy_bits = ev.avg_secrecy_rate_bps_hz * *scenario.bandwidth_hz * scenario.horizon_s;
 
   // Every family judges the plan; see families/.
   const std::vector<Vec2> path = flown_path(scenario, plan);
-  const EvalContext context{scenario, plan, ev.rate_relay, ev.rate_bob, ev.rate_eve_each, path};
+  // Eve's causality at the worst case of each disk (= rate_eve_each when every radius is 0).
+  const EvalContext context{scenario, plan, ev.rate_relay, ev.rate_bob, ev.rate_eve_guaranteed_each, path};
   const auto& list = families();
   ev.measures.assign(list.size(), 0.0);
   for (size_t i = 0; i < list.size(); ++i) ev.violations[i] = list[i]->violation(context, &ev.measures[i]);

@@ -1,5 +1,8 @@
 #include "uav_relay_planner/planner.h"
 
+#include <cstdio>
+
+#include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/modes/mode_table.h"
 #include "uav_relay_planner/modes/multi_start.h"
 #include "uav_relay_planner/search/run_clock.h"
@@ -10,6 +13,48 @@ namespace uav_relay_planner {
 Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode) {
   return mode_info(mode).ignores_endpoints ? free_endpoints(scenario) : scenario;
 }
+
+namespace {
+
+// One run of the mode on the scenario as given (its own starting plans).
+SolveResult plan_mode(const Scenario& scenario, const PlannerOptions& options, const ModeInfo& info,
+                      const ProgressCallback& progress, const RunClock& clock) {
+  return info.takes_initial_plan() ? plan_from_starts(scenario, options, info.improve, progress, clock)
+                                   : info.plan(scenario, options, progress);
+}
+
+// The scenario with every eve exactly at its estimate.
+Scenario nominal_scenario(const Scenario& scenario) {
+  Scenario nominal = scenario;
+  nominal.eve_uncertainty_m.clear();
+  return nominal;
+}
+
+// Robust planning (some eve has an uncertainty disk): the mode's own starting plans, planned on
+// the disks (every subproblem maximises the guaranteed rate: one worst-case term per eve and
+// slot, no sampling of the disks), and the nominal plan (the eves at their estimates) judged on
+// the disks. As in mode best, the better feasible candidate is kept, so the robust plan never
+// guarantees less than the nominal plan.
+SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, const ModeInfo& info,
+                        const ProgressCallback& progress, const RunClock& clock) {
+  SolveResult robust = plan_mode(scenario, options, info, progress, clock);
+  if (clock.should_stop()) return robust;
+  SolveResult nominal = plan_mode(nominal_scenario(scenario), clock.remaining(options), info, progress, clock);
+  if (nominal.plan.slots() == scenario.slots()) nominal.evaluation = evaluate(scenario, nominal.plan);
+  const bool nominal_better =
+      nominal.success() && (!robust.success() || nominal.evaluation.guaranteed_secrecy_rate_bits_per_hz >
+                                                     robust.evaluation.guaranteed_secrecy_rate_bits_per_hz);
+  char note[200];
+  std::snprintf(note, sizeof note, "; robust: %s kept (guarantees: robust %.6g, nominal plan %.6g bps/Hz)",
+                nominal_better ? "the nominal plan" : "the robust plan", robust.evaluation.avg_guaranteed_secrecy_rate_bps_hz,
+                nominal.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  SolveResult& best = nominal_better ? nominal : robust;
+  best.ipopt_iterations = robust.ipopt_iterations + nominal.ipopt_iterations;
+  best.message += note;
+  return best;
+}
+
+}  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
@@ -23,8 +68,9 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   validate(options);
   const RunClock clock(options);
   const ModeInfo& info = mode_info(mode);
-  SolveResult result = info.takes_initial_plan() ? plan_from_starts(scenario, options, info.improve, progress, clock)
-                                                 : info.plan(scenario, options, progress);
+  const bool robust = scenario.has_eve_uncertainty() && !info.ignores_endpoints;  // not static / ferry
+  SolveResult result = robust ? plan_robust(scenario, options, info, progress, clock)
+                              : plan_mode(scenario, options, info, progress, clock);
   result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
   return result;
 }

@@ -1,12 +1,16 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
 //   relay_plan --config FILE.yaml [--out DIR] [--mode MODE] [--set key=value ...] [--quiet]
-//   (relay_plan --help lists the modes, from the mode table)
 //              [--resume OLD_OUT_DIR --at T_S]
+//   (relay_plan --help lists the modes, from the mode table)
+//   relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set key=value ...]
 //
 // Exit codes: 0 = feasible plan, 1 = no feasible plan / solver trouble (outputs still written),
 // 2 = bad input or usage, 3 = unexpected error (e.g. outputs could not be written),
 // 130 = interrupted by SIGINT (128 + 2, as a shell reports it; outputs untouched).
+#include <cerrno>
+#include <signal.h>
+
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -17,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/families/registry.h"
 #include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
@@ -24,6 +29,7 @@
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/replan/splice.h"
+#include "uav_relay_planner/robust_report.h"
 
 namespace urp = uav_relay_planner;
 
@@ -45,9 +51,13 @@ std::string usage() {
   return "usage: relay_plan --config FILE.yaml [--out DIR] [--mode " + urp::mode_names("|") + "]\n"
          "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
          "                  [--resume OLD_OUT_DIR --at T_S]\n"
+         "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
          "       relay_plan --list-modes\n"
          "\n"
-         "Plans the UAV relay's trajectory and power for maximum secrecy rate.\n"
+         "Plans the UAV relay's trajectory and power for maximum secrecy rate. With --evaluate it plans\n"
+         "nothing: it re-evaluates PLAN_DIR/plan.csv against the scenario of FILE.yaml (other eves,\n"
+         "uncertainty disks, zones) and prints the nominal and guaranteed rates, the worst case for\n"
+         "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
          "\n"
          "  --config FILE   scenario YAML (see config/paper.yaml)\n"
          "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
@@ -63,6 +73,9 @@ std::string usage() {
          "                  before --at T_S seconds are kept, the rest is planned on --config from\n"
          "                  the state there; the outputs hold the whole mission\n"
          "  --at T_S        the splice time [s] (with --resume)\n"
+         "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
+         "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
+         "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
          "  --list-modes    print the mode table (Markdown, as in the README) and exit\n"
          "  -h, --help      this help\n"
          "\n"
@@ -80,12 +93,24 @@ struct Args {
   bool out_given = false;
   std::string resume;  // old output directory, empty = a fresh plan
   std::string at;      // splice time [s], as given
+  std::string evaluate;  // plan directory to re-evaluate; empty = plan
+  urp::RobustReportOptions report;
 };
 
 // One line and a pointer to --help: the whole usage text would bury the message.
 [[noreturn]] void usage_error(const std::string& msg) {
   std::cerr << "relay_plan: " << msg << " (see relay_plan --help)\n";
   std::exit(2);
+}
+
+long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+    usage_error(option + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got '" +
+                text + "')");
+  return v;
 }
 
 Args parse_args(int argc, char** argv) {
@@ -129,6 +154,13 @@ Args parse_args(int argc, char** argv) {
       if (a.resume.empty()) usage_error("--resume needs a non-empty directory");
     } else if (arg == "--at") {
       a.at = take();
+    } else if (arg == "--evaluate") {
+      a.evaluate = take();
+      if (a.evaluate.empty()) usage_error("--evaluate needs a plan directory");
+    } else if (arg == "--samples") {
+      a.report.monte_carlo_samples = static_cast<int>(parse_integer("--samples", take(), 1, 10000000));
+    } else if (arg == "--seed") {
+      a.report.seed = static_cast<unsigned>(parse_integer("--seed", take(), 0, 4294967295LL));
     } else if (arg == "--quiet" && !has_inline) {
       a.quiet = true;
     } else if (arg == "--save-iterates" && !has_inline) {
@@ -141,6 +173,7 @@ Args parse_args(int argc, char** argv) {
   if (a.out_given && a.out.empty()) usage_error("--out needs a non-empty directory");
   if (!a.resume.empty() && a.at.empty()) usage_error("--resume needs --at T_S");
   if (a.resume.empty() && !a.at.empty()) usage_error("--at needs --resume OLD_OUT_DIR");
+  if (!a.resume.empty() && !a.evaluate.empty()) usage_error("--resume and --evaluate do not go together");
   return a;
 }
 
@@ -174,6 +207,10 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
               << (r.history.front().feasible ? "feasible" : "infeasible") << ")";
   }
   std::cout << "\n";
+  if (s.has_eve_uncertainty()) {
+    std::cout << "guaranteed secrecy rate: " << fmt("%.6f", e.avg_guaranteed_secrecy_rate_bps_hz)
+              << " bps/Hz (each eve at its disk point nearest the UAV, every slot)\n";
+  }
   std::cout << "secrecy rate sum: " << fmt("%.6f", e.secrecy_rate_bits_per_hz) << " bits/Hz";
   if (s.bandwidth_hz) std::cout << "   secrecy bits: " << fmt("%.6g", e.secrecy_bits) << " (" << fmt("%.6g", *s.bandwidth_hz) << " Hz)";
   std::cout << "\n";
@@ -193,7 +230,12 @@ urp::ReplanResult resume(const Args& args, const urp::Scenario& scenario, const 
   if (args.at.empty() || end != args.at.c_str() + args.at.size())
     throw urp::InputError("--at: must be a number of seconds (got '" + args.at + "')");
   const std::string path = (std::filesystem::path(args.resume) / "plan.csv").string();
-  const urp::Plan old = urp::read_plan_csv(path, scenario.slot_s, "--resume");
+  urp::Plan old;
+  try {
+    old = urp::read_plan_csv_file(path, scenario.slot_s);
+  } catch (const urp::InputError& e) {
+    throw urp::InputError(std::string("--resume: ") + e.what());
+  }
   if (old.slots() != scenario.slots())
     throw urp::InputError("--resume: " + path + " has " + std::to_string(old.slots()) +
                           " slots, but --config plans N = " + std::to_string(scenario.slots()) +
@@ -208,11 +250,60 @@ urp::JsonFields resume_summary(const urp::Scenario& scenario, const urp::ReplanR
           {"resumed_at_s", num(r.kept_slots * scenario.slot_s)},
           {"replan_candidate", "\"" + r.chosen + "\""},
           {"old_plan_avg_secrecy_rate_bps_hz", num(r.old_plan.avg_secrecy_rate_bps_hz)},
+          {"old_plan_avg_guaranteed_secrecy_rate_bps_hz", num(r.old_plan.avg_guaranteed_secrecy_rate_bps_hz)},
           {"old_plan_feasible", r.old_plan.feasible ? "true" : "false"}};
 }
 
+std::string xy(const urp::Vec3& p) { return "(" + fmt("%.2f", p.x()) + ", " + fmt("%.2f", p.y()) + ")"; }
+
+// --evaluate: the plan in PLAN_DIR/plan.csv judged against the given scenario.
+int run_evaluate(const Args& args) {
+  urp::Scenario s;
+  urp::PlannerOptions options;
+  urp::Plan plan;
+  urp::Evaluation e;
+  try {
+    urp::load_scenario_file(args.config, s, options, args.overrides);
+    plan = urp::read_plan_csv_file((std::filesystem::path(args.evaluate) / "plan.csv").string());
+    e = urp::evaluate(s, plan);  // InputError when the plan's N does not match the scenario's
+  } catch (const urp::InputError& err) {
+    std::cerr << "relay_plan: error: " << err.what() << "\n";
+    return 2;
+  }
+  const urp::FixedWorstCase fixed = urp::fixed_position_worst_case(s, plan, args.report);
+  const urp::MonteCarloSummary mc = urp::monte_carlo_secrecy(s, plan, args.report);
+  std::cout << "plan: " << args.evaluate << "/plan.csv   N: " << s.slots() << "   eves: " << s.eves.size() << "\n";
+  for (size_t k = 0; k < s.eves.size(); ++k)
+    std::cout << "eve " << k << ": estimate " << xy(s.eves[k]) << ", uncertainty radius " << fmt("%.6g", s.eve_radius_m(k))
+              << " m\n";
+  std::cout << "nominal secrecy rate: " << fmt("%.6f", e.avg_secrecy_rate_bps_hz) << " bps/Hz (eves at their estimates)\n";
+  std::cout << "guaranteed secrecy rate: " << fmt("%.6f", e.avg_guaranteed_secrecy_rate_bps_hz)
+            << " bps/Hz (every slot, each eve at its disk point nearest the UAV)\n";
+  std::cout << "fixed-position worst case: " << fmt("%.6f", fixed.avg_secrecy_rate_bps_hz) << " bps/Hz with eves at";
+  for (const urp::Vec3& p : fixed.eve_positions) std::cout << " " << xy(p);
+  std::cout << " (" << fixed.evaluations << " evaluations)\n";
+  std::cout << "monte carlo: " << mc.samples << " samples, seed " << mc.seed << ": mean " << fmt("%.6f", mc.mean_bps_hz)
+            << ", p5 " << fmt("%.6f", mc.p5_bps_hz) << ", p50 " << fmt("%.6f", mc.p50_bps_hz) << ", min "
+            << fmt("%.6f", mc.min_bps_hz) << ", max " << fmt("%.6f", mc.max_bps_hz) << " bps/Hz\n";
+  const urp::Violations& v = e.violations;
+  std::cout << "feasible: " << yes_no(e.feasible) << "   max violation: " << fmt("%.3g", e.max_violation)
+            << " (tolerance " << fmt("%.0e", urp::kFeasibilityTolerance) << ")\n";
+  for (size_t i = 0; i < v.size(); ++i) std::cout << "  " << urp::families()[i]->name() << ": " << fmt("%.3g", v[i]) << "\n";
+  return e.feasible ? 0 : 1;
+}
+
+// From the start, so a Ctrl-C while the scenario loads is honoured too. A SIGINT ignored on entry
+// (a background job of a non-interactive shell) stays ignored, as is the convention.
+void install_sigint_handler() {
+  struct sigaction old {};
+  if (::sigaction(SIGINT, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) return;
+  std::signal(SIGINT, on_sigint);
+}
+
 int run(int argc, char** argv) {
+  install_sigint_handler();
   const Args args = parse_args(argc, argv);
+  if (!args.evaluate.empty()) return run_evaluate(args);
 
   urp::Scenario scenario;
   urp::PlannerOptions options;
@@ -236,7 +327,7 @@ int run(int argc, char** argv) {
     return 2;
   }
 
-  std::signal(SIGINT, on_sigint);
+  if (g_interrupted) return kExitInterrupted;  // Ctrl-C while loading
   options.stop_requested = [] { return g_interrupted != 0; };
   urp::ProgressCallback progress = [&](const urp::IterateRecord& rec) {
     if (!args.quiet) {

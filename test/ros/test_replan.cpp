@@ -1,8 +1,9 @@
 // rostest client for replanning on planner_node (replan.test): the paper mission replayed half
 // way, then Eve moves 300 m toward the remaining path. Claims, checked on the published messages
-// with the core's evaluator: the new plan starts within one slot's move of the UAV at the splice,
-// the whole mission (flown part + new plan) satisfies every constraint across the splice, and its
-// secrecy against the new Eve is at least that of keeping the old plan.
+// with the core's evaluator: the new plan starts within one slot's move of the UAV (relay_sim's
+// state) at the splice, relay_sim flies the new plan after valid_from_s, the whole mission (flown
+// part + new plan) satisfies every constraint across the splice, and its secrecy against the new
+// Eve is at least that of keeping the old plan.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -20,6 +21,7 @@
 #include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/ros/conversions.h"
+#include "uav_relay_planner/ros/replay.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -44,13 +46,14 @@ bool is_replan(const urp::RelayPlan& p) { return p.status_message.find("resumed 
 
 urp::PlanRelay::Response plan_paper() {
   ros::NodeHandle nh;
-  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan");
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
   EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
   urp::PlanRelay srv;
-  srv.request.alice = rb::to_point(0, 0, 0);
-  srv.request.bob = rb::to_point(2000, 0, 0);
-  srv.request.eves = {rb::to_point(1000, 100, 0)};
-  srv.request.mode = "ao";  // a replan in the running plan's mode: AO takes well under the lead time
+  urp::PlanRequest& req = srv.request.request;
+  req.alice = rb::to_point(0, 0, 0);
+  req.bob = rb::to_point(2000, 0, 0);
+  req.eves = {rb::to_point(1000, 100, 0)};
+  req.mode = urp::PlanRequest::MODE_AO;  // a replan in the running plan's mode: AO takes well under the lead time
   EXPECT_TRUE(client.call(srv));
   return srv.response;
 }
@@ -105,14 +108,14 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
 
   // A bad estimate first: ignored, the node lives on.
   urp::EveEstimates bad;
-  bad.positions = {rb::to_point(std::nan(""), 0, 0)};
+  bad.eves = {rb::to_point(std::nan(""), 0, 0)};
   eves_pub.publish(bad);
   ros::WallDuration(0.2).sleep();
 
   const int half = static_cast<int>(old.positions.size()) / 2;
   urp::EveEstimates estimate;
   estimate.header.stamp = ros::Time::now();
-  estimate.positions = {moved_toward(old.eves[0], old, half, 300.0)};
+  estimate.eves = {moved_toward(old.eves[0], old, half, 300.0)};
   eves_pub.publish(estimate);
 
   std::optional<urp::RelayPlan> replanned;
@@ -128,7 +131,7 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   // The message's own scenario has the new Eve; re-evaluate both plans on it.
   const urp::Scenario mission = rb::scenario_from_msg(fresh);
   ASSERT_EQ(mission.eves.size(), 1u);
-  EXPECT_NEAR(mission.eves[0].x(), estimate.positions[0].x, 1e-9);
+  EXPECT_NEAR(mission.eves[0].x(), estimate.eves[0].x, 1e-9);
   const urp::Plan whole = rb::plan_from_msg(fresh), kept_old = rb::plan_from_msg(old);
   ASSERT_EQ(whole.slots(), kept_old.slots());
   int kept = 0;  // slots equal to the old plan's, from the start
@@ -139,15 +142,41 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   ASSERT_GT(kept, 0);
   ASSERT_LT(kept, whole.slots());
   const urp::Evaluation ev = urp::evaluate(mission, whole), ev_old = urp::evaluate(mission, kept_old);
-  const double first_move_m = (whole.position(kept) - kept_old.position(kept - 1)).norm();
-  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept (splice at %.1f s); first move "
-              "%.3f m (V = %.1f m); against the new Eve: old plan kept %.6f bps/Hz (%s), replanned %.6f bps/Hz "
-              "(%s, max violation %.2e)\n",
-              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, kept * mission.slot_s,
-              first_move_m, mission.step_m(), ev_old.avg_secrecy_rate_bps_hz, ev_old.feasible ? "feasible" : "infeasible",
-              ev.avg_secrecy_rate_bps_hz, ev.feasible ? "feasible" : "infeasible", ev.max_violation);
+  // The switch time is where both plans pass the last kept slot's waypoint.
+  EXPECT_NEAR(fresh.valid_from_s, rb::slot_time(fresh, kept - 1), 1e-9) << "valid_from_s is not at the splice";
+
+  // relay_sim: the UAV at the splice (its state nearest valid_from_s), and a state one slot later
+  // that must lie on the new plan.
+  const double switch_s = fresh.valid_from_s;
+  std::optional<urp::RelayState> at_splice, after;
+  while (!after && ros::WallTime::now() < deadline) {
+    for (const auto& st : states.get()) {
+      if (st.plan_stamp != old.header.stamp) continue;
+      if (!at_splice || std::abs(st.t_s - switch_s) < std::abs(at_splice->t_s - switch_s)) at_splice = st;
+      if (st.t_s >= switch_s + mission.slot_s && !after) after = st;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(at_splice && after) << "relay_sim sent no state around the splice";
+  const urp::Vec2 uav(at_splice->position.x, at_splice->position.y);
+  const double state_gap_s = std::abs(at_splice->t_s - switch_s);
+  const double start_distance_m = (whole.position(kept) - uav).norm();
+  auto off_m = [&](const urp::RelayPlan& p, const urp::RelayState& st) {
+    const geometry_msgs::Point q = rb::position_at(p, st.t_s);
+    return std::hypot(q.x - st.position.x, q.y - st.position.y);
+  };
+  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept, relay_sim switches at %.1f s; new plan "
+              "start %.3f m from the UAV at the splice (relay_sim state %.3f s off it; one slot's move V = %.1f m); "
+              "at t = %.2f s the UAV is %.3g m off the new plan, %.3f m off the old; whole mission: worst violation "
+              "%.2e (%s); against the new Eve: keeping the old plan %.6f bps/Hz (%s), replanned %.6f bps/Hz\n",
+              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, switch_s, start_distance_m,
+              state_gap_s, mission.step_m(), after->t_s, off_m(fresh, *after), off_m(old, *after), ev.max_violation,
+              ev.feasible ? "feasible" : "infeasible", ev_old.avg_secrecy_rate_bps_hz,
+              ev_old.feasible ? "feasible" : "infeasible", ev.avg_secrecy_rate_bps_hz);
   EXPECT_NEAR(kept * mission.slot_s, 50.0, 5.0) << "the splice is not near half time";
-  EXPECT_LE(first_move_m, mission.step_m() * (1.0 + 1e-6)) << "the new plan jumps away from the UAV";
+  EXPECT_LE(start_distance_m, mission.step_m() * (1.0 + 1e-6) + state_gap_s * mission.max_speed_mps)
+      << "the new plan jumps away from the UAV";
+  EXPECT_LT(off_m(fresh, *after), 1e-6) << "relay_sim did not switch to the new plan after valid_from_s";
   EXPECT_TRUE(ev.feasible) << "whole mission violates " << ev.violations.worst() << " by " << ev.max_violation;
   EXPECT_TRUE(fresh.feasible);
   EXPECT_GE(ev.secrecy_rate_bits_per_hz, ev_old.secrecy_rate_bits_per_hz - 1e-9);

@@ -294,7 +294,7 @@ TEST(InitialState, BadStatesAreRefusedNamingTheField) {
 }
 
 // relay_plan --resume reads the old plan back from its plan.csv: every digit survives, and a file
-// that is not one, or was made with another slot_s, is refused naming the field and the line.
+// that is not one, or was made with another slot_s, is refused naming the file and the line.
 TEST(PlanCsv, RoundTripsAndRefusesBadFilesNamingTheLine) {
   PlannerOptions options;
   const Scenario s = paper(options, {"slot_s=4.0"});
@@ -303,32 +303,29 @@ TEST(PlanCsv, RoundTripsAndRefusesBadFilesNamingTheLine) {
   r.plan.x_m[3] = 1.0 / 3.0;
   r.evaluation = evaluate(s, r.plan);
   const std::string text = format_plan_csv(s, r);
-  const Plan back = parse_plan_csv(text, s.slot_s, "--resume", "plan.csv");
+  const Plan back = parse_plan_csv(text, "plan.csv", s.slot_s);
   EXPECT_EQ(back.x_m, r.plan.x_m);
   EXPECT_EQ(back.y_m, r.plan.y_m);
   EXPECT_EQ(back.source_power_w, r.plan.source_power_w);
   EXPECT_EQ(back.relay_power_w, r.plan.relay_power_w);
   auto refused = [&](const std::string& bad, double slot_s, const std::string& says) {
     try {
-      parse_plan_csv(bad, slot_s, "--resume", "plan.csv");
+      parse_plan_csv(bad, "plan.csv", slot_s);
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("--resume: plan.csv line ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("plan.csv", 0), 0u) << e.what();
       EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
       return;
     }
     ADD_FAILURE() << "accepted: " << says;
   };
-  std::string swapped = text;
-  swapped.replace(swapped.find("\n2,"), 3, "\n7,");
-  refused(swapped, s.slot_s, "n must be 2");
-  refused(text, 2.0, "another slot_s");
-  refused("n,t_s,x\n", s.slot_s, "header");
+  refused(text, 2.0, "line 2, t_s: 2 is not slot 1's midpoint 1 for slot_s 2 (the plan was made with another slot_s)");
+  refused("n,t_s,x\n", s.slot_s, "header lacks the column x_m");
   std::string nan_row = text;  // slot 1's x_m (third field) -> nan
   const size_t x_at = nan_row.find(',', nan_row.find(',', nan_row.find('\n') + 1) + 1) + 1;
   nan_row.replace(x_at, nan_row.find(',', x_at) - x_at, "nan");
-  refused(nan_row, s.slot_s, "x_m must be a finite number");
-  refused(text.substr(0, text.find('\n') + 1), s.slot_s, "no slots");
-  EXPECT_THROW(read_plan_csv("/nonexistent/plan.csv", s.slot_s, "--resume"), InputError);
+  refused(nan_row, s.slot_s, "line 2, x_m: must be a finite number");
+  refused(text.substr(0, text.find('\n') + 1), s.slot_s, "no slot rows");
+  EXPECT_THROW(read_plan_csv_file("/nonexistent/plan.csv", s.slot_s), InputError);
 }
 
 }  // namespace

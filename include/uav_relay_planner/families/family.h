@@ -32,7 +32,7 @@ struct EvalContext {
   const Plan& plan;
   const std::vector<double>& rate_relay;                // R_r[n]
   const std::vector<double>& rate_bob;                  // R_b[n]
-  const std::vector<std::vector<double>>& rate_eve_each;  // [k][n]
+  const std::vector<std::vector<double>>& rate_eve_each;  // [k][n], each eve at its disk's worst case
   const std::vector<Vec2>& path;                        // flown_path(): fixed start, slots, fixed end
 };
 

@@ -1,4 +1,5 @@
-// Reading a plan.csv (output_io.h writes it) back into a Plan: the old plan of a resumed mission.
+// Reading a plan back from the plan.csv that write_outputs() wrote (output_io.h), to re-evaluate it
+// or to resume it (relay_plan --resume).
 #pragma once
 
 #include <string>
@@ -7,10 +8,11 @@
 
 namespace uav_relay_planner {
 
-// Parses format_plan_csv's output: its header, then rows n = 1, 2, ... with t_s = (n - 0.5) *
-// slot_s and finite positions and powers. Throws InputError "<field>: <where> line L: <rule>".
-Plan parse_plan_csv(const std::string& text, double slot_s, const std::string& field, const std::string& where);
-// The same from a file; a missing or unreadable file is an InputError too.
-Plan read_plan_csv(const std::string& path, double slot_s, const std::string& field);
+// Needs the columns x_m, y_m, source_power_w and relay_power_w (any order, others ignored) and one
+// row per slot. With slot_s > 0 and a t_s column, each row's t_s must be its slot's midpoint
+// (n - 0.5) * slot_s: a plan made with another slot_s is refused. Throws InputError naming the file,
+// the line and the column on any malformed entry.
+Plan read_plan_csv_file(const std::string& path, double slot_s = 0.0);
+Plan parse_plan_csv(const std::string& text, const std::string& name = "plan.csv", double slot_s = 0.0);
 
 }  // namespace uav_relay_planner

@@ -5,7 +5,9 @@
 // Every other key is optional and keeps the Scenario / PlannerOptions default (the paper's
 // Sec. V settings), except start and end: an omitted endpoint is free, like null:
 //   alice, bob: [x, y, z]            ground nodes [m]  (required)
-//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]  (required)
+//   eves: [[x, y, z], ...]           1..kMaxEves eavesdroppers [m]  (required); an entry may instead
+//         be {position: [x, y, z], uncertainty_radius_m: r}: the eve is anywhere in the horizontal
+//         disk of radius r >= 0 around position, at its height
 //   altitude_m, horizon_s, slot_s, max_speed_mps
 //   start, end: [x, y] or null       UAV initial / final point [m]; null or omitted = free
 //   source_power_dbm, relay_power_dbm, ref_snr_db
@@ -14,6 +16,8 @@
 //                                    vertical cylinders / convex prisms, at most kMaxNoFlyZones
 //   flight_area: {min_x, max_x, min_y, max_y} or null   rectangle the UAV stays in [m]
 //   clearance_m                      margin kept from every zone [m]
+//   max_accel_mps2: number or null   acceleration limit [m/s^2] (families/accel.cpp); null = none.
+//                                    Each family declares its own keys (ConstraintFamily::keys()).
 //   initial_path: {planner, time_budget_s, max_iterations, seed, simplify_time_s}  (OMPL)
 //   solver: {max_outer_iterations, max_inner_iterations, inner_iterations_per_outer,
 //            relative_tolerance, ipopt_max_iterations, ipopt_tolerance, ipopt_print_level,

@@ -18,6 +18,8 @@ using Vec3 = Eigen::Vector3d;
 constexpr int kMaxSlots = 20000;
 // Largest number of eavesdroppers we accept.
 constexpr int kMaxEves = 16;
+// Largest eve uncertainty radius we accept [m] (a disk wider than any mission is not an estimate).
+constexpr double kMaxEveUncertainty_m = 1e5;
 
 // Least average budget a resumed horizon keeps, as a fraction of the mission's (scenario.cpp).
 constexpr double kMinRemainingBudgetFraction = 1e-9;
@@ -26,6 +28,9 @@ struct Scenario {
   Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
   Vec3 bob{2000.0, 0.0, 0.0};            // legitimate receiver position [m]
   std::vector<Vec3> eves{{1000.0, 100.0, 0.0}};  // eavesdropper positions [m], at least one
+  // Per eve, the radius r of the horizontal disk around eves[k] (at its height) the eve may be
+  // anywhere in [m]; empty = every eve exactly known (r = 0), else one entry per eve.
+  std::vector<double> eve_uncertainty_m;
   double altitude_m = 100.0;             // fixed UAV flight altitude H [m]
   double horizon_s = 100.0;              // mission length T [s]
   double slot_s = 0.5;                   // slot length dt [s]; N = round(T/dt)
@@ -38,6 +43,8 @@ struct Scenario {
   std::optional<double> bandwidth_hz;    // optional, only to report bits
   std::vector<NoFlyZone> no_fly_zones;   // airspace the UAV must not enter; none by default
   std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
+  std::optional<double> max_accel_mps2;  // bound on |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 over the
+                                         // flown path [m/s^2]; empty = none (families/accel.cpp)
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
   std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
 
@@ -57,6 +64,8 @@ struct Scenario {
   }
   // First slot the relay may send in: 0 when it carries a buffer in, else 1 (paper: nothing to forward).
   int first_relay_slot() const { return initial_state ? 0 : 1; }
+  double eve_radius_m(size_t k) const { return k < eve_uncertainty_m.size() ? eve_uncertainty_m[k] : 0.0; }
+  bool has_eve_uncertainty() const;      // some eve has r > 0
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 

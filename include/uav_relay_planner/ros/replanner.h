@@ -1,8 +1,10 @@
-// Replanning the running mission on the planner node: the ~replan service, the ~eves estimates
-// and the relay's state (for the mission time). The node hands it every plan it publishes and a
-// way to publish; the planning itself is the core's replan() (splice.h).
+// Replanning the running mission on the planner node: the ~replan service, the ~eves estimates,
+// the relay's state (for the mission time) and optionally odometry (for the UAV velocity). The
+// node hands it every plan it publishes and a way to publish; the planning itself is the core's
+// replan() (splice.h).
 #pragma once
 
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
 #include <functional>
@@ -15,8 +17,9 @@
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/RelayState.h"
 #include "uav_relay_planner/Replan.h"
-#include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/ros/parameters.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -24,31 +27,49 @@ namespace ros_bridge {
 struct ReplanSettings {
   double lead_time_s = 10.0;         // ~replan_lead_time_s: mission seconds from now to the splice;
                                      // the solve must end before it (else the replan is refused)
-  double distance_m = 50.0;          // ~replan_distance_m: an ~eves estimate that moves an eve
-                                     // farther than this replans
+  double distance_m = 50.0;          // ~replan_distance_m: an ~eves estimate that moves an eve (or
+                                     // changes its uncertainty radius) farther than this replans
   double time_scale = 1.0;           // ~replan_time_scale: mission seconds per ROS second, used
                                      // when no relay state of the running plan is heard
   std::string mode;                  // ~replan_mode: "" = the running plan's mode; e.g. ao, which
                                      // is quicker than best (a replan must end before its splice)
+  std::string odom_topic;            // ~odom_topic: nav_msgs/Odometry of the UAV; "" = the velocity
+                                     // at the splice is the replayed plan's last kept move
+  double odom_timeout_s = 1.0;       // ~odom_timeout_s: older odometry is not used [ROS s]
 };
 
 // Reads the settings above from `pnh`; throws InputError naming the parameter.
 ReplanSettings load_replan_settings(const ros::NodeHandle& pnh);
 
-// Largest horizontal move between the running eves and an estimate [m]; infinite when their
-// numbers differ (a new or lost eve always replans).
-double largest_eve_move_m(const std::vector<Vec3>& running, const std::vector<Vec3>& estimate);
+// The eves of a replan: positions and (empty, or one per eve) uncertainty radii [m].
+struct EveSet {
+  std::vector<Vec3> eves;
+  std::vector<double> radius_m;
+};
 
-// The eves of an estimate, checked (frame, count, finite values, uncertainty list length).
-std::vector<Vec3> eves_from_msg(const EveEstimates& msg, const std::string& world_frame);
+// Largest horizontal move of an eve, or change of its radius, between the running eves and an
+// estimate [m]; infinite when their numbers differ (a new or lost eve always replans).
+double largest_eve_move_m(const EveSet& running, const EveSet& estimate);
+
+// The eves of an estimate, checked (frame, count, finite values, radius list length, radii >= 0),
+// naming the field as `where`.<field>.
+EveSet eves_from_msg(const std::vector<geometry_msgs::Point>& eves, const std::vector<double>& radius_m,
+                     const std::string& where);
+EveSet eves_from_msg(const EveEstimates& msg, const std::string& world_frame);
+
+// The horizontal velocity of an odometry message in `world_frame` [m/s]: its twist is in
+// child_frame_id (REP-105), turned by the pose's orientation; a twist already in the world frame
+// (child_frame_id empty or the world frame) is taken as is. Throws InputError naming the field
+// for another pose frame or non-finite values.
+Vec2 odom_velocity_mps(const nav_msgs::Odometry& msg, const std::string& world_frame);
 
 class Replanner {
  public:
   using Publish = std::function<void(const RelayPlan&)>;
-  using Options = std::function<PlannerOptions()>;
-  // `solver` is the node's one-solve-at-a-time lock (MUMPS, planner_node.cpp).
-  Replanner(ros::NodeHandle& pnh, ReplanSettings settings, std::string world_frame, Options options,
-            Publish publish, std::timed_mutex& solver);
+  using Defaults = std::function<NodeDefaults()>;  // the node's defaults, re-read per replan
+  // `solver` is the node's one-solve-at-a-time lock (planner_node.cpp).
+  Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
+            std::timed_mutex& solver);
 
   // Every plan the node publishes becomes the running mission (a replan's too).
   void set_running(const RelayPlan& plan);
@@ -57,22 +78,25 @@ class Replanner {
   bool on_replan(Replan::Request& req, Replan::Response& res);
   void on_eves(const EveEstimates& msg);
   void on_state(const RelayState& msg);
+  void on_odom(const nav_msgs::Odometry& msg);
   // Mission time now [s]: from the relay's last state of the running plan, else from the clock.
   double mission_time_now_s(const RelayPlan& running) const;
-  Replan::Response replan(std::vector<Vec3> eves, const char* via);
+  // The odometry velocity if a recent one came (and ~odom_topic is set), clamped to max_speed_mps.
+  std::optional<Vec2> measured_velocity_mps(double max_speed_mps) const;
+  Replan::Response replan(std::optional<EveSet> eves, const char* via);
 
   const ReplanSettings settings_;
-  const std::string world_frame_;
-  Options options_;
+  Defaults defaults_;
   Publish publish_;
   std::timed_mutex& solver_;
   std::mutex replan_mutex_;   // one replan at a time
-  mutable std::mutex mutex_;  // guards the three below
+  mutable std::mutex mutex_;  // guards the members below
   std::optional<RelayPlan> running_;
   std::optional<RelayState> state_;
-  std::optional<std::vector<Vec3>> estimate_;
+  std::optional<EveSet> estimate_;
+  std::optional<nav_msgs::Odometry> odom_;
   ros::ServiceServer service_;
-  ros::Subscriber eves_sub_, state_sub_;
+  ros::Subscriber eves_sub_, state_sub_, odom_sub_;
 };
 
 }  // namespace ros_bridge

@@ -1,6 +1,7 @@
-// plan.csv reader (plan_csv.h).
 #include "uav_relay_planner/io/plan_csv.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -8,72 +9,86 @@
 #include <vector>
 
 #include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
 namespace {
 
-const char* kHeader = "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve";
+// The whole cell as a finite number, or false.
+bool to_number(const std::string& cell, double& value) {
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(cell.c_str(), &end);
+  return !cell.empty() && *end == '\0' && errno != ERANGE && std::isfinite(value);
+}
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
 
-// The whole cell as a finite number, or false.
-bool to_number(const std::string& cell, double& value) {
-  if (cell.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(cell.c_str(), &end);
-  return end == cell.c_str() + cell.size() && std::isfinite(value);
+// A resumed plan must have been made with the scenario's slot_s: row n's t_s is (n - 0.5) * slot_s.
+void check_slot_time(const std::vector<std::string>& cells, int t_column, size_t n, double slot_s,
+                     const std::string& where) {
+  const std::string cell = static_cast<size_t>(t_column) < cells.size() ? cells[t_column] : "";
+  double t = 0.0;
+  if (!to_number(cell, t)) throw InputError(where + ", t_s: must be a finite number (got '" + cell + "')");
+  const double expected = (static_cast<double>(n) - 0.5) * slot_s;
+  if (std::abs(t - expected) > 1e-9 * std::max(1.0, expected))
+    throw InputError(where + ", t_s: " + cell + " is not slot " + std::to_string(n) + "'s midpoint " +
+                     format_number(expected) + " for slot_s " + format_number(slot_s) +
+                     " (the plan was made with another slot_s)");
 }
 
 }  // namespace
 
-Plan parse_plan_csv(const std::string& text, double slot_s, const std::string& field, const std::string& where) {
+Plan parse_plan_csv(const std::string& text, const std::string& name, double slot_s) {
   std::istringstream in(text);
   std::string line;
-  int line_no = 0;
-  auto fail = [&](const std::string& rule) -> Plan {
-    throw InputError(field + ": " + where + " line " + std::to_string(line_no) + ": " + rule);
-  };
-  ++line_no;
-  if (!std::getline(in, line) || line != kHeader) return fail(std::string("must be a plan.csv with header ") + kHeader);
+  if (!std::getline(in, line)) throw InputError(name + ": empty file (expected a header line)");
+  const std::vector<std::string> header = split(line);
+  const char* wanted[] = {"x_m", "y_m", "source_power_w", "relay_power_w"};
+  int column[4];
+  for (int c = 0; c < 4; ++c) {
+    column[c] = -1;
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i] == wanted[c]) column[c] = static_cast<int>(i);
+    if (column[c] < 0) throw InputError(name + ": header lacks the column " + wanted[c]);
+  }
+  int t_column = -1;
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == "t_s" && slot_s > 0.0) t_column = static_cast<int>(i);
   Plan plan;
-  const char* names[] = {"n", "t_s", "x_m", "y_m", "z_m", "source_power_w", "relay_power_w"};
-  while (std::getline(in, line)) {
-    ++line_no;
+  std::vector<double>* target[] = {&plan.x_m, &plan.y_m, &plan.source_power_w, &plan.relay_power_w};
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
-    if (cells.size() != 10) fail("must have 10 comma-separated fields (got " + std::to_string(cells.size()) + ")");
-    double v[7];
-    for (int i = 0; i < 7; ++i)
-      if (!to_number(cells[i], v[i])) fail(std::string(names[i]) + " must be a finite number (got '" + cells[i] + "')");
-    const int n = plan.slots() + 1;
-    if (v[0] != n) fail("n must be " + std::to_string(n) + " (slots in order from 1; got " + cells[0] + ")");
-    const double t = (n - 0.5) * slot_s;
-    if (std::abs(v[1] - t) > 1e-9 * std::max(1.0, t))
-      fail("t_s " + cells[1] + " is not slot " + std::to_string(n) + "'s midpoint " + format_number(t) +
-           " for slot_s " + format_number(slot_s) + " (the plan was made with another slot_s)");
-    plan.x_m.push_back(v[2]);
-    plan.y_m.push_back(v[3]);
-    plan.source_power_w.push_back(v[5]);
-    plan.relay_power_w.push_back(v[6]);
+    if (plan.x_m.size() >= static_cast<size_t>(kMaxSlots))
+      throw InputError(name + ": more than " + std::to_string(kMaxSlots) + " slots");
+    for (int c = 0; c < 4; ++c) {
+      const std::string where = name + " line " + std::to_string(line_no) + ", " + wanted[c];
+      if (static_cast<size_t>(column[c]) >= cells.size()) throw InputError(where + ": missing value");
+      const std::string& cell = cells[column[c]];
+      double v = 0.0;
+      if (!to_number(cell, v)) throw InputError(where + ": must be a finite number (got '" + cell + "')");
+      target[c]->push_back(v);
+    }
+    if (t_column >= 0) check_slot_time(cells, t_column, plan.x_m.size(), slot_s, name + " line " + std::to_string(line_no));
   }
-  if (plan.slots() == 0) fail("holds no slots");
+  if (plan.x_m.empty()) throw InputError(name + ": no slot rows after the header");
   return plan;
 }
 
-Plan read_plan_csv(const std::string& path, double slot_s, const std::string& field) {
+Plan read_plan_csv_file(const std::string& path, double slot_s) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(field + ": cannot read '" + path + "'");
+  if (!in) throw InputError(path + ": cannot open for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(field + ": cannot read '" + path + "'");
-  return parse_plan_csv(text.str(), slot_s, field, path);
+  return parse_plan_csv(text.str(), path, slot_s);
 }
 
 }  // namespace uav_relay_planner

@@ -1,6 +1,9 @@
 // YAML -> Scenario + PlannerOptions (scenario_io.h).
 #include "uav_relay_planner/io/scenario_io.h"
 
+#include "uav_relay_planner/families/registry.h"
+
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -80,22 +83,47 @@ std::optional<Vec2> read_endpoint(const YAML::Node& node, const std::string& fie
   return read_vec<2>(node, field);
 }
 
-std::vector<Vec3> read_eves(const YAML::Node& node) {
+using Handler = std::function<void(const YAML::Node&)>;
+
+void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
+
+// Each eve is [x, y, z] (exactly known) or {position: [x, y, z], uncertainty_radius_m: r}.
+// Radii stay empty when no eve gives one, so an exact scenario is unchanged.
+void read_eves(const YAML::Node& node, Scenario& s) {
   if (!node.IsSequence()) {
-    fail("eves", "must be a list of [x, y, z] points (got " + describe(node) + ")");
+    fail("eves", "must be a list of [x, y, z] points or {position: [x, y, z], uncertainty_radius_m: r} (got " +
+                     describe(node) + ")");
   }
   if (node.size() < 1 || node.size() > static_cast<std::size_t>(kMaxEves)) {
     fail("eves", "must list between 1 and " + std::to_string(kMaxEves) + " eavesdroppers (got " +
                      std::to_string(node.size()) + ")");
   }
   std::vector<Vec3> eves;
-  for (std::size_t k = 0; k < node.size(); ++k) eves.push_back(read_vec<3>(node[k], "eves[" + std::to_string(k) + "]"));
-  return eves;
+  std::vector<double> radii;
+  bool any_radius = false;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const std::string field = "eves[" + std::to_string(k) + "]";
+    double radius = 0.0;
+    if (node[k].IsMap()) {
+      bool has_position = false;
+      Vec3 position = Vec3::Zero();
+      std::map<std::string, Handler> h;
+      h["position"] = [&](const YAML::Node& n) { position = read_vec<3>(n, field + ".position"); has_position = true; };
+      h["uncertainty_radius_m"] = [&](const YAML::Node& n) {
+        radius = read_double(n, field + ".uncertainty_radius_m");
+        any_radius = true;
+      };
+      read_mapping(node[k], field, h);
+      if (!has_position) fail(field, "a mapping eve needs position: [x, y, z]");
+      eves.push_back(position);
+    } else {
+      eves.push_back(read_vec<3>(node[k], field));
+    }
+    radii.push_back(radius);
+  }
+  s.eves = eves;
+  s.eve_uncertainty_m = any_radius ? radii : std::vector<double>{};
 }
-
-using Handler = std::function<void(const YAML::Node&)>;
-
-void read_mapping(const YAML::Node& map, const std::string& prefix, const std::map<std::string, Handler>& handlers);
 
 unsigned read_seed(const YAML::Node& node, const std::string& field) {
   long long value = 0;
@@ -230,12 +258,12 @@ void require_scene(const YAML::Node& root) {
 }
 
 void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
-  if (!root.IsDefined() || root.IsNull()) require_scene(root);  // empty document
+  if (!root.IsDefined() || root.IsNull()) return;  // empty document: require_scene() names alice
   if (!root.IsMap()) fail("top level", "must be a mapping of scenario keys (got " + describe(root) + ")");
   std::map<std::string, Handler> h;
   h["alice"] = [&](const YAML::Node& n) { s.alice = read_vec<3>(n, "alice"); };
   h["bob"] = [&](const YAML::Node& n) { s.bob = read_vec<3>(n, "bob"); };
-  h["eves"] = [&](const YAML::Node& n) { s.eves = read_eves(n); };
+  h["eves"] = [&](const YAML::Node& n) { read_eves(n, s); };
   h["altitude_m"] = [&](const YAML::Node& n) { s.altitude_m = read_double(n, "altitude_m"); };
   h["horizon_s"] = [&](const YAML::Node& n) { s.horizon_s = read_double(n, "horizon_s"); };
   h["slot_s"] = [&](const YAML::Node& n) { s.slot_s = read_double(n, "slot_s"); };
@@ -255,19 +283,69 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
   h["no_fly_zones"] = [&](const YAML::Node& n) { s.no_fly_zones = read_zones(n); };
   h["flight_area"] = [&](const YAML::Node& n) { s.flight_area = read_flight_area(n); };
   h["clearance_m"] = [&](const YAML::Node& n) { s.clearance_m = read_double(n, "clearance_m"); };
+  // The constraint families' own keys (families/*.cpp): a number, or null for none.
+  for (const ConstraintFamily* family : families()) {
+    for (const ScenarioKey& key : family->keys()) {
+      h[key.name] = [&s, key](const YAML::Node& n) {
+        if (n.IsNull()) {
+          (s.*key.field).reset();
+        } else {
+          s.*key.field = read_double(n, key.name, "a number or null");
+        }
+      };
+    }
+  }
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);
-  require_scene(root);  // after the keys, so a misspelt or mistyped key is named first
+}
+
+// Walks the event stream only to count documents. yaml-cpp 0.7's LoadAll never returns on some
+// malformed input (a stray ',' at the top level yields one null document after another at the
+// same mark, found by fuzz_scenario_yaml), so the count stops at two and a document that starts
+// where the previous one did is reported as malformed instead of looping.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int last_start = -1;
+  bool stalled = false;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    stalled = documents > 0 && mark.pos == last_start;
+    last_start = mark.pos;
+    ++documents;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+void require_one_document(const std::string& text) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentCounter counter;
+  while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
+  }
+  if (counter.stalled)
+    throw InputError("malformed YAML at byte " + std::to_string(counter.last_start) +
+                     ": the parser makes no progress there (a stray ',', ']' or '}' outside a "
+                     "[...] or {...} list?)");
+  if (counter.documents > 1)
+    fail("top level",
+         "holds more than one YAML document (--- separators); a scenario is exactly one document");
 }
 
 YAML::Node parse(const std::string& text) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      fail("top level", "holds " + std::to_string(documents.size()) +
-                            " YAML documents (--- separators); a scenario is exactly one document");
-    return documents.empty() ? YAML::Node() : documents.front();
+    require_one_document(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << "malformed YAML";
@@ -291,6 +369,7 @@ void read_and_validate(const YAML::Node& root, Scenario& scenario, PlannerOption
   }
   validate_scene(s);  // where fixed endpoints lie is checked per mode by plan_relay()
   validate(o);
+  require_scene(root);  // last, so a misspelt, mistyped or out-of-range key is named first
   scenario = s;
   options = o;
 }

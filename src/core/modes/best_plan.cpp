@@ -11,6 +11,7 @@
 #include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/model/eve_disk.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/modes/multi_start.h"
 #include "uav_relay_planner/modes/strategies.h"
@@ -44,7 +45,7 @@ class Portfolio {
   }
   bool have() const { return best_.success(); }
   const SolveResult& best() const { return best_; }
-  double best_rate() const { return best_.evaluation.secrecy_rate_bits_per_hz; }
+  double best_rate() const { return best_.evaluation.guaranteed_secrecy_rate_bits_per_hz; }
 
   // Keeps `r` if it is feasible on the scenario itself and strictly better than the best so far.
   void offer(const std::string& name, SolveResult r) {
@@ -58,12 +59,12 @@ class Portfolio {
     }
     r.evaluation = evaluate(scenario_, r.plan);  // the judge is the scenario itself
     char line[96];
-    std::snprintf(line, sizeof line, " %s %.6g%s;", name.c_str(), r.evaluation.avg_secrecy_rate_bps_hz,
+    std::snprintf(line, sizeof line, " %s %.6g%s;", name.c_str(), r.evaluation.avg_guaranteed_secrecy_rate_bps_hz,
                   r.evaluation.feasible ? "" : " (infeasible)");
     log_ += line;
     if (!r.evaluation.feasible) return;
     if (r.status == SolveStatus::kInfeasible) r.status = SolveStatus::kConverged;
-    if (!have() || r.evaluation.secrecy_rate_bits_per_hz > best_rate()) {
+    if (!have() || r.evaluation.guaranteed_secrecy_rate_bits_per_hz > best_rate()) {
       record(name, r);
       best_ = std::move(r);
       winner_ = name;
@@ -142,16 +143,16 @@ Plan silent(Plan plan) {
   return plan;
 }
 
-// Slots where the strongest eve's gain from the UAV is at least Bob's.
+// Slots where the strongest eve's gain from the UAV (at its disk's worst case) is at least Bob's.
 std::vector<bool> overheard_slots(const Scenario& scenario, const Plan& plan) {
   const GroundLink bob(scenario.bob, scenario.altitude_m);
-  std::vector<GroundLink> eves;
-  for (const Vec3& e : scenario.eves) eves.emplace_back(e, scenario.altitude_m);
+  std::vector<EveDisk> eves;
+  for (size_t k = 0; k < scenario.eves.size(); ++k) eves.emplace_back(scenario, k);
   std::vector<bool> overheard(plan.slots(), false);
   for (int n = 0; n < plan.slots(); ++n) {
     const Vec2 q = plan.position(n);
-    for (const GroundLink& eve : eves)
-      if (eve.distance_sq_m2(q) <= bob.distance_sq_m2(q)) overheard[n] = true;
+    for (const EveDisk& eve : eves)
+      if (eve.worst_distance_sq_m2(q) <= bob.distance_sq_m2(q)) overheard[n] = true;
   }
   return overheard;
 }

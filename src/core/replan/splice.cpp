@@ -37,7 +37,8 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
   for (int n = 0; n < kept; ++n) {
     st.relay_received_bits_per_hz += ev.rate_relay[n];
     delivered += ev.rate_bob[n];
-    for (size_t k = 0; k < mission.eves.size(); ++k) st.eve_information_bits_per_hz[k] += ev.rate_eve_each[k][n];
+    // At the worst case of each eve's disk, as the evaluator's causality_eve family counts it.
+    for (size_t k = 0; k < mission.eves.size(); ++k) st.eve_information_bits_per_hz[k] += ev.rate_eve_guaranteed_each[k][n];
     st.source_energy_j += plan.source_power_w[n] * mission.slot_s;
     st.relay_energy_j += plan.relay_power_w[n] * mission.slot_s;
   }
@@ -45,9 +46,10 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
   return st;
 }
 
-Scenario remaining_scenario(const Scenario& mission, const Plan& plan, int kept) {
+Scenario remaining_scenario(const Scenario& mission, const Plan& plan, int kept, const std::optional<Vec2>& velocity_mps) {
   Scenario rest = mission;
   rest.initial_state = state_after(mission, plan, kept);
+  if (velocity_mps) rest.initial_state->velocity_mps = *velocity_mps;
   rest.horizon_s = (mission.slots() - kept) * mission.slot_s;
   rest.start = plan.position(kept - 1);
   return rest;
@@ -92,14 +94,16 @@ SolveResult kept_candidate(const Scenario& rest, const Plan& old_rest) {
   return r;
 }
 
+// Ranked by the guaranteed rate, as robust planning ranks (= the secrecy rate when every eve is exact).
 bool better(const SolveResult& a, const SolveResult& b) {
-  return a.success() && (!b.success() || a.evaluation.secrecy_rate_bits_per_hz > b.evaluation.secrecy_rate_bits_per_hz);
+  return a.success() && (!b.success() || a.evaluation.guaranteed_secrecy_rate_bits_per_hz >
+                                             b.evaluation.guaranteed_secrecy_rate_bits_per_hz);
 }
 
 }  // namespace
 
 ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, const PlannerOptions& options,
-                    PlanMode mode, const ProgressCallback& progress) {
+                    PlanMode mode, const ProgressCallback& progress, const std::optional<Vec2>& velocity_mps) {
   validate(mission);
   if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
     throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
@@ -107,7 +111,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   ReplanResult out;
   out.kept_slots = kept;
   out.old_plan = evaluate(mission, old_plan);  // checks the shape
-  const Scenario rest = remaining_scenario(mission, old_plan, kept);
+  const Scenario rest = remaining_scenario(mission, old_plan, kept, velocity_mps);
   validate(rest);
   const Plan old_rest = slice(old_plan, kept, rest.slots());
 
