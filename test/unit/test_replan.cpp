@@ -3,6 +3,8 @@
 // keeping the old plan.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -16,6 +18,7 @@
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/replan/splice.h"
 #include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/starts/braking_start.h"
 
 namespace uav_relay_planner {
 namespace {
@@ -291,6 +294,94 @@ TEST(InitialState, BadStatesAreRefusedNamingTheField) {
   for (double at : {0.5, 99.0, -1.0, std::nan("")}) EXPECT_THROW(kept_slots_at(mission, at, "--at"), InputError) << at;
   EXPECT_EQ(kept_slots_at(mission, 1.0), 1);
   EXPECT_EQ(kept_slots_at(mission, 50.999), 50);
+}
+
+// With an acceleration limit the first hop of the remaining horizon starts from the UAV's current
+// velocity (the point flown one slot before the splice): the paper mission at 2 s slots and
+// 5 m/s^2, flown half way, then the UAV is measured (odometry) flying 0.3 rad to the left of the
+// plan, 14.9 m/s off its velocity: more than one slot's change (10 m/s) allows, so the old slots
+// no longer fit.
+struct AccelSplice {
+  PlannerOptions options;
+  Scenario mission;
+  SolveResult old;
+  int kept = 0;
+  Vec2 velocity_mps;
+};
+
+AccelSplice accel_splice() {
+  AccelSplice a;
+  a.mission = paper(a.options, {"slot_s=2.0", "max_accel_mps2=5"});
+  a.old = plan_relay(a.mission, a.options, PlanMode::kAlternating);
+  a.kept = a.mission.slots() / 2;
+  const Vec2 last_move = a.old.plan.position(a.kept - 1) - a.old.plan.position(a.kept - 2);
+  const double turn_rad = 0.3;  // |change| = 2 |v| sin(0.15) = 14.9 m/s at the plan's 50 m/s
+  a.velocity_mps = Eigen::Rotation2Dd(turn_rad) * (last_move / a.mission.slot_s);
+  return a;
+}
+
+// |q[kept] - 2 q[kept-1] + (q[kept-1] - v slot_s)| / slot_s^2: the first hop's acceleration [m/s^2].
+double first_hop_accel_mps2(const Scenario& mission, const Plan& whole, int kept, const Vec2& velocity_mps) {
+  const Vec2 before = whole.position(kept - 1) - velocity_mps * mission.slot_s;
+  return (whole.position(kept) - 2.0 * whole.position(kept - 1) + before).norm() / (mission.slot_s * mission.slot_s);
+}
+
+TEST(AccelFirstHop, TheEvaluatorCountsTheCurrentVelocity) {
+  const AccelSplice a = accel_splice();
+  ASSERT_TRUE(a.old.success()) << a.old.message;
+  const Scenario rest = remaining_scenario(a.mission, a.old.plan, a.kept, a.velocity_mps);
+  const Plan old_rest = slice(a.old.plan, a.kept, rest.slots());
+  const Evaluation e = evaluate(rest, old_rest);
+  const double hop = first_hop_accel_mps2(a.mission, a.old.plan, a.kept, a.velocity_mps);
+  std::printf("[ accel ] the old plan's first hop against the measured velocity: %.3f m/s^2 (limit 5); "
+              "evaluator worst_accel %.3f m/s^2, violation %.3g\n",
+              hop, e.measures[family_index("accel")], e.violations[family_index("accel")]);
+  ASSERT_GT(hop, 5.0) << "the picture does not test the first hop";
+  EXPECT_NEAR(e.measures[family_index("accel")], hop, 1e-9) << "the evaluator ignores the current velocity";
+  EXPECT_FALSE(e.feasible);
+  // The kept slots' own last move as the velocity: the old plan fits as it did in the whole mission.
+  EXPECT_TRUE(evaluate(remaining_scenario(a.mission, a.old.plan, a.kept), old_rest).feasible);
+}
+
+TEST(AccelFirstHop, AReplanRespectsTheCurrentVelocity) {
+  const AccelSplice a = accel_splice();
+  ASSERT_TRUE(a.old.success()) << a.old.message;
+  const ReplanResult r = replan(a.mission, a.old.plan, a.kept, a.options, PlanMode::kAlternating, {}, a.velocity_mps);
+  ASSERT_TRUE(r.mission.success()) << r.mission.message;
+  const double hop = first_hop_accel_mps2(a.mission, r.mission.plan, a.kept, a.velocity_mps);
+  const Evaluation rest = evaluate(remaining_scenario(a.mission, a.old.plan, a.kept, a.velocity_mps),
+                                   slice(r.mission.plan, a.kept, a.mission.slots() - a.kept));
+  std::printf("[ accel ] replanned (%s) from the measured velocity: first hop %.4f m/s^2 (limit 5), remaining "
+              "horizon %s (max violation %.2e), whole mission %.6f bps/Hz\n",
+              r.chosen.c_str(), hop, rest.feasible ? "feasible" : "infeasible", rest.max_violation,
+              r.mission.evaluation.avg_secrecy_rate_bps_hz);
+  EXPECT_LE(hop, 5.0 * (1.0 + 1e-5)) << "the first hop ignores the current velocity";
+  EXPECT_TRUE(rest.feasible) << rest.violations.worst();
+  EXPECT_TRUE(r.mission.evaluation.feasible) << r.mission.evaluation.violations.worst();
+}
+
+// The braking start flies a carried velocity the straight line cannot: the UAV at the splice
+// moving away from Bob at 40 m/s, under 5 m/s^2. (With a measured velocity as far from the
+// kept slots' as this, no first hop fits both, and there is no braking start.)
+TEST(AccelFirstHop, TheBrakingStartFliesTheCarriedVelocity) {
+  const AccelSplice a = accel_splice();
+  ASSERT_TRUE(a.old.success()) << a.old.message;
+  const Vec2 last_move = a.old.plan.position(a.kept - 1) - a.old.plan.position(a.kept - 2);
+  Scenario rest = remaining_scenario(a.mission, a.old.plan, a.kept);
+  rest.initial_state->velocity_mps = -40.0 * last_move.normalized();
+  const Evaluation line = evaluate(rest, initial_plan(rest));
+  const std::optional<Plan> braking = braking_start_plan(rest);
+  ASSERT_TRUE(braking);
+  const Evaluation e = evaluate(rest, *braking);
+  std::printf("[ accel ] braking start from 40 m/s away from Bob: worst accel %.4f m/s^2 (straight line %.3f), "
+              "mobility %.2g, max violation %.2g\n",
+              e.measures[family_index("accel")], line.measures[family_index("accel")],
+              e.violations[family_index("mobility")], e.max_violation);
+  EXPECT_GT(line.violations[family_index("accel")], 0.0) << "the straight line fits: the picture tests nothing";
+  EXPECT_LE(e.violations[family_index("accel")], 1e-12);
+  EXPECT_LE(e.violations[family_index("mobility")], 1e-12);
+  EXPECT_TRUE(e.feasible) << e.violations.worst();
+  EXPECT_FALSE(braking_start_plan(remaining_scenario(a.mission, a.old.plan, a.kept, rest.initial_state->velocity_mps)));
 }
 
 // relay_plan --resume reads the old plan back from its plan.csv: every digit survives, and a file

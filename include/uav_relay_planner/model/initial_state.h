@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace uav_relay_planner {
@@ -18,7 +19,10 @@ using Vec2 = Eigen::Vector2d;
 // the core's bits/Hz: sums of per-slot rates (times slot_s and the bandwidth for bits).
 struct InitialState {
   double elapsed_s = 0.0;                 // mission time already flown [s]; the budgets are per mission
-  Vec2 velocity_mps = Vec2::Zero();       // UAV velocity over the last flown move [m/s]
+  Vec2 velocity_mps = Vec2::Zero();       // UAV velocity at the start [m/s]: the last flown move's,
+                                          // or a measured one (odometry)
+  std::optional<Vec2> flown_velocity_mps;  // with a measured velocity_mps: the kept slots' last
+                                           // move [m/s], which the whole mission's path implies
   double relay_received_bits_per_hz = 0.0;  // everything the relay has received so far
   double relay_buffer_bits_per_hz = 0.0;    // received but not yet forwarded to Bob
   std::vector<double> eve_information_bits_per_hz;  // per eve (one per scenario eve): overheard so far

@@ -71,6 +71,12 @@ struct FerryTimeline {
 
 // Moves needed for the trip (ceil(|bob - alice| / V), horizontal distance).
 int ferry_trip_moves(const Scenario& scenario);
+
+// A trip of distance_m from hover to hover under the acceleration limit A: move lengths
+// d_k = min(k a, V, (M + 1 - k) a), a = A slot_s^2, for the fewest moves M that cover it, scaled
+// down to it exactly (so every second difference, hover points included, is at most a). Empty
+// without a limit or for no distance; more than max_moves entries when the trip needs more.
+std::vector<double> ramped_moves_m(const Scenario& scenario, double distance_m, int max_moves);
 // Largest number of receive slots that leaves one transmit slot: N - max(moves - 1, 0) - 1
 // (< 1 when the horizon is too short for the trip).
 int ferry_max_receive_slots(const Scenario& scenario);

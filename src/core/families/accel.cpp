@@ -2,10 +2,17 @@
 // path, the fixed start and end included (a plan a real multirotor can follow). Off unless
 // max_accel_mps2 is set. A convex second-order constraint, enforced exactly (not linearised) in
 // the trajectory SCP and the joint NLP, so an accel-feasible current plan stays feasible there.
+// A mission under way (initial_state) adds the point flown one slot before the start,
+// start - velocity_mps * slot_s: the first hop then respects the UAV's current velocity, so the
+// spliced mission has no jump in velocity. With a measured velocity (odometry) that differs from
+// the kept slots' last move, the first hop respects both: the UAV's motion and the whole
+// mission's flown path, which the evaluator judges across the splice.
 #include "uav_relay_planner/families/family.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 #include <string>
 
 #include "uav_relay_planner/model/format.h"
@@ -16,6 +23,17 @@ namespace uav_relay_planner {
 namespace {
 
 using families_detail::positive_part;
+
+// Where the UAV was one slot before a resumed horizon's start (one point per velocity it carries
+// in), or none for a fresh mission.
+std::vector<Vec2> points_before_start(const Scenario& s) {
+  std::vector<Vec2> before;
+  if (!s.initial_state || !s.start) return before;
+  before.push_back(*s.start - s.initial_state->velocity_mps * s.slot_s);
+  if (s.initial_state->flown_velocity_mps)
+    before.push_back(*s.start - *s.initial_state->flown_velocity_mps * s.slot_s);
+  return before;
+}
 
 // Half-width of the band each linear second-difference row is held in [km], times max(1, |bound|)
 // (the fixed endpoints' part, at most kMaxBandScale km here).
@@ -35,6 +53,8 @@ class Accel final : public ConstraintFamily {
     double worst = 0.0;
     for (size_t i = 1; i + 1 < c.path.size(); ++i)
       worst = std::max(worst, (c.path[i + 1] - 2.0 * c.path[i] + c.path[i - 1]).norm() / dt2);
+    for (const Vec2& before : points_before_start(c.scenario))
+      if (c.path.size() >= 2) worst = std::max(worst, (c.path[1] - 2.0 * c.path[0] + before).norm() / dt2);
     if (measure) *measure = worst;
     if (!c.scenario.max_accel_mps2) return 0.0;
     return positive_part(worst - *c.scenario.max_accel_mps2) / *c.scenario.max_accel_mps2;
@@ -50,19 +70,26 @@ class Accel final : public ConstraintFamily {
     if (!c.positions || !sc.max_accel_mps2) return;
     const int slots = c.positions->slots();
     const double scale_km = *sc.max_accel_mps2 * sc.slot_s * sc.slot_s / kMetresPerUnit;
-    // Path points: -1 = fixed start, slots = fixed end, else a slot.
+    // Path points: -1 = fixed start, slots = fixed end, else a slot; -2 - j = the j-th point before
+    // a resumed start.
+    const std::vector<Vec2> before = points_before_start(sc);
     std::vector<int> points;
     if (sc.start) points.push_back(-1);
     for (int n = 0; n < slots; ++n) points.push_back(n);
     if (sc.end) points.push_back(slots);
-    auto fixed = [&](int p) { return p < 0 ? *sc.start : *sc.end; };
+    auto fixed = [&](int p) { return p <= -2 ? before[-2 - p] : p < 0 ? *sc.start : *sc.end; };
     auto where = [&](int p) { return p < 0 || p >= slots ? fixed(p) : c.current.position(p); };
-    if (points.size() < 3) return;
-    const int count = static_cast<int>(points.size()) - 2;
+    // Second differences (prev, mid, next): each point before the start, then the path's own.
+    std::vector<std::array<int, 3>> triples;
+    if (points.size() >= 2)
+      for (size_t j = 0; j < before.size(); ++j) triples.push_back({-2 - static_cast<int>(j), points[0], points[1]});
+    for (size_t i = 1; i + 1 < points.size(); ++i) triples.push_back({points[i - 1], points[i], points[i + 1]});
+    if (triples.empty()) return;
+    const int count = static_cast<int>(triples.size());
     const int a = c.problem.add_variables("accel", 2 * count, -1.0, 1.0, 0.0);
     c.problem.begin_constraints("accel");
     for (int j = 0; j < count; ++j) {
-      const int prev = points[j], mid = points[j + 1], next = points[j + 2];
+      const int prev = triples[j][0], mid = triples[j][1], next = triples[j][2];
       const Vec2 d0 = where(next) - 2.0 * where(mid) + where(prev);
       for (int axis = 0; axis < 2; ++axis) {
         const int v = a + 2 * j + axis;

@@ -189,10 +189,13 @@ void validate_initial_state(const Scenario& s) {
   if (!s.start) fail("start", "must be fixed (the UAV's position) when an initial_state is given");
   if (!std::isfinite(st.elapsed_s) || st.elapsed_s < 0.0)
     fail(f + "elapsed_s", "must be a finite number >= 0 (got " + num(st.elapsed_s) + ")");
-  if (!st.velocity_mps.allFinite())
-    fail(f + "velocity_mps", "every component must be a finite number (got " + vec(st.velocity_mps) + ")");
-  if (st.velocity_mps.norm() > s.max_speed_mps * (1.0 + 1e-9))
-    fail(f + "velocity_mps", "speed " + num(st.velocity_mps.norm()) + " m/s exceeds max_speed_mps " + num(s.max_speed_mps));
+  auto velocity = [&](const std::string& field, const Vec2& v) {
+    if (!v.allFinite()) fail(f + field, "every component must be a finite number (got " + vec(v) + ")");
+    if (v.norm() > s.max_speed_mps * (1.0 + 1e-9))
+      fail(f + field, "speed " + num(v.norm()) + " m/s exceeds max_speed_mps " + num(s.max_speed_mps));
+  };
+  velocity("velocity_mps", st.velocity_mps);
+  if (st.flown_velocity_mps) velocity("flown_velocity_mps", *st.flown_velocity_mps);
   auto nonnegative = [&](const std::string& field, double v) {
     if (!std::isfinite(v) || v < 0.0) fail(f + field, "must be a finite number >= 0 (got " + num(v) + ")");
   };

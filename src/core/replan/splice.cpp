@@ -7,6 +7,7 @@
 
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/starts/braking_start.h"
 
 namespace uav_relay_planner {
 
@@ -49,7 +50,10 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
 Scenario remaining_scenario(const Scenario& mission, const Plan& plan, int kept, const std::optional<Vec2>& velocity_mps) {
   Scenario rest = mission;
   rest.initial_state = state_after(mission, plan, kept);
-  if (velocity_mps) rest.initial_state->velocity_mps = *velocity_mps;
+  if (velocity_mps) {  // measured: the first hop must fit it and the kept slots' path
+    rest.initial_state->flown_velocity_mps = rest.initial_state->velocity_mps;
+    rest.initial_state->velocity_mps = *velocity_mps;
+  }
   rest.horizon_s = (mission.slots() - kept) * mission.slot_s;
   rest.start = plan.position(kept - 1);
   return rest;
@@ -117,7 +121,12 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
 
   SolveResult best = kept_candidate(rest, old_rest);
   out.chosen = "kept";
-  SolveResult warm = plan_relay_from(rest, options, mode, old_rest, progress);
+  // A carried velocity (odometry) the old slots cannot follow under the acceleration limit: no
+  // stage repairs that, so the warm start brakes first.
+  Plan warm_start = old_rest;
+  if (best.evaluation.violations.at("accel") > 0.0)
+    if (std::optional<Plan> braking = braking_start_plan(rest)) warm_start = std::move(*braking);
+  SolveResult warm = plan_relay_from(rest, options, mode, warm_start, progress);
   if (better(warm, best) || !best.success()) {
     best = std::move(warm);
     out.chosen = "warm";

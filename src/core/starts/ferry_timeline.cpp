@@ -20,17 +20,17 @@ double unit_snr(const Scenario& s, const Vec3& node, const Vec2& q, double budge
   return budget_w * s.ref_snr() / GroundLink(node, s.altitude_m).distance_sq_m2(q);
 }
 
-// With an acceleration limit A the trip cannot jump from hover to Vmax: its move lengths ramp up
-// by at most a = A slot_s^2 per move from 0 (hover), cruise at no more than V, and ramp down to 0,
-// d_k = min(k a, V, (M + 1 - k) a) for the fewest moves M that cover the distance, scaled down to
-// it exactly (which keeps every bound). So every second difference of the flown path, hover
-// points included, is at most a. Empty without a limit or for no distance; more than N + 1 moves
-// when the trip cannot fit the horizon.
-std::vector<double> ramped_moves_m(const Scenario& s) {
-  const double distance = (ground_xy(s.bob) - ground_xy(s.alice)).norm();
+// With an acceleration limit A the trip cannot jump from hover to Vmax: ramped_moves_m() over the
+// Alice -> Bob distance, more than N + 1 moves when the trip cannot fit the horizon.
+std::vector<double> ferry_ramped_moves_m(const Scenario& s) {
+  return ramped_moves_m(s, (ground_xy(s.bob) - ground_xy(s.alice)).norm(), s.slots() + 1);
+}
+
+}  // namespace
+
+std::vector<double> ramped_moves_m(const Scenario& s, double distance, int cap) {
   if (!s.max_accel_mps2 || !(distance > 0.0)) return {};
   const double a = *s.max_accel_mps2 * s.slot_s * s.slot_s, v = s.step_m();
-  const int cap = s.slots() + 1;
   for (int m = 1; m <= cap; ++m) {
     std::vector<double> d(m);
     double sum = 0.0;
@@ -43,10 +43,8 @@ std::vector<double> ramped_moves_m(const Scenario& s) {
   return std::vector<double>(cap + 1, 0.0);  // does not fit: longer than any timeline
 }
 
-}  // namespace
-
 int ferry_trip_moves(const Scenario& s) {
-  if (s.max_accel_mps2) return static_cast<int>(ramped_moves_m(s).size());
+  if (s.max_accel_mps2) return static_cast<int>(ferry_ramped_moves_m(s).size());
   const double distance = (ground_xy(s.bob) - ground_xy(s.alice)).norm();
   const double moves = std::ceil(distance / s.step_m() - 1e-9);  // an exact multiple needs no extra move
   if (moves <= 0.0) return 0;
@@ -103,7 +101,7 @@ Plan ferry_initial_plan(const Scenario& s, const FerryTimeline& t) {
   if (!t.fits()) return plan;
   const int arrive = t.first_transmit_slot();
   if (s.max_accel_mps2) {  // the ramped trip (ramped_moves_m)
-    const std::vector<double> d = ramped_moves_m(s);
+    const std::vector<double> d = ferry_ramped_moves_m(s);
     const Vec2 direction = d.empty() ? Vec2(0.0, 0.0) : Vec2((bob - alice).normalized());
     double flown = 0.0;
     for (int n = t.receive_slots; n < t.slots; ++n) {

@@ -5,6 +5,7 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
+#include "uav_relay_planner/starts/braking_start.h"
 
 namespace uav_relay_planner {
 
@@ -71,6 +72,9 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
   std::vector<Plan> plans{initial_plan(scenario)};
+  // A resumed horizon: the straight line ignores the velocity carried in; the braking start flies it.
+  if (scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
+    if (std::optional<Plan> braking = braking_start_plan(scenario)) plans[0] = std::move(*braking);
   const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
   // A start that breaks the acceleration limit (a polyline's corners) is left out: no stage
   // repairs it. The straight line (constant velocity) and a hover always respect it.
