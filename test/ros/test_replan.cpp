@@ -145,37 +145,45 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   // The switch time is where both plans pass the last kept slot's waypoint.
   EXPECT_NEAR(fresh.valid_from_s, rb::slot_time(fresh, kept - 1), 1e-9) << "valid_from_s is not at the splice";
 
-  // relay_sim: the UAV at the splice (its state nearest valid_from_s), and a state one slot later
-  // that must lie on the new plan.
+  // relay_sim: its last state before the switch lies on the old plan, its first one after on the
+  // new plan; both plans put the UAV at the same point at the switch (no jump), which is where the
+  // UAV is at the splice.
   const double switch_s = fresh.valid_from_s;
-  std::optional<urp::RelayState> at_splice, after;
+  std::optional<urp::RelayState> before, after;
   while (!after && ros::WallTime::now() < deadline) {
     for (const auto& st : states.get()) {
       if (st.plan_stamp != old.header.stamp) continue;
-      if (!at_splice || std::abs(st.t_s - switch_s) < std::abs(at_splice->t_s - switch_s)) at_splice = st;
-      if (st.t_s >= switch_s + mission.slot_s && !after) after = st;
+      if (st.t_s < switch_s) before = st;
+      if (st.t_s >= switch_s + 0.5 * mission.slot_s && !after) after = st;
     }
     ros::WallDuration(0.01).sleep();
   }
-  ASSERT_TRUE(at_splice && after) << "relay_sim sent no state around the splice";
-  const urp::Vec2 uav(at_splice->position.x, at_splice->position.y);
-  const double state_gap_s = std::abs(at_splice->t_s - switch_s);
-  const double start_distance_m = (whole.position(kept) - uav).norm();
+  ASSERT_TRUE(before && after) << "relay_sim sent no state around the splice";
   auto off_m = [&](const urp::RelayPlan& p, const urp::RelayState& st) {
     const geometry_msgs::Point q = rb::position_at(p, st.t_s);
     return std::hypot(q.x - st.position.x, q.y - st.position.y);
   };
-  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept, relay_sim switches at %.1f s; new plan "
-              "start %.3f m from the UAV at the splice (relay_sim state %.3f s off it; one slot's move V = %.1f m); "
-              "at t = %.2f s the UAV is %.3g m off the new plan, %.3f m off the old; whole mission: worst violation "
-              "%.2e (%s); against the new Eve: keeping the old plan %.6f bps/Hz (%s), replanned %.6f bps/Hz\n",
-              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, switch_s, start_distance_m,
-              state_gap_s, mission.step_m(), after->t_s, off_m(fresh, *after), off_m(old, *after), ev.max_violation,
-              ev.feasible ? "feasible" : "infeasible", ev_old.avg_secrecy_rate_bps_hz,
-              ev_old.feasible ? "feasible" : "infeasible", ev.avg_secrecy_rate_bps_hz);
+  const geometry_msgs::Point old_at = rb::position_at(old, switch_s), new_at = rb::position_at(fresh, switch_s);
+  const urp::Vec2 uav(old_at.x, old_at.y);
+  const double jump_m = std::hypot(new_at.x - old_at.x, new_at.y - old_at.y);
+  const double start_distance_m = (whole.position(kept) - uav).norm();
+  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept, relay_sim switches at %.1f s; the "
+              "UAV there (%.1f, %.1f), the plans %.3g m apart; new plan start %.3f m from it (one slot's move V = "
+              "%.1f m); relay_sim at t = %.2f s %.3g m off the old plan, at t = %.2f s %.3g m off the new (%.3f m off "
+              "the old); whole mission: worst violation %.2e (%s); against the new Eve: keeping the old plan %.6f "
+              "bps/Hz (%s), replanned %.6f bps/Hz\n",
+              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, switch_s, uav.x(), uav.y(),
+              jump_m, start_distance_m, mission.step_m(), before->t_s, off_m(old, *before), after->t_s,
+              off_m(fresh, *after), off_m(old, *after), ev.max_violation, ev.feasible ? "feasible" : "infeasible",
+              ev_old.avg_secrecy_rate_bps_hz, ev_old.feasible ? "feasible" : "infeasible", ev.avg_secrecy_rate_bps_hz);
+  RecordProperty("start_distance_m", std::to_string(start_distance_m));
+  RecordProperty("whole_mission_max_violation", std::to_string(ev.max_violation));
+  RecordProperty("old_plan_avg_secrecy_rate_bps_hz", std::to_string(ev_old.avg_secrecy_rate_bps_hz));
+  RecordProperty("replanned_avg_secrecy_rate_bps_hz", std::to_string(ev.avg_secrecy_rate_bps_hz));
   EXPECT_NEAR(kept * mission.slot_s, 50.0, 5.0) << "the splice is not near half time";
-  EXPECT_LE(start_distance_m, mission.step_m() * (1.0 + 1e-6) + state_gap_s * mission.max_speed_mps)
-      << "the new plan jumps away from the UAV";
+  EXPECT_LT(jump_m, 1e-6) << "the UAV jumps at the switch";
+  EXPECT_LE(start_distance_m, mission.step_m() * (1.0 + 1e-6)) << "the new plan jumps away from the UAV";
+  EXPECT_LT(off_m(old, *before), 1e-6) << "relay_sim left the old plan before valid_from_s";
   EXPECT_LT(off_m(fresh, *after), 1e-6) << "relay_sim did not switch to the new plan after valid_from_s";
   EXPECT_TRUE(ev.feasible) << "whole mission violates " << ev.violations.worst() << " by " << ev.max_violation;
   EXPECT_TRUE(fresh.feasible);
