@@ -296,6 +296,29 @@ TEST(InitialState, BadStatesAreRefusedNamingTheField) {
   EXPECT_EQ(kept_slots_at(mission, 50.999), 50);
 }
 
+// A robust replan: the moved Eve is only known to 100 m. The carried eve information is counted at
+// the disk's worst case, and the replan ranks by the guaranteed rate, so it guarantees at least
+// what keeping the old plan guarantees on the new disk.
+TEST(Replan, OnAnUncertainEveItGuaranteesAtLeastKeepingTheOldPlan) {
+  PlannerOptions options;
+  Scenario mission = paper(options, {"slot_s=1.0"});
+  const SolveResult old = plan_relay(mission, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  const int kept = kept_slots_at(mission, 0.5 * mission.horizon_s);
+  mission.eves[0] = moved_toward(mission.eves[0], old.plan, kept, 300.0);
+  mission.eve_uncertainty_m = {100.0};
+  const ReplanResult r = replan(mission, old.plan, kept, options, PlanMode::kAlternating);
+  ASSERT_TRUE(r.mission.success()) << r.mission.message;
+  const Evaluation& e = r.mission.evaluation;
+  std::printf("[ replan ] eve moved 300 m, r = 100 m: guaranteed %.6f bps/Hz replanned (%s), %.6f keeping the old "
+              "plan; nominal %.6f vs %.6f\n",
+              e.avg_guaranteed_secrecy_rate_bps_hz, r.chosen.c_str(), r.old_plan.avg_guaranteed_secrecy_rate_bps_hz,
+              e.avg_secrecy_rate_bps_hz, r.old_plan.avg_secrecy_rate_bps_hz);
+  EXPECT_TRUE(e.feasible) << e.violations.worst();
+  EXPECT_GE(e.guaranteed_secrecy_rate_bits_per_hz, r.old_plan.guaranteed_secrecy_rate_bits_per_hz - 1e-9);
+  EXPECT_LT(e.avg_guaranteed_secrecy_rate_bps_hz, e.avg_secrecy_rate_bps_hz) << "the disk changes nothing";
+}
+
 // With an acceleration limit the first hop of the remaining horizon starts from the UAV's current
 // velocity (the point flown one slot before the splice): the paper mission at 2 s slots and
 // 5 m/s^2, flown half way, then the UAV is measured (odometry) flying 0.3 rad to the left of the
