@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "../support/temp_dir.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,26 +25,10 @@ using Clock = std::chrono::steady_clock;
 
 std::string source_path(const std::string& rel) { return std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/" + rel; }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using uav_relay_planner_test::read_text;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "urp_cli_XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+struct TempDir : uav_relay_planner_test::TempDir {
+  TempDir() : uav_relay_planner_test::TempDir("urp_cli") {}
 };
 
 struct CliRun {
@@ -147,7 +133,7 @@ TEST(RelayPlanCli, TheTimeLimitCoversOmplAndSolveTimeCountsIt) {
 }
 
 TEST(RelayPlanCli, UsageErrorsAreOneLinePointingToHelp) {
-  for (const std::vector<std::string> args : {std::vector<std::string>{"--bogus"}, {"--config"}, {}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--bogus"}, {"--config"}, {}}) {
     const CliRun r = relay_plan(args);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

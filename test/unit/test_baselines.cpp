@@ -12,26 +12,14 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/model/scenario.h"
+#include "../support/scenarios.h"
 
 namespace urp = uav_relay_planner;
 
 namespace {
 
-// The paper's Sec. V scenario (the Scenario defaults) with free start and end (the paper's Remark).
-urp::Scenario paper_free(double horizon_s, double slot_s) {
-  urp::Scenario s;
-  s.start.reset();
-  s.end.reset();
-  s.horizon_s = horizon_s;
-  s.slot_s = slot_s;
-  return s;
-}
-
-std::string describe(const urp::SolveResult& r) {
-  return "status " + urp::to_string(r.status) + ", avg " + std::to_string(r.evaluation.avg_secrecy_rate_bps_hz) +
-         " bits/s/Hz, max violation " + std::to_string(r.evaluation.max_violation) + " (" +
-         r.evaluation.violations.worst() + "), message: " + r.message;
-}
+using uav_relay_planner_test::describe;
+using uav_relay_planner_test::paper_free;
 
 double distance(const urp::Vec2& q, const urp::Vec3& p) { return (q - urp::Vec2(p.x(), p.y())).norm(); }
 

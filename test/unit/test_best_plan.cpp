@@ -13,6 +13,7 @@
 #include "uav_relay_planner/campaign/metamorphic.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/search/repair.h"
+#include "../support/scenarios.h"
 
 namespace urp = uav_relay_planner;
 using urp::NoFlyZone;
@@ -21,22 +22,10 @@ using urp::Vec2;
 
 namespace {
 
-std::string describe(const urp::SolveResult& r) {
-  return "status " + urp::to_string(r.status) + ", avg " + std::to_string(r.evaluation.avg_secrecy_rate_bps_hz) +
-         " bits/s/Hz, max violation " + std::to_string(r.evaluation.max_violation) + " (" +
-         r.evaluation.violations.worst() + "), message: " + r.message;
-}
+using uav_relay_planner_test::describe;
+using uav_relay_planner_test::paper_free;
 
 double avg(const urp::SolveResult& r) { return r.evaluation.avg_secrecy_rate_bps_hz; }
-
-urp::Scenario paper_free(double horizon_s, double slot_s) {
-  urp::Scenario s;
-  s.start.reset();
-  s.end.reset();
-  s.horizon_s = horizon_s;
-  s.slot_s = slot_s;
-  return s;
-}
 
 }  // namespace
 
@@ -53,7 +42,9 @@ TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
     ASSERT_TRUE(r.success()) << dbm << " dBm: " << describe(r);
     EXPECT_GE(avg(r), previous - 1e-6) << "the rate fell from " << previous << " at " << previous_dbm << " dBm to "
                                         << avg(r) << " at " << dbm << " dBm: " << r.message;
-    if (dbm == 60.0) EXPECT_GE(avg(r), 3.334) << "below AO's 30 dBm plan, which is feasible here: " << r.message;
+    if (dbm == 60.0) {
+      EXPECT_GE(avg(r), 3.334) << "below AO's 30 dBm plan, which is feasible here: " << r.message;
+    }
     previous = avg(r);
     previous_dbm = dbm;
   }

@@ -20,6 +20,7 @@
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/io/scenario_io.h"
+#include "../support/temp_dir.h"
 
 namespace urp = uav_relay_planner;
 namespace fs = std::filesystem;
@@ -55,28 +56,8 @@ std::string load_error(const std::string& yaml, const std::vector<std::string>& 
   return "";
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "urp_test_XXXXXX").string();
-    char* p = ::mkdtemp(tmpl.data());
-    if (p == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = p;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using uav_relay_planner_test::read_text;
+using uav_relay_planner_test::TempDir;
 
 std::string first_line(const fs::path& p) {
   std::ifstream in(p);
