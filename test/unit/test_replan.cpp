@@ -18,7 +18,6 @@
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/replan/splice.h"
 #include "uav_relay_planner/search/repair.h"
-#include "uav_relay_planner/starts/braking_start.h"
 
 namespace uav_relay_planner {
 namespace {

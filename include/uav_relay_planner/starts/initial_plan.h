@@ -1,4 +1,5 @@
-// Starting points: the paper's straight line with equal power, polylines and multi-start.
+// Starting points: the paper's straight line with equal power, polylines, multi-start and the
+// braking start of a resumed horizon.
 #pragma once
 
 #include <optional>
@@ -28,5 +29,16 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 // point, the Alice -> Bob sweep offset away from the eavesdroppers, a path bent that way through
 // the middle, and the data-ferrying plan. At most `count`.
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count);
+
+// A resumed horizon under an acceleration limit (starts/braking_start.cpp): the straight line
+// ignores the velocity the UAV carries in, so its first hop may break max_accel_mps2, and no stage
+// repairs that. This start brakes from initial_state->velocity_mps (with a flown_velocity_mps
+// too, after a first move halfway between the two) by a = max_accel_mps2 * slot_s^2 per slot
+// down to a hover, then (with a fixed end) makes a trip ramped up and down by a to the end, then
+// hovers there; equal power. Every second difference of the flown path, the point one slot
+// before the start included, is at most a, and every move at most step_m(). Empty without an
+// initial state, a limit or a fixed start, or when the trip does not fit the horizon.
+std::optional<Plan> braking_start_plan(const Scenario& scenario);
+
 
 }  // namespace uav_relay_planner

@@ -7,7 +7,7 @@
 
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/search/repair.h"
-#include "uav_relay_planner/starts/braking_start.h"
+#include "uav_relay_planner/starts/initial_plan.h"
 
 namespace uav_relay_planner {
 

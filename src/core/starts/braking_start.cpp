@@ -1,6 +1,4 @@
-// The braking start of a resumed horizon (braking_start.h).
-#include "uav_relay_planner/starts/braking_start.h"
-
+// The braking start of a resumed horizon (initial_plan.h).
 #include <algorithm>
 #include <vector>
 

@@ -5,7 +5,6 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
-#include "uav_relay_planner/starts/braking_start.h"
 
 namespace uav_relay_planner {
 
