@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/search/repair.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/planner.h"
@@ -152,6 +154,20 @@ TEST(JointNlp, NeverEndsBelowItsAlternatingWarmStartAndPassesTheEvaluator) {
     EXPECT_TRUE(evaluate(s, joint.plan).feasible) << "T = " << horizon_s;
     EXPECT_EQ(joint.history.back().stage, "joint") << "the joint step should improve a short horizon: " << joint.message;
   }
+}
+
+// relay_plan --config config/paper.yaml --mode joint: the exact problem from the AO plan gained
+// 2.45 % (2.1616 -> 2.2146 bps/Hz) until issue 14's last-bit log1p change sent Ipopt's nonconvex
+// path to its iteration cap, and the mode quietly returned the AO plan. A 1 % gain is the claim.
+TEST(JointNlp, OnThePapersScenarioGainsOverTheAoPlanItStartsFrom) {
+  Scenario s;
+  PlannerOptions o;
+  load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/paper.yaml", s, o);
+  const SolveResult ao = plan_relay(s, o, PlanMode::kAlternating);
+  const SolveResult joint = plan_relay(s, o, PlanMode::kJoint);
+  ASSERT_TRUE(ao.success() && joint.success()) << ao.message << " / " << joint.message;
+  EXPECT_GE(joint.evaluation.avg_secrecy_rate_bps_hz, 1.01 * ao.evaluation.avg_secrecy_rate_bps_hz) << joint.message;
+  EXPECT_TRUE(evaluate(s, joint.plan).feasible) << evaluate(s, joint.plan).violations.worst();
 }
 
 // Fig. 3 on 2 s slots: at every T, AO >= static and ferry, joint >= AO; the static relay beats

@@ -23,6 +23,9 @@ struct IpoptOptions {
   // iterations where "adaptive" (quality-function oracle, several extra solves per iteration)
   // needs 1517, each of them about 1.5x as expensive.
   std::string mu_strategy = "monotone";
+  // Ipopt mu_oracle (adaptive mu only): "quality-function" (Ipopt's default) or "probing"
+  // (Mehrotra's predictor), the joint NLP's second attempt (PlanSearch::step).
+  std::string mu_oracle = "quality-function";
   // KKT solver: "ldl" = our sparse LDL^T (sparse_ldl.h), "mumps" = Debian's MUMPS.
   std::string linear_solver = "ldl";
   std::string derivative_test = "none";  // Ipopt derivative_test: none, first-order, second-order

@@ -190,6 +190,7 @@ NlpResult solve(const Problem& problem, const IpoptOptions& options, const NlpIt
   opt.SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   opt.SetNumericValue("max_cpu_time", options.max_cpu_time_s);
   opt.SetStringValue("mu_strategy", options.mu_strategy);
+  opt.SetStringValue("mu_oracle", options.mu_oracle);
   opt.SetNumericValue("bound_relax_factor", kBoundRelaxFactor);
   opt.SetStringValue("hessian_approximation", "exact");
   opt.SetStringValue("derivative_test", options.derivative_test);

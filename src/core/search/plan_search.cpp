@@ -159,7 +159,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   // systems 4x faster than the automatic choice, which is better for the trajectory step at large N.
   if (stage == Stage::kPower && options.linear_solver == "mumps") options.mumps_pivot_order = 4;
   const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_guaranteed_secrecy_rate_bps_hz);
-  auto solve = [&](double factor, double expected_gain) {
+  auto solve = [&](double factor, double expected_gain, const char* mu_oracle = "quality-function") {
     switch (stage) {
       case Stage::kPower:
         return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
@@ -169,11 +169,13 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     }
     // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash, the settings
     // it was tuned with.
-    options.convex = false;
-    options.warm_start = false;
-    options.mu_strategy = "adaptive";
-    options.max_iterations = 3 * options.max_iterations;
-    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, options, -1.0, factor, warm_[2]);
+    nlp::IpoptOptions joint_options = options;
+    joint_options.convex = false;
+    joint_options.warm_start = false;
+    joint_options.mu_strategy = "adaptive";
+    joint_options.mu_oracle = mu_oracle;
+    joint_options.max_iterations = 3 * options.max_iterations;
+    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, joint_options, -1.0, factor, warm_[2]);
     make_joint_candidate_feasible(joint.plan);
     return joint;
   };
@@ -185,6 +187,16 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     // (with no gain measured yet, e.g. a polish from a near-optimal plan, to ipopt_tolerance).
     result_.ipopt_iterations += c.nlp.iterations;
     c = std::isfinite(expected_gain) ? solve(kRetryFactor, expected_gain) : solve(kRetryFactor, -1.0);
+    accepted = accept(c.plan, candidate_eval);
+  }
+  if (!accepted && stage == Stage::kJoint && c.nlp.status != nlp::NlpStatus::kStopped && !out_of_time()) {
+    // The nonconvex solve from an AO plan is chaotic: on config/paper.yaml it followed the same
+    // iterates as before issue 14's log1p rates up to iteration 84, where last-bit differences
+    // sent it wandering to the 1500-iteration cap (2.2146 -> the AO plan's 2.1616). A second
+    // attempt with the other barrier oracle (Mehrotra probing) converges there, on
+    // paper_free.yaml and on paper_obstacles.yaml; each attempt alone failed on one of them.
+    result_.ipopt_iterations += c.nlp.iterations;
+    c = solve(kRetryFactor, -1.0, "probing");
     accepted = accept(c.plan, candidate_eval);
   }
   if (!accepted) {
