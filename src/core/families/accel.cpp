@@ -15,6 +15,7 @@
 namespace uav_relay_planner {
 namespace {
 
+using families_detail::FlownPoints;
 using families_detail::positive_part;
 
 // Half-width of the band each linear second-difference row is held in [km], times max(1, |bound|)
@@ -48,22 +49,16 @@ class Accel final : public ConstraintFamily {
   void add_rows(const RowContext& c) const override {
     const Scenario& sc = c.scenario;
     if (!c.positions || !sc.max_accel_mps2) return;
-    const int slots = c.positions->slots();
     const double scale_km = *sc.max_accel_mps2 * sc.slot_s * sc.slot_s / kMetresPerUnit;
-    // Path points: -1 = fixed start, slots = fixed end, else a slot.
-    std::vector<int> points;
-    if (sc.start) points.push_back(-1);
-    for (int n = 0; n < slots; ++n) points.push_back(n);
-    if (sc.end) points.push_back(slots);
-    auto fixed = [&](int p) { return p < 0 ? *sc.start : *sc.end; };
-    auto where = [&](int p) { return p < 0 || p >= slots ? fixed(p) : c.current.position(p); };
+    const FlownPoints path(sc, c.current);
+    const std::vector<int>& points = path.points;
     if (points.size() < 3) return;
     const int count = static_cast<int>(points.size()) - 2;
     const int a = c.problem.add_variables("accel", 2 * count, -1.0, 1.0, 0.0);
     c.problem.begin_constraints("accel");
     for (int j = 0; j < count; ++j) {
       const int prev = points[j], mid = points[j + 1], next = points[j + 2];
-      const Vec2 d0 = where(next) - 2.0 * where(mid) + where(prev);
+      const Vec2 d0 = path.where(next) - 2.0 * path.where(mid) + path.where(prev);
       for (int axis = 0; axis < 2; ++axis) {
         const int v = a + 2 * j + axis;
         c.problem.set_variable(v, -1.0, 1.0, std::clamp(d0[axis] / kMetresPerUnit / scale_km, -1.0, 1.0));
@@ -72,8 +67,8 @@ class Accel final : public ConstraintFamily {
         const double weights[3] = {1.0, -2.0, 1.0};
         const int at[3] = {prev, mid, next};
         for (int k = 0; k < 3; ++k) {
-          if (at[k] < 0 || at[k] >= slots) {
-            constant_km += weights[k] * fixed(at[k])[axis] / kMetresPerUnit;
+          if (path.fixed(at[k])) {
+            constant_km += weights[k] * path.where(at[k])[axis] / kMetresPerUnit;
           } else {
             row.terms.push_back(nlp::linear(axis == 0 ? c.positions->x(at[k]) : c.positions->y(at[k]), weights[k]));
           }

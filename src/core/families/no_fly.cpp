@@ -8,6 +8,7 @@
 namespace uav_relay_planner {
 namespace {
 
+using families_detail::FlownPoints;
 using families_detail::positive_part;
 
 class NoFly final : public ConstraintFamily {
@@ -31,21 +32,14 @@ class NoFly final : public ConstraintFamily {
   void add_rows(const RowContext& c) const override {
     const Scenario& scenario = c.scenario;
     if (!c.positions || scenario.no_fly_zones.empty()) return;
-    const int slots = c.current.slots();
-    // Path points: -1 = fixed start, slots = fixed end, else the slot's variables.
-    std::vector<int> points;
-    if (scenario.start) points.push_back(-1);
-    for (int n = 0; n < slots; ++n) points.push_back(n);
-    if (scenario.end) points.push_back(slots);
-    auto where = [&](int p) {
-      return p < 0 ? *scenario.start : p >= slots ? *scenario.end : c.current.position(p);
-    };
+    const FlownPoints path(scenario, c.current);
+    const std::vector<int>& points = path.points;
     c.problem.begin_constraints("keep_out");
     for (size_t i = 0; i + 1 < points.size(); ++i) {
       for (const NoFlyZone& zone : scenario.no_fly_zones) {
-        const HalfPlane h = separating_half_plane(zone, where(points[i]), where(points[i + 1]), scenario.clearance_m);
+        const HalfPlane h = separating_half_plane(zone, path.where(points[i]), path.where(points[i + 1]), scenario.clearance_m);
         for (int p : {points[i], points[i + 1]}) {
-          if (p < 0 || p >= slots) continue;  // a fixed endpoint: nothing to constrain
+          if (path.fixed(p)) continue;  // a fixed endpoint: nothing to constrain
           nlp::Row row;
           row.terms.push_back(nlp::linear(c.positions->x(p), h.normal.x()));
           row.terms.push_back(nlp::linear(c.positions->y(p), h.normal.y()));
