@@ -10,18 +10,23 @@
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
+#include "uav_relay_planner/starts/initial_path.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 
 namespace urp = uav_relay_planner;
 
 namespace {
 
-urp::Scenario paper(std::vector<std::string> overrides = {}) {
+urp::Scenario config_file(const std::string& name, std::vector<std::string> overrides = {},
+                          urp::PlannerOptions* options = nullptr) {
   urp::Scenario s;
   urp::PlannerOptions o;
-  urp::load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/paper.yaml", s, o, overrides);
+  urp::load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/" + name, s, o, overrides);
+  if (options) *options = o;
   return s;
 }
+
+urp::Scenario paper(std::vector<std::string> overrides = {}) { return config_file("paper.yaml", overrides); }
 
 // Recomputed here from the positions, independently of the family: the worst second difference
 // of start, q[0..N-1], end [m/s^2].
@@ -95,6 +100,31 @@ TEST(AccelLimit, TheFerryRampsInsteadOfJumpingToFullSpeed) {
   const urp::SolveResult r = urp::plan_relay(paper({"max_accel_mps2=5"}), urp::PlannerOptions{}, urp::PlanMode::kFerry);
   EXPECT_TRUE(r.success()) << r.message;
   EXPECT_LE(worst_second_difference(s, r.plan), 5.0 * (1.0 + 1e-9));
+}
+
+// config/paper_obstacles.yaml with a 5 m/s^2 limit. The OMPL path's corners are slots; flown at
+// full speed they turn by up to 2 V per slot (~100 m/s^2), so AO started infeasible and returned
+// "infeasible". The start now slows to a / 2 per move into each corner (speed_profile.h).
+TEST(AccelLimit, AroundNoFlyZonesTheStartSlowsIntoEachCornerAndAoIsFeasible) {
+  urp::PlannerOptions o;
+  const urp::Scenario s = config_file("paper_obstacles.yaml", {"max_accel_mps2=5"}, &o);
+  std::string failure;
+  std::vector<urp::Vec2> path;
+  const std::vector<urp::Plan> starts = urp::obstacle_free_start_plans(s, o.initial_path, 1, failure, &path);
+  ASSERT_FALSE(starts.empty()) << failure;
+  ASSERT_GT(path.size(), 2u) << "the zones should make the path turn";
+  EXPECT_LE(worst_second_difference(s, starts[0]), 5.0 * (1.0 + 1e-9)) << "the starting plan breaks the limit";
+  const urp::Evaluation start = urp::evaluate(s, starts[0]);
+  EXPECT_EQ(start.no_fly_violation_m, 0.0);
+  EXPECT_LE(start.violations.at("mobility"), urp::kFeasibilityTolerance);
+
+  const urp::SolveResult r = urp::plan_relay(s, o, urp::PlanMode::kAlternating);
+  ASSERT_TRUE(r.success()) << r.message;
+  const urp::Evaluation e = urp::evaluate(s, r.plan);
+  EXPECT_TRUE(e.feasible) << e.violations.worst();
+  EXPECT_EQ(e.no_fly_violation_m, 0.0);
+  EXPECT_LE(worst_second_difference(s, r.plan), 5.0 * (1.0 + urp::kFeasibilityTolerance));
+  EXPECT_GT(e.avg_secrecy_rate_bps_hz, 0.0);
 }
 
 TEST(AccelLimit, NegativeOrNonFiniteLimitIsAnInputErrorNamingTheField) {

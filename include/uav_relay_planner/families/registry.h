@@ -10,8 +10,7 @@
 
 namespace uav_relay_planner {
 
-// In report order (Violations, summary.json): mobility, start, end, source_budget, relay_budget,
-// nonnegativity, causality_bob, causality_eve, no_fly, flight_area, accel.
+// In report order (Violations, summary.json): the order of the list in registry.cpp.
 const std::vector<const ConstraintFamily*>& families();
 // Index of the family in families(); -1 if unknown.
 int family_index(const std::string& name);

@@ -16,8 +16,8 @@
 //                                    vertical cylinders / convex prisms, at most kMaxNoFlyZones
 //   flight_area: {min_x, max_x, min_y, max_y} or null   rectangle the UAV stays in [m]
 //   clearance_m                      margin kept from every zone [m]
-//   max_accel_mps2: number or null   acceleration limit [m/s^2] (families/accel.cpp); null = none.
-//                                    Each family declares its own keys (ConstraintFamily::keys()).
+//   each constraint family's own keys, declared by the family (ConstraintFamily::keys(); e.g.
+//   max_accel_mps2: number or null in families/accel.cpp)
 //   initial_path: {planner, time_budget_s, max_iterations, seed, simplify_time_s}  (OMPL)
 //   solver: {max_outer_iterations, max_inner_iterations, inner_iterations_per_outer,
 //            relative_tolerance, ipopt_max_iterations, ipopt_tolerance, ipopt_print_level,

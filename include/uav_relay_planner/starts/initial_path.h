@@ -45,7 +45,9 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
 // Time-parameterises `path` (path.front() is the fixed start or, when free, slot 1; path.back()
 // the fixed end or slot N) into the scenario's slots with at most V per move: every path vertex
 // is a slot (so no straight flight between slots cuts a corner) and the moves are spread over the
-// horizon as evenly as that allows. Equal power. Empty when the path needs more moves than N+1.
+// horizon as evenly as that allows. With max_accel_mps2 each edge's moves follow a speed ramp
+// (speed_profile.h) that slows to a / 2 per move into every corner, so the plan respects the
+// limit. Equal power. Empty when the path needs more moves than N+1.
 std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>& path);
 
 // The zone-aware initial plan: OMPL path between the scenario's start and end (a free end is

@@ -9,6 +9,7 @@
 #include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/model/limits.h"
+#include "uav_relay_planner/starts/speed_profile.h"
 
 namespace uav_relay_planner {
 
@@ -21,9 +22,9 @@ double unit_snr(const Scenario& s, const Vec3& node, const Vec2& q, double budge
 }
 
 // With an acceleration limit A the trip cannot jump from hover to Vmax: its move lengths ramp up
-// by at most a = A slot_s^2 per move from 0 (hover), cruise at no more than V, and ramp down to 0,
-// d_k = min(k a, V, (M + 1 - k) a) for the fewest moves M that cover the distance, scaled down to
-// it exactly (which keeps every bound). So every second difference of the flown path, hover
+// by at most a = A slot_s^2 per move from 0 (hover), cruise at no more than V, and ramp down to 0
+// (speed_profile.h, both ends at hover) for the fewest moves that cover the distance, scaled down
+// to it exactly (which keeps every bound). So every second difference of the flown path, hover
 // points included, is at most a. Empty without a limit or for no distance; more than N + 1 moves
 // when the trip cannot fit the horizon.
 std::vector<double> ramped_moves_m(const Scenario& s) {
@@ -31,16 +32,9 @@ std::vector<double> ramped_moves_m(const Scenario& s) {
   if (!s.max_accel_mps2 || !(distance > 0.0)) return {};
   const double a = *s.max_accel_mps2 * s.slot_s * s.slot_s, v = s.step_m();
   const int cap = s.slots() + 1;
-  for (int m = 1; m <= cap; ++m) {
-    std::vector<double> d(m);
-    double sum = 0.0;
-    for (int k = 1; k <= m; ++k) sum += d[k - 1] = std::min({k * a, v, (m + 1 - k) * a});
-    if (sum >= distance * (1.0 - 1e-12)) {
-      for (double& x : d) x *= distance / sum;
-      return d;
-    }
-  }
-  return std::vector<double>(cap + 1, 0.0);  // does not fit: longer than any timeline
+  const int moves = fewest_ramped_moves(distance, a, v, RampEnds{}, cap);
+  if (moves < 0) return std::vector<double>(cap + 1, 0.0);  // does not fit: longer than any timeline
+  return ramped_moves_m(distance, moves, a, v, RampEnds{});
 }
 
 }  // namespace

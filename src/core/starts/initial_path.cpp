@@ -20,6 +20,7 @@
 
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/starts/speed_profile.h"
 #include "uav_relay_planner/model/limits.h"
 
 namespace ob = ompl::base;
@@ -264,15 +265,34 @@ PathResult plan_obstacle_free_path(const Scenario& scenario, const Vec2& from, c
                                       format_number(result.length_m) + " m");
 }
 
+namespace {
+
+// With an acceleration limit, the ramp ends of edge e of `edges` (speed_profile.h): free at the
+// path's ends (the velocity there is free), a / 2 into and out of each corner, so a turn of any
+// angle changes the move by at most |d_out| + |d_in| <= a.
+RampEnds corner_ramp(size_t e, size_t edges) {
+  constexpr double kCornerEnd = -0.5;  // (1 + kCornerEnd) a = a / 2
+  return RampEnds{e == 0 ? kFreeEnd : kCornerEnd, e + 1 == edges ? kFreeEnd : kCornerEnd};
+}
+
+// A start a little inside the limit: the SCP's accel rows are held slightly tighter than A
+// (families/accel.cpp), and a start on its own rows keeps every step feasible.
+constexpr double kStartAccelShare = 0.99;
+
+}  // namespace
+
 std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>& path) {
   if (path.empty()) return std::nullopt;
   const int slots = scenario.slots();
   const int moves = scenario.moves();
   const double step = scenario.step_m();
+  const bool ramped = scenario.max_accel_mps2.has_value();
+  const double accel_m = ramped ? kStartAccelShare * *scenario.max_accel_mps2 * scenario.slot_s * scenario.slot_s : 0.0;
   std::vector<Vec2> corners{path.front()};
   for (size_t i = 1; i < path.size(); ++i)
     if ((path[i] - corners.back()).norm() > 0.0) corners.push_back(path[i]);
-  // Moves per edge: enough for V, then the spare ones where the moves are longest.
+  // Moves per edge: enough for V (and the ramps, with a limit), then the spare ones where the
+  // moves are longest.
   const size_t edges = corners.size() - 1;
   std::vector<int> count(edges, 0);
   std::vector<double> length(edges, 0.0);
@@ -280,7 +300,8 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   for (size_t e = 0; e < edges; ++e) {
     length[e] = (corners[e + 1] - corners[e]).norm();
     // An edge of exactly k moves (a straight line shrunk to the reach) needs k, not k + 1.
-    const int needed = checked_count(std::ceil(length[e] / step * (1.0 - kReachSlack)), moves);  // -1: more than the horizon has
+    const int needed = ramped ? fewest_ramped_moves(length[e], accel_m, step, corner_ramp(e, edges), moves)
+                              : checked_count(std::ceil(length[e] / step * (1.0 - kReachSlack)), moves);  // -1: more than the horizon has
     if (needed < 0) return std::nullopt;
     count[e] = std::max(1, needed);
     used += count[e];
@@ -294,8 +315,19 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   }
   // The points after path.front(), one per move; the rest (only when there are no edges) hover.
   std::vector<Vec2> after;
-  for (size_t e = 0; e < edges; ++e)
-    for (int j = 1; j <= count[e]; ++j) after.push_back(corners[e] + (double(j) / count[e]) * (corners[e + 1] - corners[e]));
+  for (size_t e = 0; e < edges; ++e) {
+    if (!ramped) {
+      for (int j = 1; j <= count[e]; ++j) after.push_back(corners[e] + (double(j) / count[e]) * (corners[e + 1] - corners[e]));
+      continue;
+    }
+    const std::vector<double> d = ramped_moves_m(length[e], count[e], accel_m, step, corner_ramp(e, edges));
+    const Vec2 direction = (corners[e + 1] - corners[e]) / length[e];
+    double flown = 0.0;
+    for (size_t j = 0; j < d.size(); ++j) {
+      flown += d[j];
+      after.push_back(j + 1 == d.size() ? corners[e + 1] : Vec2(corners[e] + flown * direction));
+    }
+  }
   while (static_cast<int>(after.size()) < moves) after.push_back(corners.back());
   Plan plan = hover_plan(slots, path.front());
   for (int n = 0; n < slots; ++n) {
