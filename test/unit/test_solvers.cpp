@@ -163,10 +163,14 @@ TEST(JointNlp, OnThePapersScenarioGainsOverTheAoPlanItStartsFrom) {
   Scenario s;
   PlannerOptions o;
   load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/paper.yaml", s, o);
-  const SolveResult ao = plan_relay(s, o, PlanMode::kAlternating);
   const SolveResult joint = plan_relay(s, o, PlanMode::kJoint);
-  ASSERT_TRUE(ao.success() && joint.success()) << ao.message << " / " << joint.message;
-  EXPECT_GE(joint.evaluation.avg_secrecy_rate_bps_hz, 1.01 * ao.evaluation.avg_secrecy_rate_bps_hz) << joint.message;
+  ASSERT_TRUE(joint.success()) << joint.message;
+  // The AO plan it started from: the last iterate before the joint step.
+  double ao_rate = joint.history.front().avg_secrecy_rate_bps_hz;
+  for (const IterateRecord& r : joint.history)
+    if (r.stage != "joint") ao_rate = r.avg_secrecy_rate_bps_hz;
+  EXPECT_NEAR(ao_rate, 2.1616, 1e-4) << "AO's plan on paper.yaml";
+  EXPECT_GE(joint.evaluation.avg_secrecy_rate_bps_hz, 1.01 * ao_rate) << joint.message;
   EXPECT_TRUE(evaluate(s, joint.plan).feasible) << evaluate(s, joint.plan).violations.worst();
 }
 
