@@ -193,8 +193,10 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     // The nonconvex solve from an AO plan is chaotic: on config/paper.yaml it followed the same
     // iterates as before issue 14's log1p rates up to iteration 84, where last-bit differences
     // sent it wandering to the 1500-iteration cap (2.2146 -> the AO plan's 2.1616). A second
-    // attempt with the other barrier oracle (Mehrotra probing) converges there, on
-    // paper_free.yaml and on paper_obstacles.yaml; each attempt alone failed on one of them.
+    // attempt with the other barrier oracle (Mehrotra probing) converges there and on
+    // paper_free.yaml (which had failed the same way). Probing alone converges on all three
+    // configs but takes 1259 of its 1500 iterations on paper.yaml, so it is the fallback and the
+    // first attempt's results stand wherever it converges.
     result_.ipopt_iterations += c.nlp.iterations;
     c = solve(kRetryFactor, -1.0, "probing");
     accepted = accept(c.plan, candidate_eval);
