@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/input_error.h"
@@ -22,6 +22,7 @@
 namespace uav_relay_planner {
 namespace {
 
+using families_detail::FlownPoints;
 using families_detail::positive_part;
 
 // Where the UAV was one slot before a resumed horizon's start (one point per velocity it carries
@@ -68,17 +69,12 @@ class Accel final : public ConstraintFamily {
   void add_rows(const RowContext& c) const override {
     const Scenario& sc = c.scenario;
     if (!c.positions || !sc.max_accel_mps2) return;
-    const int slots = c.positions->slots();
     const double scale_km = *sc.max_accel_mps2 * sc.slot_s * sc.slot_s / kMetresPerUnit;
-    // Path points: -1 = fixed start, slots = fixed end, else a slot; -2 - j = the j-th point before
-    // a resumed start.
+    const FlownPoints path(sc, c.current);
+    const std::vector<int>& points = path.points;
+    // -2 - j: the j-th point before a resumed start (fixed, like the endpoints).
     const std::vector<Vec2> before = points_before_start(sc);
-    std::vector<int> points;
-    if (sc.start) points.push_back(-1);
-    for (int n = 0; n < slots; ++n) points.push_back(n);
-    if (sc.end) points.push_back(slots);
-    auto fixed = [&](int p) { return p <= -2 ? before[-2 - p] : p < 0 ? *sc.start : *sc.end; };
-    auto where = [&](int p) { return p < 0 || p >= slots ? fixed(p) : c.current.position(p); };
+    auto where = [&](int p) { return p <= -2 ? before[-2 - p] : path.where(p); };
     // Second differences (prev, mid, next): each point before the start, then the path's own.
     std::vector<std::array<int, 3>> triples;
     if (points.size() >= 2)
@@ -99,8 +95,8 @@ class Accel final : public ConstraintFamily {
         const double weights[3] = {1.0, -2.0, 1.0};
         const int at[3] = {prev, mid, next};
         for (int k = 0; k < 3; ++k) {
-          if (at[k] < 0 || at[k] >= slots) {
-            constant_km += weights[k] * fixed(at[k])[axis] / kMetresPerUnit;
+          if (path.fixed(at[k])) {
+            constant_km += weights[k] * where(at[k])[axis] / kMetresPerUnit;
           } else {
             row.terms.push_back(nlp::linear(axis == 0 ? c.positions->x(at[k]) : c.positions->y(at[k]), weights[k]));
           }

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/starts/speed_profile.h"
 
 namespace uav_relay_planner {
 
@@ -32,7 +32,11 @@ std::optional<Plan> braking_start_plan(const Scenario& s) {
   if (s.end) {  // then hover to hover to the end, ramped
     const Vec2 to_end = *s.end - at;
     const double distance = to_end.norm();
-    for (double d : ramped_moves_m(s, distance, moves)) step.push_back(d * to_end / distance);
+    if (distance > 0.0) {
+      const int trip = fewest_ramped_moves(distance, a, s.step_m(), RampEnds{}, moves);  // hover to hover
+      if (trip < 0) return std::nullopt;                                                   // does not fit
+      for (double d : ramped_moves_m(distance, trip, a, s.step_m(), RampEnds{})) step.push_back(d * to_end / distance);
+    }
   }
   if (static_cast<int>(step.size()) > moves) return std::nullopt;  // does not fit the horizon
   step.resize(moves, Vec2::Zero());                               // hover at the end
