@@ -36,8 +36,8 @@ list(REMOVE_DUPLICATES UAV_RELAY_OMPL_INCLUDE_DIRS)
 # ---------------------------------------------------------------------------------------------
 # ROS interfaces
 # ---------------------------------------------------------------------------------------------
-add_message_files(DIRECTORY msg FILES KeepOutZone.msg PlanIterate.msg PlanRequest.msg RelayPlan.msg RelayState.msg)
-add_service_files(DIRECTORY srv FILES PlanRelay.srv)
+add_message_files(DIRECTORY msg FILES EveEstimates.msg KeepOutZone.msg PlanIterate.msg PlanRequest.msg RelayPlan.msg RelayState.msg)
+add_service_files(DIRECTORY srv FILES PlanRelay.srv Replan.srv)
 add_action_files(DIRECTORY action FILES PlanRelay.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
@@ -110,7 +110,8 @@ endif()
 include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
 #catkin_lint: ignore_once external_directory
 include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
-add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp)
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp
+  src/ros/replanner.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
 add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
@@ -151,7 +152,7 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # ROS unit tests without a master: conversions and the parameter loader.
-  catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp
+  catkin_add_gtest(ros_unit_tests test/ros/test_ros_unit.cpp test/ros/test_replanner_unit.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET ros_unit_tests)
     target_link_libraries(ros_unit_tests uav_relay_planner_ros GTest::gtest_main)
@@ -163,7 +164,7 @@ if(CATKIN_ENABLE_TESTING)
   # Their XML lands in test_results/ as well, and scripts/test counts it. Every <test> has a
   # time-limit, so nothing hangs.
   find_package(rostest REQUIRED)
-  foreach(_t planner_service planner_action relay_sim service_torture)
+  foreach(_t planner_service planner_action relay_sim service_torture replan)
     add_rostest_gtest(${_t}_test test/ros/${_t}.test test/ros/test_${_t}.cpp)
     target_link_libraries(${_t}_test uav_relay_planner_ros GTest::gtest)
     target_compile_definitions(${_t}_test PRIVATE

@@ -17,6 +17,9 @@
   <arg name="rate_hz" default="20"/>
   <arg name="loop" default="false"/>
   <arg name="rviz" default="false"/>
+  <!-- the replan demo: at mission time 30 s eve 0 moves this far toward the rest of the path
+       (0 = no replan); the replan (mode ao) splices 30 mission seconds ahead -->
+  <arg name="move_eve_m" default="300"/>
   <arg name="world_frame" default="map"/>
   <arg name="base_frame" default="base_link"/>
 
@@ -26,6 +29,8 @@
     <arg name="free_endpoints" value="$(arg free_endpoints)"/>
     <arg name="world_frame" value="$(arg world_frame)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="replan_lead_time_s" value="30.0"/>
+    <arg name="replan_mode" value="ao"/>
   </include>
 
   <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true"
@@ -42,6 +47,8 @@
         clear_params="true">
     <param name="service" value="/uav_relay_planner/plan_relay"/>
     <param name="scenario_param" value="/uav_relay_planner/scenario"/>
+    <param name="move_eve_m" value="$(arg move_eve_m)" type="double"/>
+    <param name="move_eve_at_s" value="30.0"/>
     <rosparam param="overrides" subst_value="true">$(arg overrides)</rosparam>
   </node>
 

@@ -18,9 +18,20 @@
   <arg name="threads" default="4"/>
   <arg name="max_waiting_requests" default="2"/>
   <arg name="output" default="screen"/>
+  <!-- the relay's RelayState: the mission time a replan starts from -->
+  <arg name="relay_state" default="/relay_sim/state"/>
+  <!-- replanning: mission seconds from now to the splice, the mode of a replan ("" = the running
+       plan's), and a nav_msgs/Odometry topic for the UAV velocity ("" = from the replayed plan) -->
+  <arg name="replan_lead_time_s" default="10.0"/>
+  <arg name="replan_mode" default=""/>
+  <arg name="odom_topic" default=""/>
 
   <node name="uav_relay_planner" pkg="uav_relay_planner" type="planner_node" output="$(arg output)" required="true"
         clear_params="true">
+    <remap from="~relay_state" to="$(arg relay_state)"/>
+    <param name="replan_lead_time_s" value="$(arg replan_lead_time_s)" type="double"/>
+    <param name="replan_mode" value="$(arg replan_mode)" type="str"/>
+    <param name="odom_topic" value="$(arg odom_topic)" type="str"/>
     <rosparam command="load" file="$(arg scenario)" ns="scenario"/>
     <param name="scenario/start" value="free" if="$(arg free_endpoints)"/>
     <param name="scenario/end" value="free" if="$(arg free_endpoints)"/>

@@ -58,6 +58,12 @@ SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options,
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
+  // The baselines plan their own route and ignore the start: from a mission under way they would
+  // jump away from where the UAV is.
+  if (scenario.initial_state && mode_info(mode).ignores_endpoints)
+    throw InputError("mode: " + to_string(mode) +
+                     " ignores the start, so it cannot plan a mission under way (initial_state); use ao, trajectory, "
+                     "power, joint or best");
   validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
   validate(options);
   const RunClock clock(options);

@@ -10,6 +10,10 @@
 //           re-read for every request, so `rosparam set` applies to the next one;
 //           ~base_frame ("base_link": the UAV frame for ENDPOINT_CURRENT), ~threads (4),
 //           ~max_waiting_requests (2; threads >= max_waiting_requests + 2): read at start-up
+//   replanning (replanner.h): service ~replan (Replan), subscribes ~eves (EveEstimates),
+//           ~relay_state (RelayState: the mission time) and, when ~odom_topic is set,
+//           that nav_msgs/Odometry topic (the UAV velocity); params ~replan_lead_time_s,
+//           ~replan_distance_m, ~replan_time_scale, ~replan_mode, ~odom_topic
 //
 // Threads. Service calls run on the global queue served by ~threads spinner threads. The action
 // server has its own callback queue and spinner thread, so a cancel or a status request is
@@ -49,6 +53,7 @@
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
+#include "uav_relay_planner/ros/replanner.h"
 #include "uav_relay_planner/ros/trajectory.h"
 
 namespace urp = uav_relay_planner;
@@ -102,7 +107,7 @@ std::string describe_scene(const urp::Scenario& s) {
 
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& pnh, const NodeParams& params)
+  PlannerNode(ros::NodeHandle& pnh, const NodeParams& params, const rb::ReplanSettings& replan)
       : pnh_(pnh),
         params_(params),
         tf_listener_(tf_buffer_),
@@ -114,6 +119,8 @@ class PlannerNode {
         action_(action_nh_, "plan_action", [this](const urp::PlanRelayGoalConstPtr& goal) { on_goal(goal); }, false),
         action_spinner_(1, &action_queue_) {
     service_ = pnh.advertiseService("plan_relay", &PlannerNode::on_plan, this);
+    replanner_.emplace(pnh, replan, [this] { return rb::load_node_defaults(pnh_); },
+                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_mutex_);
     action_.start();
     action_spinner_.start();
   }
@@ -275,6 +282,7 @@ class PlannerNode {
     path_pub_.publish(path);
     trajectory_pub_.publish(trajectory);
     markers_pub_.publish(markers);
+    if (replanner_) replanner_->set_running(plan);  // what ~replan resumes
   }
 
   ros::NodeHandle pnh_;
@@ -290,6 +298,7 @@ class PlannerNode {
   ros::NodeHandle action_nh_;
   actionlib::SimpleActionServer<urp::PlanRelayAction> action_;
   ros::AsyncSpinner action_spinner_;
+  std::optional<rb::Replanner> replanner_;  // ~replan, ~eves: the running mission, replanned
 };
 
 }  // namespace
@@ -300,8 +309,10 @@ int main(int argc, char** argv) {
 
   rb::NodeDefaults defaults;
   NodeParams params;
+  rb::ReplanSettings replan;
   try {
     defaults = rb::load_node_defaults(pnh);
+    replan = rb::load_replan_settings(pnh);
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("invalid parameters, not starting: " << e.what());
     return 1;
@@ -322,12 +333,14 @@ int main(int argc, char** argv) {
   }
 
   try {
-    PlannerNode node(pnh, params);
+    PlannerNode node(pnh, params, replan);
     ROS_INFO("planner ready: service %s, action %s; defaults: mode %s, N %d, %zu eve(s); %d threads, at most %d "
-             "waiting calls; world frame %s, UAV frame %s",
+             "waiting calls; world frame %s, UAV frame %s; replan service %s, estimates %s, lead %g s, velocity from %s",
              pnh.resolveName("plan_relay").c_str(), pnh.resolveName("plan_action").c_str(), defaults.mode.c_str(),
              defaults.scenario.slots(), defaults.scenario.eves.size(), params.threads, params.max_waiting_requests,
-             defaults.world_frame.c_str(), params.base_frame.c_str());
+             defaults.world_frame.c_str(), params.base_frame.c_str(), pnh.resolveName("replan").c_str(),
+             pnh.resolveName("eves").c_str(), replan.lead_time_s,
+             replan.odom_topic.empty() ? "the replayed plan" : replan.odom_topic.c_str());
     // Which zones and endpoints a request gets by default, so stale parameters show in the log.
     ROS_INFO_STREAM("planner defaults (" << pnh.resolveName("scenario") << "): " << describe_scene(defaults.scenario));
     ros::AsyncSpinner spinner(params.threads);

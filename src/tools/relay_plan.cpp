@@ -1,6 +1,7 @@
 // relay_plan: plan a secure UAV relay mission from a YAML scenario.
 //
 //   relay_plan --config FILE.yaml [--out DIR] [--mode MODE] [--set key=value ...] [--quiet]
+//              [--resume OLD_OUT_DIR --at T_S]
 //   (relay_plan --help lists the modes, from the mode table)
 //   relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set key=value ...]
 //
@@ -10,6 +11,7 @@
 #include <cerrno>
 #include <signal.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -21,10 +23,12 @@
 
 #include "uav_relay_planner/families/registry.h"
 #include "uav_relay_planner/io/output_io.h"
-#include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/model/scenario.h"
-#include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
+#include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/replan/splice.h"
 #include "uav_relay_planner/robust_report.h"
 
 namespace urp = uav_relay_planner;
@@ -46,6 +50,7 @@ std::string usage() {
     modes += "                  " + std::string(m.name) + (m.is_default ? " (default)" : "") + ": " + m.help + "\n";
   return "usage: relay_plan --config FILE.yaml [--out DIR] [--mode " + urp::mode_names("|") + "]\n"
          "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
+         "                  [--resume OLD_OUT_DIR --at T_S]\n"
          "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
          "       relay_plan --list-modes\n"
          "\n"
@@ -64,6 +69,10 @@ std::string usage() {
          "  --save-iterates keep every iterate's plan in DIR/iterates.csv (for figures)\n"
          "  --starts K      try K initial plans, keep the best (= --set solver.starts=K; default 2\n"
          "                  with both endpoints free, else 1)\n"
+         "  --resume DIR    replan a mission under way: the slots of DIR/plan.csv that end at or\n"
+         "                  before --at T_S seconds are kept, the rest is planned on --config from\n"
+         "                  the state there; the outputs hold the whole mission\n"
+         "  --at T_S        the splice time [s] (with --resume)\n"
          "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
          "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
          "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
@@ -82,6 +91,8 @@ struct Args {
   bool quiet = false;
   bool save_iterates = false;
   bool out_given = false;
+  std::string resume;  // old output directory, empty = a fresh plan
+  std::string at;      // splice time [s], as given
   std::string evaluate;  // plan directory to re-evaluate; empty = plan
   urp::RobustReportOptions report;
 };
@@ -138,6 +149,11 @@ Args parse_args(int argc, char** argv) {
       a.overrides.push_back(take());
     } else if (arg == "--starts") {
       a.overrides.push_back("solver.starts=" + take());
+    } else if (arg == "--resume") {
+      a.resume = take();
+      if (a.resume.empty()) usage_error("--resume needs a non-empty directory");
+    } else if (arg == "--at") {
+      a.at = take();
     } else if (arg == "--evaluate") {
       a.evaluate = take();
       if (a.evaluate.empty()) usage_error("--evaluate needs a plan directory");
@@ -155,6 +171,9 @@ Args parse_args(int argc, char** argv) {
   }
   if (a.config.empty()) usage_error("--config FILE.yaml is required");
   if (a.out_given && a.out.empty()) usage_error("--out needs a non-empty directory");
+  if (!a.resume.empty() && a.at.empty()) usage_error("--resume needs --at T_S");
+  if (a.resume.empty() && !a.at.empty()) usage_error("--at needs --resume OLD_OUT_DIR");
+  if (!a.resume.empty() && !a.evaluate.empty()) usage_error("--resume and --evaluate do not go together");
   return a;
 }
 
@@ -201,6 +220,38 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
     std::cout << "outputs: " << out_dir << "/plan.csv, " << out_dir << "/history.csv, " << out_dir
               << "/summary.json\n";
   }
+}
+
+// --resume DIR --at T_S: DIR/plan.csv is the old plan of the whole mission (--config's slots).
+urp::ReplanResult resume(const Args& args, const urp::Scenario& scenario, const urp::PlannerOptions& options,
+                         urp::PlanMode mode, const urp::ProgressCallback& progress) {
+  char* end = nullptr;
+  const double at_s = std::strtod(args.at.c_str(), &end);
+  if (args.at.empty() || end != args.at.c_str() + args.at.size())
+    throw urp::InputError("--at: must be a number of seconds (got '" + args.at + "')");
+  const std::string path = (std::filesystem::path(args.resume) / "plan.csv").string();
+  urp::Plan old;
+  try {
+    old = urp::read_plan_csv_file(path, scenario.slot_s);
+  } catch (const urp::InputError& e) {
+    throw urp::InputError(std::string("--resume: ") + e.what());
+  }
+  if (old.slots() != scenario.slots())
+    throw urp::InputError("--resume: " + path + " has " + std::to_string(old.slots()) +
+                          " slots, but --config plans N = " + std::to_string(scenario.slots()) +
+                          " (the whole mission must keep horizon_s and slot_s)");
+  const int kept = urp::kept_slots_at(scenario, at_s, "--at");
+  return urp::replan(scenario, old, kept, options, mode, progress);
+}
+
+urp::JsonFields resume_summary(const urp::Scenario& scenario, const urp::ReplanResult& r) {
+  auto num = [](double v) { return std::isfinite(v) ? urp::format_number(v, 17) : std::string("null"); };
+  return {{"resumed_at_slot", std::to_string(r.kept_slots + 1)},
+          {"resumed_at_s", num(r.kept_slots * scenario.slot_s)},
+          {"replan_candidate", "\"" + r.chosen + "\""},
+          {"old_plan_avg_secrecy_rate_bps_hz", num(r.old_plan.avg_secrecy_rate_bps_hz)},
+          {"old_plan_avg_guaranteed_secrecy_rate_bps_hz", num(r.old_plan.avg_guaranteed_secrecy_rate_bps_hz)},
+          {"old_plan_feasible", r.old_plan.feasible ? "true" : "false"}};
 }
 
 std::string xy(const urp::Vec3& p) { return "(" + fmt("%.2f", p.x()) + ", " + fmt("%.2f", p.y()) + ")"; }
@@ -288,8 +339,15 @@ int run(int argc, char** argv) {
   };
 
   urp::SolveResult result;
+  urp::JsonFields resume_fields;
   try {
-    result = urp::plan_relay(scenario, options, mode, progress);
+    if (args.resume.empty()) {
+      result = urp::plan_relay(scenario, options, mode, progress);
+    } else {
+      const urp::ReplanResult r = resume(args, scenario, options, mode, progress);
+      result = r.mission;
+      resume_fields = resume_summary(scenario, r);
+    }
   } catch (const urp::InputError& e) {
     std::cerr << "relay_plan: error: " << e.what() << "\n";
     return 2;
@@ -302,7 +360,8 @@ int run(int argc, char** argv) {
     return kExitInterrupted;
   }
   const std::string mode_name = urp::to_string(mode);
-  if (!args.out.empty()) urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name);
+  if (!args.out.empty())
+    urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name, resume_fields);
   print_summary(urp::scenario_for_mode(scenario, mode), result, mode_name, args.out);
   return result.success() ? 0 : 1;
 }

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/solve_result.h"
@@ -37,7 +39,10 @@ std::string format_iterates_csv(const Scenario& scenario, const SolveResult& res
 // the scenario size. Non-finite numbers are written as null; secrecy_bits is null without a
 // bandwidth; initial_* are null without history. With any eve uncertainty it also holds
 // avg_guaranteed_secrecy_rate_bps_hz, guaranteed_secrecy_rate_bits_per_hz and eve_uncertainty_m.
-std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name);
+// `extra` adds fields at the end: key and JSON value text (e.g. a resumed mission's resumed_at_slot).
+using JsonFields = std::vector<std::pair<std::string, std::string>>;
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
+                                const JsonFields& extra = {});
 
 // Writes DIR/plan.csv, DIR/history.csv, DIR/summary.json (and DIR/iterates.csv when the result
 // kept iterate plans), creating DIR if missing. The set is written into a new sibling directory
@@ -46,7 +51,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
 // old set. A failure leaves DIR as it was. DIR may hold only files of these names (it is replaced
 // whole): anything else is refused. Throws OutputError.
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name);
+                   const std::string& mode_name, const JsonFields& extra_summary = {});
 
 // The checks write_outputs() makes before writing (DIR is absent, or a directory holding only
 // output files), for callers that want to refuse a bad DIR before a long solve. Throws OutputError.

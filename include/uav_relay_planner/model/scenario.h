@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/model/initial_state.h"
 #include "uav_relay_planner/model/input_error.h"
 #include "uav_relay_planner/model/no_fly_zone.h"
 
@@ -19,6 +20,9 @@ constexpr int kMaxSlots = 20000;
 constexpr int kMaxEves = 16;
 // Largest eve uncertainty radius we accept [m] (a disk wider than any mission is not an estimate).
 constexpr double kMaxEveUncertainty_m = 1e5;
+
+// Least average budget a resumed horizon keeps, as a fraction of the mission's (scenario.cpp).
+constexpr double kMinRemainingBudgetFraction = 1e-9;
 
 struct Scenario {
   Vec3 alice{0.0, 0.0, 0.0};             // source position [m]
@@ -42,14 +46,24 @@ struct Scenario {
   std::optional<double> max_accel_mps2;  // bound on |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 over the
                                          // flown path [m/s^2]; empty = none (families/accel.cpp)
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
+  std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
 
   int slots() const;                     // N
   double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
   // Straight flights of a plan: N-1 between slots, plus one from a fixed start and one to a fixed end.
   int moves() const { return slots() - 1 + (start ? 1 : 0) + (end ? 1 : 0); }
   double ref_snr() const;                // g0 (linear)
-  double source_budget_w() const;        // Ps [W]
-  double relay_budget_w() const;         // Pr [W]
+  // Average power the horizon's slots may use [W]: Ps (Pr) itself, or with an initial state what
+  // the mission's budget Ps * (elapsed_s + horizon_s) leaves after the energy spent, per second.
+  double source_budget_w() const;
+  double relay_budget_w() const;
+  // Slots of the whole mission: N, or with an initial state the flown ones too. The budget
+  // violations are scaled by the mission's budget, so a resumed horizon's equal the whole's.
+  double mission_slots() const {
+    return initial_state ? (initial_state->elapsed_s + horizon_s) / slot_s : static_cast<double>(slots());
+  }
+  // First slot the relay may send in: 0 when it carries a buffer in, else 1 (paper: nothing to forward).
+  int first_relay_slot() const { return initial_state ? 0 : 1; }
   double eve_radius_m(size_t k) const { return k < eve_uncertainty_m.size() ? eve_uncertainty_m[k] : 0.0; }
   bool has_eve_uncertainty() const;      // some eve has r > 0
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
@@ -66,6 +80,10 @@ void validate_scene(const Scenario& scenario);
 void validate_family_keys(const Scenario& scenario);
 // The no-fly zones, clearance and flight area part of validate_scene().
 void validate_airspace(const Scenario& scenario);
+
+// The initial_state part of validate(): a fixed start, finite values, buffers within what the
+// relay received, one eve information per eve, budget left for the horizon.
+void validate_initial_state(const Scenario& scenario);
 
 // True when p is inside the flight area (if any) and at least margin_m outside every zone
 // inflated by clearance_m.

@@ -71,6 +71,7 @@ struct FerryTimeline {
 
 // Moves needed for the trip (ceil(|bob - alice| / V), horizontal distance).
 int ferry_trip_moves(const Scenario& scenario);
+
 // Largest number of receive slots that leaves one transmit slot: N - max(moves - 1, 0) - 1
 // (< 1 when the horizon is too short for the trip).
 int ferry_max_receive_slots(const Scenario& scenario);

@@ -23,7 +23,10 @@ class Budget final : public ConstraintFamily {
     const std::vector<double>& power = source_ ? c.plan.source_power_w : c.plan.relay_power_w;
     double sum = 0.0;
     for (int n = 0; n < slots; ++n) sum += power[n];
-    return positive_part(sum - slots * budget) / (slots * budget);
+    // Scaled by the mission's budget (the flown slots' share too, with an initial state): a
+    // resumed horizon's few remaining joules are judged as the whole mission judges them.
+    const double mission_w = dbm_to_w(source_ ? c.scenario.source_power_dbm : c.scenario.relay_power_dbm);
+    return positive_part(sum - slots * budget) / (c.scenario.mission_slots() * mission_w);
   }
   RowPhase phase() const override { return RowPhase::kPowers; }
   // (1/N) sum u <= 1 in budget units, as a running sum spent[i] >= spent[i-1] + u[i]/N,

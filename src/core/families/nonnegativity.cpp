@@ -25,8 +25,9 @@ class Nonnegativity final : public ConstraintFamily {
     double negative = 0.0;
     for (int n = 0; n < slots; ++n)
       negative = std::max({negative, -c.plan.source_power_w[n] / ps_budget, -c.plan.relay_power_w[n] / pr_budget});
-    negative = std::max({negative, std::abs(c.plan.source_power_w[slots - 1]) / ps_budget,
-                         std::abs(c.plan.relay_power_w[0]) / pr_budget});
+    negative = std::max(negative, std::abs(c.plan.source_power_w[slots - 1]) / ps_budget);
+    // With a buffer carried in (model/initial_state.h) the relay may send in slot 0.
+    if (c.scenario.first_relay_slot() > 0) negative = std::max(negative, std::abs(c.plan.relay_power_w[0]) / pr_budget);
     return positive_part(negative);
   }
 };

@@ -104,7 +104,8 @@ std::string format_history_csv(const SolveResult& result) {
   return out.str();
 }
 
-std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name) {
+std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
+                                const JsonFields& extra) {
   const Evaluation& e = result.evaluation;
   const Violations& v = e.violations;
   std::vector<std::pair<std::string, std::string>> kv;
@@ -160,6 +161,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   add("eves", std::to_string(scenario.eves.size()));
   add("free_start", boolean(!scenario.start.has_value()));
   add("free_end", boolean(!scenario.end.has_value()));
+  kv.insert(kv.end(), extra.begin(), extra.end());
 
   std::string out = "{\n";
   for (std::size_t i = 0; i < kv.size(); ++i) {
@@ -249,12 +251,12 @@ bool swap_in(const fs::path& staged, const fs::path& root) {
 void check_output_directory(const std::string& dir) { check_replaceable(target_directory(dir)); }
 
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name) {
+                   const std::string& mode_name, const JsonFields& extra_summary) {
   // Format everything first: a throw here writes nothing.
   std::vector<std::pair<std::string, std::string>> files = {
       {"plan.csv", format_plan_csv(scenario, result)},
       {"history.csv", format_history_csv(result)},
-      {"summary.json", format_summary_json(scenario, result, mode_name)},
+      {"summary.json", format_summary_json(scenario, result, mode_name, extra_summary)},
   };
   if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
 

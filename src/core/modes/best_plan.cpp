@@ -242,6 +242,8 @@ void baselines(const Scenario& scenario, Portfolio& portfolio, const ProgressCal
 std::optional<Scenario> coarse_scenario(const Scenario& fine) {
   Scenario coarse = fine;
   coarse.slot_s = fine.horizon_s / kCoarseSlots;
+  // A carried state's information is in per-slot rate sums: the same bits fill fewer, longer slots.
+  if (coarse.initial_state) coarse.initial_state->rescale_information(fine.slot_s / coarse.slot_s);
   try {
     validate(coarse);
   } catch (const InputError&) {

@@ -59,30 +59,31 @@ void JointProblem::add_objective_and_rates() {
     inflow_rate[n] = link_rate(start_.source_power_w[n], s.ref_snr(),
                                GroundLink(s.alice, s.altitude_m).distance_sq_m2(start_.position(n)));
   }
-  // Receiver `eve` (-1 = Bob): v[n] >= its rate, and its causality chain.
-  auto receiver_rates = [&](const std::string& name, int eve, std::vector<double>& start_rate) {
+  // Receiver `eve` (-1 = Bob): v[n] >= its rate, and its causality chain from the carried state.
+  auto receiver_rates = [&](const std::string& name, int eve, std::vector<double>& start_rate,
+                            const ChainStart& chain_start) {
     const EveDisk receiver = eve < 0 ? EveDisk(s.bob, s.altitude_m, 0.0) : EveDisk(s, eve);
     std::vector<int> rate(slots_, -1);
     start_rate.assign(slots_, 0.0);
     problem_.begin_constraints(name + ".rate");
-    for (int n = 1; n < slots_; ++n) {
+    for (int n = relay_.first_slot(); n < slots_; ++n) {
       start_rate[n] = link_rate(x0[relay_.index(n)] * pr, s.ref_snr(), receiver.worst_distance_sq_m2(start_.position(n)));
       const nlp::Term term = eve < 0 ? rate_term(positions_.x(n), positions_.y(n), relay_.index(n), 1.0, s.bob, s, pr)
                                      : eve_rate_term(positions_.x(n), positions_.y(n), relay_.index(n), 1.0, s, eve, pr);
       rate[n] = add_rate_bound(problem_, name + ".rate", {term}, 0.0, start_rate[n]);
     }
-    add_causality_chain(problem_, name, inflow, rate, running_buffer(inflow_rate, start_rate));
+    add_causality_chain(problem_, name, inflow, rate, running_buffer(inflow_rate, start_rate, chain_start), chain_start);
     return rate;
   };
   std::vector<double> ignored;
-  receiver_rates("bob", -1, ignored);
+  receiver_rates("bob", -1, ignored, bob_chain_start(s));
   std::vector<std::vector<int>> eve_rate;
   std::vector<std::vector<double>> eve_start(s.eves.size());
   for (size_t k = 0; k < s.eves.size(); ++k)
-    eve_rate.push_back(receiver_rates("eve" + std::to_string(k), static_cast<int>(k), eve_start[k]));
+    eve_rate.push_back(receiver_rates("eve" + std::to_string(k), static_cast<int>(k), eve_start[k], eve_chain_start(s, k)));
 
   if (s.eves.size() > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = relay_.first_slot(); n < slots_; ++n) {
     problem_.add_objective(rate_term(positions_.x(n), positions_.y(n), relay_.index(n), weight, s.bob, s, pr));
     std::vector<EveRate> rates(s.eves.size());
     for (size_t k = 0; k < s.eves.size(); ++k) rates[k] = {eve_rate[k][n], 1.0, 0.0, eve_start[k][n]};

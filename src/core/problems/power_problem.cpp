@@ -56,7 +56,7 @@ void PowerProblem::add_objective() {
   const double weight = 1.0 / slots_;
   const size_t eves = scenario_.eves.size();
   if (eves > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = relay_.first_slot(); n < slots_; ++n) {
     const int u = relay_.index(n);
     const double u0 = problem_.start()[u];
     problem_.add_objective(nlp::power_rate(u, weight, bob_snr_[n]));
@@ -79,20 +79,22 @@ void PowerProblem::add_causality() {
     inflow_rate[n] = rate_bps_hz(relay_snr_[n] * start[source_.index(n)]);
     inflow[n].terms.push_back(nlp::power_rate(source_.index(n), 1.0, relay_snr_[n]));
   }
-  auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr) {
+  auto add_chain = [&](const std::string& name, const std::vector<double>& out_snr, const ChainStart& chain_start) {
     std::vector<double> outflow_rate(slots_, 0.0);
     std::vector<int> outflow(slots_, -1);
     problem_.begin_constraints(name + ".rate");
-    for (int n = 1; n < slots_; ++n) {
+    for (int n = relay_.first_slot(); n < slots_; ++n) {
       const int u = relay_.index(n);
       const Linearised lin = linearise(out_snr[n], start[u]);
       outflow_rate[n] = lin.intercept + lin.slope * start[u];
       outflow[n] = add_rate_bound(problem_, name + ".rate", {nlp::linear(u, lin.slope)}, -lin.intercept, outflow_rate[n]);
     }
-    add_causality_chain(problem_, name, inflow, outflow, running_buffer(inflow_rate, outflow_rate));
+    add_causality_chain(problem_, name, inflow, outflow, running_buffer(inflow_rate, outflow_rate, chain_start),
+                        chain_start);
   };
-  add_chain("bob", bob_snr_);
-  for (size_t k = 0; k < eve_snr_.size(); ++k) add_chain("eve" + std::to_string(k), eve_snr_[k]);
+  add_chain("bob", bob_snr_, bob_chain_start(scenario_));
+  for (size_t k = 0; k < eve_snr_.size(); ++k)
+    add_chain("eve" + std::to_string(k), eve_snr_[k], eve_chain_start(scenario_, k));
 }
 
 Plan PowerProblem::to_plan(const std::vector<double>& x) const {

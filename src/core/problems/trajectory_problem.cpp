@@ -54,7 +54,7 @@ void TrajectoryProblem::add_slacks() {
     const EveDisk km = disk.in_units(kMetresPerUnit);
     slack.assign(slots_, -1);
     problem_.begin_constraints(name + ".slack");
-    for (int n = 1; n < slots_; ++n) {
+    for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
       if (current_.relay_power_w[n] <= 0.0) continue;
       const Vec2 ql = current_.position(n) / kMetresPerUnit;
       const EveDisk::Tangent t = km.gap_sq_tangent(ql);
@@ -96,7 +96,7 @@ std::vector<int> TrajectoryProblem::add_receiver_rates(const std::string& name, 
   const LinkKm rx(GroundLink(receiver, scenario_.altitude_m));
   std::vector<int> rate(slots_, -1);
   problem_.begin_constraints(name + ".rate");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
     if (slack[n] < 0) continue;
     const double g = snr_km2(current_.relay_power_w[n], g0);
     rate[n] = add_rate_bound(problem_, name + ".rate", {nlp::slack_rate(slack[n], 1.0, g, rx.a)}, 0.0,
@@ -112,7 +112,7 @@ void TrajectoryProblem::add_objective() {
   const LinkKm bob(GroundLink(scenario_.bob, scenario_.altitude_m));
   const size_t eves = scenario_.eves.size();
   if (eves > 1) problem_.begin_constraints("eve_max");
-  for (int n = 1; n < slots_; ++n) {
+  for (int n = scenario_.first_relay_slot(); n < slots_; ++n) {
     if (bob_slack_[n] < 0) continue;
     const double g = snr_km2(current_.relay_power_w[n], g0);
     const Vec2 ql = current_.position(n) / kMetresPerUnit;
@@ -130,15 +130,18 @@ void TrajectoryProblem::add_causality() {
   std::vector<double> inflow(slots_, 0.0);
   for (int n = 0; n < slots_; ++n)
     inflow[n] = link_rate(current_.source_power_w[n], g0, source.distance_sq_m2(current_.position(n)));
-  // Each receiver's outflow at its worst case (Bob and exactly known eves: their own position).
-  auto add_chain = [&](const std::string& name, const EveDisk& receiver, const std::vector<int>& rate) {
+  // Each receiver's outflow at its worst case (Bob and exactly known eves: their own position);
+  // each chain starts from the carried state.
+  auto add_chain = [&](const std::string& name, const EveDisk& receiver, const std::vector<int>& rate,
+                       const ChainStart& chain_start) {
     std::vector<double> outflow(slots_, 0.0);
     for (int n = 0; n < slots_; ++n)
       outflow[n] = link_rate(current_.relay_power_w[n], g0, receiver.worst_distance_sq_m2(current_.position(n)));
-    add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow));
+    add_causality_chain(problem_, name, reception_, rate, running_buffer(inflow, outflow, chain_start), chain_start);
   };
-  add_chain("bob", EveDisk(scenario_.bob, scenario_.altitude_m, 0.0), bob_rate_);
-  for (size_t k = 0; k < scenario_.eves.size(); ++k) add_chain("eve" + std::to_string(k), EveDisk(scenario_, k), eve_rate_[k]);
+  add_chain("bob", EveDisk(scenario_.bob, scenario_.altitude_m, 0.0), bob_rate_, bob_chain_start(scenario_));
+  for (size_t k = 0; k < scenario_.eves.size(); ++k)
+    add_chain("eve" + std::to_string(k), EveDisk(scenario_, k), eve_rate_[k], eve_chain_start(scenario_, k));
 }
 
 Plan TrajectoryProblem::to_plan(const std::vector<double>& x) const {

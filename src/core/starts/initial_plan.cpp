@@ -29,10 +29,11 @@ Plan straight_line_trajectory(const Scenario& scenario) {
 
 void set_equal_power(const Scenario& scenario, Plan& plan) {
   const int slots = plan.slots();
-  const double share = double(slots) / (slots - 1);
+  const int first_relay = scenario.first_relay_slot();
+  const double source_share = double(slots) / (slots - 1), relay_share = double(slots) / (slots - first_relay);
   for (int n = 0; n < slots; ++n) {
-    plan.source_power_w[n] = n + 1 < slots ? share * scenario.source_budget_w() : 0.0;
-    plan.relay_power_w[n] = n > 0 ? share * scenario.relay_budget_w() : 0.0;
+    plan.source_power_w[n] = n + 1 < slots ? source_share * scenario.source_budget_w() : 0.0;
+    plan.relay_power_w[n] = n >= first_relay ? relay_share * scenario.relay_budget_w() : 0.0;
   }
 }
 
@@ -70,6 +71,9 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
   std::vector<Plan> plans{initial_plan(scenario)};
+  // A resumed horizon: the straight line ignores the velocity carried in; the braking start flies it.
+  if (scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
+    if (std::optional<Plan> braking = braking_start_plan(scenario)) plans[0] = std::move(*braking);
   const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
   // A start that breaks the acceleration limit (a polyline's corners) is left out: no stage
   // repairs it. The straight line (constant velocity) and a hover always respect it.

@@ -46,8 +46,9 @@ PowerSet PowerSet::add(nlp::Problem& problem, const Scenario& scenario, const Pl
   const int slots = current.slots();
   const bool source = who == Transmitter::kSource;
   set.who_ = who;
-  set.first_slot_ = source ? 0 : 1;
-  set.count_ = slots - 1;
+  // The relay may send in slot 0 when it carries a buffer in (initial_state.h).
+  set.first_slot_ = source ? 0 : scenario.first_relay_slot();
+  set.count_ = slots - (source ? 1 : set.first_slot_);
   set.budget_w_ = source ? scenario.source_budget_w() : scenario.relay_budget_w();
   const double cap = slots;  // no slot can use more than the whole budget
   set.first_ = problem.add_variables(source ? "source_power" : "relay_power", set.count_, 0.0, cap, 0.0);

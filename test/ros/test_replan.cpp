@@ -1,0 +1,207 @@
+// rostest client for replanning on planner_node (replan.test): the paper mission replayed half
+// way, then Eve moves 300 m toward the remaining path. Claims, checked on the published messages
+// with the core's evaluator: the new plan starts within one slot's move of the UAV (relay_sim's
+// state) at the splice, relay_sim flies the new plan after valid_from_s, the whole mission (flown
+// part + new plan) satisfies every constraint across the splice, and its secrecy against the new
+// Eve is at least that of keeping the old plan.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uav_relay_planner/EveEstimates.h"
+#include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/RelayPlan.h"
+#include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/Replan.h"
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/ros/conversions.h"
+#include "uav_relay_planner/ros/replay.h"
+
+namespace urp = uav_relay_planner;
+namespace rb = uav_relay_planner::ros_bridge;
+
+namespace {
+
+template <typename Msg>
+struct Latest {
+  std::mutex mutex;
+  std::vector<Msg> all;
+  void add(const typename Msg::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    all.push_back(*m);
+  }
+  std::vector<Msg> get() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return all;
+  }
+};
+
+bool is_replan(const urp::RelayPlan& p) { return p.status_message.find("resumed at slot") != std::string::npos; }
+
+urp::PlanRelay::Response plan_paper() {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::PlanRelay srv;
+  urp::PlanRequest& req = srv.request.request;
+  req.alice = rb::to_point(0, 0, 0);
+  req.bob = rb::to_point(2000, 0, 0);
+  req.eves = {rb::to_point(1000, 100, 0)};
+  req.mode = urp::PlanRequest::MODE_AO;  // a replan in the running plan's mode: AO takes well under the lead time
+  EXPECT_TRUE(client.call(srv));
+  return srv.response;
+}
+
+urp::Replan::Response call_replan(const std::vector<geometry_msgs::Point>& eves) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::Replan>("/uav_relay_planner/replan");
+  EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::Replan srv;
+  srv.request.eves = eves;
+  EXPECT_TRUE(client.call(srv));
+  return srv.response;
+}
+
+// Eve moved `distance_m` toward the nearest slot of `plan` from slot `from` on.
+geometry_msgs::Point moved_toward(const geometry_msgs::Point& eve, const urp::RelayPlan& plan, int from,
+                                  double distance_m) {
+  geometry_msgs::Point nearest = plan.positions[from];
+  auto d = [&](const geometry_msgs::Point& q) { return std::hypot(q.x - eve.x, q.y - eve.y); };
+  for (size_t n = from; n < plan.positions.size(); ++n)
+    if (d(plan.positions[n]) < d(nearest)) nearest = plan.positions[n];
+  const double f = distance_m / d(nearest);
+  return rb::to_point(eve.x + f * (nearest.x - eve.x), eve.y + f * (nearest.y - eve.y), eve.z);
+}
+
+TEST(Replan, RefusedWithoutARunningMission) {
+  const urp::Replan::Response r = call_replan({});
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("no running mission"), std::string::npos) << r.message;
+}
+
+TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
+  ros::NodeHandle nh;
+  Latest<urp::RelayPlan> plans;
+  Latest<urp::RelayState> states;
+  ros::Subscriber plan_sub = nh.subscribe("/uav_relay_planner/plan", 10, &Latest<urp::RelayPlan>::add, &plans);
+  ros::Subscriber state_sub = nh.subscribe("/relay_sim/state", 100, &Latest<urp::RelayState>::add, &states);
+  ros::Publisher eves_pub = nh.advertise<urp::EveEstimates>("/uav_relay_planner/eves", 1, true);
+
+  const urp::PlanRelay::Response first = plan_paper();
+  ASSERT_TRUE(first.success) << first.message;
+  const urp::RelayPlan& old = first.plan;
+
+  // Fly to mission time 35 s (the splice is ~replan_lead_time_s = 15 s later: half time).
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  auto flown_s = [&] {
+    const auto got = states.get();
+    return got.empty() || got.back().plan_stamp != old.header.stamp ? -1.0 : got.back().t_s;
+  };
+  while (flown_s() < 35.0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  ASSERT_GE(flown_s(), 35.0) << "the replay did not reach 35 s";
+
+  // A bad estimate first: ignored, the node lives on.
+  urp::EveEstimates bad;
+  bad.eves = {rb::to_point(std::nan(""), 0, 0)};
+  eves_pub.publish(bad);
+  ros::WallDuration(0.2).sleep();
+
+  const int half = static_cast<int>(old.positions.size()) / 2;
+  urp::EveEstimates estimate;
+  estimate.header.stamp = ros::Time::now();
+  estimate.eves = {moved_toward(old.eves[0], old, half, 300.0)};
+  eves_pub.publish(estimate);
+
+  std::optional<urp::RelayPlan> replanned;
+  while (!replanned && ros::WallTime::now() < deadline) {
+    for (const auto& p : plans.get())
+      if (is_replan(p)) replanned = p;
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(replanned) << "no replanned mission was published";
+  const urp::RelayPlan& fresh = *replanned;
+  EXPECT_EQ(fresh.header.stamp, old.header.stamp) << "a replan continues the same mission";
+
+  // The message's own scenario has the new Eve; re-evaluate both plans on it.
+  const urp::Scenario mission = rb::scenario_from_msg(fresh);
+  ASSERT_EQ(mission.eves.size(), 1u);
+  EXPECT_NEAR(mission.eves[0].x(), estimate.eves[0].x, 1e-9);
+  const urp::Plan whole = rb::plan_from_msg(fresh), kept_old = rb::plan_from_msg(old);
+  ASSERT_EQ(whole.slots(), kept_old.slots());
+  int kept = 0;  // slots equal to the old plan's, from the start
+  while (kept < whole.slots() && whole.position(kept) == kept_old.position(kept) &&
+         whole.relay_power_w[kept] == kept_old.relay_power_w[kept] &&
+         whole.source_power_w[kept] == kept_old.source_power_w[kept])
+    ++kept;
+  ASSERT_GT(kept, 0);
+  ASSERT_LT(kept, whole.slots());
+  const urp::Evaluation ev = urp::evaluate(mission, whole), ev_old = urp::evaluate(mission, kept_old);
+  // The switch time is where both plans pass the last kept slot's waypoint.
+  EXPECT_NEAR(fresh.valid_from_s, rb::slot_time(fresh, kept - 1), 1e-9) << "valid_from_s is not at the splice";
+
+  // relay_sim: its last state before the switch lies on the old plan, its first one after on the
+  // new plan; both plans put the UAV at the same point at the switch (no jump), which is where the
+  // UAV is at the splice.
+  const double switch_s = fresh.valid_from_s;
+  std::optional<urp::RelayState> before, after;
+  while (!after && ros::WallTime::now() < deadline) {
+    for (const auto& st : states.get()) {
+      if (st.plan_stamp != old.header.stamp) continue;
+      if (st.t_s < switch_s) before = st;
+      if (st.t_s >= switch_s + 0.5 * mission.slot_s && !after) after = st;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(before && after) << "relay_sim sent no state around the splice";
+  auto off_m = [&](const urp::RelayPlan& p, const urp::RelayState& st) {
+    const geometry_msgs::Point q = rb::position_at(p, st.t_s);
+    return std::hypot(q.x - st.position.x, q.y - st.position.y);
+  };
+  const geometry_msgs::Point old_at = rb::position_at(old, switch_s), new_at = rb::position_at(fresh, switch_s);
+  const urp::Vec2 uav(old_at.x, old_at.y);
+  const double jump_m = std::hypot(new_at.x - old_at.x, new_at.y - old_at.y);
+  const double start_distance_m = (whole.position(kept) - uav).norm();
+  std::printf("[ replan ] ROS: Eve (%.1f, %.1f) -> (%.1f, %.1f); %d slots kept, relay_sim switches at %.1f s; the "
+              "UAV there (%.1f, %.1f), the plans %.3g m apart; new plan start %.3f m from it (one slot's move V = "
+              "%.1f m); relay_sim at t = %.2f s %.3g m off the old plan, at t = %.2f s %.3g m off the new (%.3f m off "
+              "the old); whole mission: worst violation %.2e (%s); against the new Eve: keeping the old plan %.6f "
+              "bps/Hz (%s), replanned %.6f bps/Hz\n",
+              old.eves[0].x, old.eves[0].y, mission.eves[0].x(), mission.eves[0].y(), kept, switch_s, uav.x(), uav.y(),
+              jump_m, start_distance_m, mission.step_m(), before->t_s, off_m(old, *before), after->t_s,
+              off_m(fresh, *after), off_m(old, *after), ev.max_violation, ev.feasible ? "feasible" : "infeasible",
+              ev_old.avg_secrecy_rate_bps_hz, ev_old.feasible ? "feasible" : "infeasible", ev.avg_secrecy_rate_bps_hz);
+  RecordProperty("start_distance_m", std::to_string(start_distance_m));
+  RecordProperty("whole_mission_max_violation", std::to_string(ev.max_violation));
+  RecordProperty("old_plan_avg_secrecy_rate_bps_hz", std::to_string(ev_old.avg_secrecy_rate_bps_hz));
+  RecordProperty("replanned_avg_secrecy_rate_bps_hz", std::to_string(ev.avg_secrecy_rate_bps_hz));
+  EXPECT_NEAR(kept * mission.slot_s, 50.0, 5.0) << "the splice is not near half time";
+  EXPECT_LT(jump_m, 1e-6) << "the UAV jumps at the switch";
+  EXPECT_LE(start_distance_m, mission.step_m() * (1.0 + 1e-6)) << "the new plan jumps away from the UAV";
+  EXPECT_LT(off_m(old, *before), 1e-6) << "relay_sim left the old plan before valid_from_s";
+  EXPECT_LT(off_m(fresh, *after), 1e-6) << "relay_sim did not switch to the new plan after valid_from_s";
+  EXPECT_TRUE(ev.feasible) << "whole mission violates " << ev.violations.worst() << " by " << ev.max_violation;
+  EXPECT_TRUE(fresh.feasible);
+  EXPECT_GE(ev.secrecy_rate_bits_per_hz, ev_old.secrecy_rate_bits_per_hz - 1e-9);
+  EXPECT_NEAR(ev.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz, 1e-9);
+
+  // An explicit call on the same picture: the node answers and the mission stays feasible.
+  const urp::Replan::Response again = call_replan({});
+  EXPECT_TRUE(again.success || again.message.find("splice") != std::string::npos) << again.message;
+  if (again.success) EXPECT_GE(again.plan.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz - 1e-9);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "replan_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
