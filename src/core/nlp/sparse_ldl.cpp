@@ -88,8 +88,8 @@ void init(Int* icntl, double* cntl) {
 
 // MA27AD: ordering and symbolic analysis. IKEEP (3n) receives pinv (original -> pivot position),
 // the elimination tree and the column counts of L; INFO(5)/INFO(6) the sizes of A and IW.
-void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* /*liw*/, Int* ikeep, Int* /*iw1*/,
-             Int* nsteps, Int* /*iflag*/, Int* /*icntl*/, double* /*cntl*/, Int* info, double* ops) {
+void analyse_pattern(const Int* N, const Int* NZ, const Int* irn, const Int* icn, Int* ikeep, Int* nsteps, Int* info,
+                     double* ops) {
   const Int n = *N, nz = *NZ;
   set_info(info, 0, 0);
   *nsteps = 1;
@@ -147,6 +147,63 @@ void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* 
   info[4] = a.size();   // INFO(5): reals needed
   info[5] = iw.size();  // INFO(6): integers needed
   *ops = flops;
+}
+
+// The analysis depends only on the pattern, and AO hands Ipopt the same subproblem pattern dozens
+// of times per run (each solve analyses once): the last patterns are kept per thread, and a hit
+// copies the stored ordering, so the factorisation is the same bit for bit. Bounded in size so a
+// huge solve leaves no lasting memory behind (kMaxCachedInts over all entries).
+struct CachedAnalysis {
+  std::vector<Int> irn, icn, ikeep;
+  Int reals = 0, ints = 0;
+  double ops = 0.0;
+};
+constexpr size_t kCachedPatterns = 4;
+constexpr size_t kMaxCachedInts = size_t{1} << 20;  // 4 MiB of Int per thread
+
+thread_local std::vector<CachedAnalysis> analysis_cache;  // most recent first
+
+const CachedAnalysis* find_analysis(Int n, Int nz, const Int* irn, const Int* icn) {
+  for (size_t i = 0; i < analysis_cache.size(); ++i) {
+    const CachedAnalysis& c = analysis_cache[i];
+    if (c.ikeep.size() != 3 * static_cast<size_t>(n) || c.irn.size() != static_cast<size_t>(nz)) continue;
+    if (!std::equal(irn, irn + nz, c.irn.begin()) || !std::equal(icn, icn + nz, c.icn.begin())) continue;
+    if (i > 0) std::rotate(analysis_cache.begin(), analysis_cache.begin() + i, analysis_cache.begin() + i + 1);
+    return &analysis_cache.front();
+  }
+  return nullptr;
+}
+
+void remember_analysis(Int n, Int nz, const Int* irn, const Int* icn, const Int* ikeep, const Int* info, double ops) {
+  const size_t ints = 2 * static_cast<size_t>(nz) + 3 * static_cast<size_t>(n);
+  if (ints > kMaxCachedInts / kCachedPatterns) return;
+  CachedAnalysis c;
+  c.irn.assign(irn, irn + nz);
+  c.icn.assign(icn, icn + nz);
+  c.ikeep.assign(ikeep, ikeep + 3 * static_cast<size_t>(n));
+  c.reals = info[4];
+  c.ints = info[5];
+  c.ops = ops;
+  analysis_cache.insert(analysis_cache.begin(), std::move(c));
+  if (analysis_cache.size() > kCachedPatterns) analysis_cache.pop_back();
+}
+
+void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* /*liw*/, Int* ikeep, Int* /*iw1*/,
+             Int* nsteps, Int* /*iflag*/, Int* /*icntl*/, double* /*cntl*/, Int* info, double* ops) {
+  const Int n = *N, nz = *NZ;
+  if (n >= 1 && nz >= 0) {
+    if (const CachedAnalysis* hit = find_analysis(n, nz, irn, icn)) {
+      set_info(info, 0, 0);
+      *nsteps = 1;
+      std::copy(hit->ikeep.begin(), hit->ikeep.end(), ikeep);
+      info[4] = hit->reals;
+      info[5] = hit->ints;
+      *ops = hit->ops;
+      return;
+    }
+  }
+  analyse_pattern(N, NZ, irn, icn, ikeep, nsteps, info, ops);
+  if (info[0] == 0) remember_analysis(n, nz, irn, icn, ikeep, info, *ops);
 }
 
 // MA27BD: numerical factorisation P A P^T = L D L^T (up-looking, no pivoting).
