@@ -12,7 +12,8 @@
 //           ~max_waiting_requests (2; threads >= max_waiting_requests + 2): read at start-up
 //   replanning (replanner.h): service ~replan (Replan), subscribes ~eves (EveEstimates),
 //           ~relay_state (RelayState: the mission time) and, when ~odom_topic is set,
-//           that nav_msgs/Odometry topic (the UAV velocity); params ~replan_lead_time_s,
+//           that nav_msgs/Odometry topic (the UAV velocity, also for an ENDPOINT_CURRENT start
+//           under max_accel_mps2); params ~replan_lead_time_s,
 //           ~replan_distance_m, ~replan_time_scale, ~replan_mode, ~odom_topic
 //
 // Threads. Service calls run on the global queue served by ~threads spinner threads. The action
@@ -134,6 +135,7 @@ class PlannerNode {
     try {
       const rb::NodeDefaults defaults = rb::load_node_defaults(pnh_);  // re-read per request
       in = rb::plan_input_from_request(request, defaults, current_xy(request, defaults.world_frame));
+      if (request.start == urp::PlanRequest::ENDPOINT_CURRENT) start_at_current_velocity(in);
       out.plan.header.frame_id = defaults.world_frame;
     } catch (const urp::InputError& e) {
       out.message = e.what();
@@ -183,6 +185,20 @@ class PlannerNode {
     ros::NodeHandle nh(pnh);
     nh.setCallbackQueue(queue);
     return nh;
+  }
+
+  // Under an acceleration limit a plan from where the UAV is starts at its current velocity (the
+  // first hop's second difference counts it): from odometry when ~odom_topic is set and recent,
+  // else from the plan being replayed; with neither the start velocity stays free.
+  void start_at_current_velocity(rb::PlanInput& in) {
+    if (!in.scenario.max_accel_mps2 || !replanner_ || urp::mode_info(in.mode).ignores_endpoints) return;
+    const std::optional<urp::Vec2> velocity = replanner_->current_velocity_mps(in.scenario.max_speed_mps);
+    if (!velocity) return;
+    urp::InitialState state;
+    state.velocity_mps = *velocity;
+    state.eve_information_bits_per_hz.assign(in.scenario.eves.size(), 0.0);
+    in.scenario.initial_state = state;
+    urp::validate(in.scenario);
   }
 
   // The UAV's (x, y) in the world frame from tf at the request stamp, for ENDPOINT_CURRENT.

@@ -147,6 +147,24 @@ std::optional<Vec2> Replanner::measured_velocity_mps(double max_speed_mps) const
   return v;
 }
 
+std::optional<Vec2> Replanner::current_velocity_mps(double max_speed_mps) const {
+  if (std::optional<Vec2> measured = measured_velocity_mps(max_speed_mps)) return measured;
+  std::optional<RelayPlan> running;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running = running_;
+  }
+  if (!running) return std::nullopt;
+  try {
+    const Scenario mission = scenario_from_msg(*running);
+    const double flown_slots = std::floor(mission_time_now_s(*running) / mission.slot_s);
+    if (!(flown_slots >= 1.0 && flown_slots <= mission.slots() - 2.0)) return std::nullopt;  // not flying it
+    return state_after(mission, plan_from_msg(*running), static_cast<int>(flown_slots)).velocity_mps;
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 bool Replanner::on_replan(Replan::Request& req, Replan::Response& res) {
   try {
     std::optional<EveSet> eves;

@@ -1,5 +1,6 @@
 // rostest client for planner_node's ~plan service (planner_service.test).
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <limits>
 #include <string>
@@ -315,6 +317,55 @@ TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
         << "the first slot is one move from the UAV";
     expect_passes_evaluator(res.plan);
   }
+}
+
+// Issue 12: under an acceleration limit a plan from where the UAV is starts at its current
+// velocity. The UAV flies away from Bob at 40 m/s (odometry on ~odom_topic, planner_service.test);
+// the first hop's second difference, taken from the point one slot behind the start along that
+// velocity, stays within the limit: the plan brakes instead of turning toward Bob at once.
+TEST(PlannerService, StartCurrentUnderAnAccelLimitStartsAtTheOdometryVelocity) {
+  ros::NodeHandle nh;
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/uav/odom", 1, true);
+  const urp::Vec2 at(600.0, -100.0), velocity_mps(-40.0, 0.0);
+  nav_msgs::Odometry odom;
+  odom.header.stamp = ros::Time::now();
+  odom.header.frame_id = "map";  // child_frame_id empty: the twist is in the world frame
+  odom.pose.pose.position.x = at.x();
+  odom.pose.pose.position.y = at.y();
+  odom.pose.pose.orientation.w = 1;
+  odom.twist.twist.linear.x = velocity_mps.x();
+  odom.twist.twist.linear.y = velocity_mps.y();
+  odom_pub.publish(odom);
+  tf2_ros::StaticTransformBroadcaster tf;
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = ros::Time::now();
+  t.header.frame_id = "map";
+  t.child_frame_id = "base_link";
+  t.transform.translation.x = at.x();
+  t.transform.translation.y = at.y();
+  t.transform.translation.z = 100;
+  t.transform.rotation.w = 1;
+  tf.sendTransform(t);
+  ros::Duration(0.5).sleep();  // the planner's listener and subscriber receive them
+
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 1", "max_accel_mps2: 5"};
+  req.mode = urp::PlanRequest::MODE_AO;
+  req.start = urp::PlanRequest::ENDPOINT_CURRENT;
+  odom.header.stamp = ros::Time::now();  // fresh within ~odom_timeout_s
+  odom_pub.publish(odom);
+  ros::Duration(0.2).sleep();
+  const urp::PlanRelay::Response res = call(req);
+  ASSERT_TRUE(res.success) << res.message;
+  const double slot_s = res.plan.slot_s;
+  const urp::Vec2 first(res.plan.positions[0].x, res.plan.positions[0].y);
+  const double first_hop_mps2 = (first - at - velocity_mps * slot_s).norm() / (slot_s * slot_s);
+  std::printf("start at current velocity: first hop %.4f m/s^2 (limit 5), first move (%.2f, %.2f) m\n",
+              first_hop_mps2, first.x() - at.x(), first.y() - at.y());
+  EXPECT_LE(first_hop_mps2, 5.0 * (1 + 1e-6) + 1e-6)
+      << "the first hop ignores the UAV's velocity (" << velocity_mps.transpose() << " m/s); first position "
+      << first.transpose();
+  expect_passes_evaluator(res.plan);
 }
 
 // The mission start in the request stamps the plan (and its Path and trajectory).

@@ -73,6 +73,10 @@ class Replanner {
 
   // Every plan the node publishes becomes the running mission (a replan's too).
   void set_running(const RelayPlan& plan);
+  // The UAV's velocity now [m/s], for a fresh plan from ENDPOINT_CURRENT under an acceleration
+  // limit: the odometry's when a recent one came, else the running plan's move at the current
+  // mission time; none when neither is known (the start velocity is then free, as in a fresh plan).
+  std::optional<Vec2> current_velocity_mps(double max_speed_mps) const;
 
  private:
   bool on_replan(Replan::Request& req, Replan::Response& res);
