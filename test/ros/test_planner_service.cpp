@@ -76,6 +76,19 @@ void expect_passes_evaluator(const urp::RelayPlan& m) {
   expect_rel(e.avg_secrecy_rate_bps_hz, m.avg_secrecy_rate_bps_hz, 1e-12, "re-evaluated avg rate");
 }
 
+// The UAV (map -> base_link, REP-105) at `at`, 100 m up, level.
+void send_uav_pose(tf2_ros::StaticTransformBroadcaster& tf, const urp::Vec2& at) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = ros::Time::now();
+  t.header.frame_id = "map";
+  t.child_frame_id = "base_link";
+  t.transform.translation.x = at.x();
+  t.transform.translation.y = at.y();
+  t.transform.translation.z = 100;
+  t.transform.rotation.w = 1;
+  tf.sendTransform(t);
+}
+
 }  // namespace
 
 // The paper's scenario (N = 200): a request with only the nodes, every other field 0 = the
@@ -297,15 +310,7 @@ TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
 
   tf2_ros::StaticTransformBroadcaster tf;
   for (const auto& at : {urp::Vec2(150.0, -40.0), urp::Vec2(420.0, 130.0)}) {
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = ros::Time::now();
-    t.header.frame_id = "map";
-    t.child_frame_id = "base_link";
-    t.transform.translation.x = at.x();
-    t.transform.translation.y = at.y();
-    t.transform.translation.z = 100;
-    t.transform.rotation.w = 1;
-    tf.sendTransform(t);
+    send_uav_pose(tf, at);
     ros::Duration(0.5).sleep();  // the planner's listener receives it
     const urp::PlanRelay::Response res = call(req);
     ASSERT_TRUE(res.success) << res.message;
@@ -337,15 +342,7 @@ TEST(PlannerService, StartCurrentUnderAnAccelLimitStartsAtTheOdometryVelocity) {
   odom.twist.twist.linear.y = velocity_mps.y();
   odom_pub.publish(odom);
   tf2_ros::StaticTransformBroadcaster tf;
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = ros::Time::now();
-  t.header.frame_id = "map";
-  t.child_frame_id = "base_link";
-  t.transform.translation.x = at.x();
-  t.transform.translation.y = at.y();
-  t.transform.translation.z = 100;
-  t.transform.rotation.w = 1;
-  tf.sendTransform(t);
+  send_uav_pose(tf, at);
   ros::Duration(0.5).sleep();  // the planner's listener and subscriber receive them
 
   urp::PlanRequest req = paper_nodes();
