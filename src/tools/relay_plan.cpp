@@ -217,7 +217,7 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
   std::cout << "iterations: " << r.iterations << " outer, " << r.ipopt_iterations << " Ipopt   solve time: "
             << fmt("%.3f", r.solve_time_s) << " s\n";
   if (!out_dir.empty()) {
-    std::cout << "outputs: " << out_dir << "/plan.csv, " << out_dir << "/history.csv, " << out_dir
+    std::cout << "outputs: " << out_dir << "/plan.csv, " << out_dir << "/history.csv, " << out_dir << "/reference.csv, " << out_dir
               << "/summary.json\n";
   }
 }

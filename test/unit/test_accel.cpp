@@ -29,12 +29,15 @@ urp::Scenario config_file(const std::string& name, std::vector<std::string> over
 urp::Scenario paper(std::vector<std::string> overrides = {}) { return config_file("paper.yaml", overrides); }
 
 // Recomputed here from the positions, independently of the family: the worst second difference
-// of start, q[0..N-1], end [m/s^2].
+// of start, q[0..N-1], end [m/s^2], with the start entered at the vehicle profile's start velocity
+// (a point one slot before it) and a fixed end held one slot when the profile stops there.
 double worst_second_difference(const urp::Scenario& s, const urp::Plan& p) {
   std::vector<urp::Vec2> path;
+  if (s.start) path.push_back(*s.start - s.vehicle.start_velocity_mps * s.slot_s);
   if (s.start) path.push_back(*s.start);
   for (int n = 0; n < p.slots(); ++n) path.emplace_back(p.x_m[n], p.y_m[n]);
   if (s.end) path.push_back(*s.end);
+  if (s.end && s.vehicle.end_at_rest) path.push_back(*s.end);
   double worst = 0.0;
   for (size_t i = 1; i + 1 < path.size(); ++i)
     worst = std::max(worst, (path[i + 1] - 2.0 * path[i] + path[i - 1]).norm() / (s.slot_s * s.slot_s));
@@ -77,9 +80,10 @@ TEST(AccelLimit, AbsentLimitGivesExactlyTodaysPlan) {
 }
 
 TEST(AccelLimit, NearZeroGivesTheConstantVelocityStraightLine) {
-  // The velocity at the start is free, so a zero second difference is the straight line from
-  // start to end at constant speed; nothing else is feasible.
-  const urp::Scenario s = paper({"max_accel_mps2=1e-9"});
+  // Entered and left at the line's own velocity (the vehicle profile), a zero second difference
+  // is the straight line from start to end at constant speed; nothing else is feasible.
+  urp::Scenario s = paper({"max_accel_mps2=1e-9", "vehicle.end_at_rest=false"});
+  s.vehicle.start_velocity_mps = (*s.end - *s.start) / (s.moves() * s.slot_s);
   const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, urp::PlanMode::kAlternating);
   ASSERT_TRUE(r.success()) << r.message;
   const urp::Plan line = urp::straight_line_trajectory(s);

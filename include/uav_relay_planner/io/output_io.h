@@ -35,6 +35,13 @@ std::string format_history_csv(const SolveResult& result);
 //   iterate,outer,inner,stage,n,x_m,y_m,source_power_w,relay_power_w
 std::string format_iterates_csv(const Scenario& scenario, const SolveResult& result);
 
+// True when the result holds a plan of the scenario's N slots, whose flight reference
+// (flight/reference.h) reference.csv and summary.json's reference_* fields describe.
+bool has_reference(const Scenario& scenario, const SolveResult& result);
+// reference.csv: the plan's flight reference at vehicle.setpoint_rate_hz (format_reference_csv of
+// flight/reference.h).
+std::string format_reference_csv(const Scenario& scenario, const SolveResult& result);
+
 // summary.json: a flat JSON object (plus a "violations" object) with the result, the status and
 // the scenario size. Non-finite numbers are written as null; secrecy_bits is null without a
 // bandwidth; initial_* are null without history. With any eve uncertainty it also holds
@@ -44,8 +51,8 @@ using JsonFields = std::vector<std::pair<std::string, std::string>>;
 std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
                                 const JsonFields& extra = {});
 
-// Writes DIR/plan.csv, DIR/history.csv, DIR/summary.json (and DIR/iterates.csv when the result
-// kept iterate plans), creating DIR if missing. The set is written into a new sibling directory
+// Writes DIR/plan.csv, DIR/history.csv, DIR/summary.json, DIR/reference.csv (when the result holds
+// a plan; has_reference()) (and DIR/iterates.csv when the result kept iterate plans), creating DIR if missing. The set is written into a new sibling directory
 // and swapped with DIR in one renameat2(RENAME_EXCHANGE), so a reader sees the old set or the new
 // one, never a mix, and files of an earlier run that this one does not write are gone with the
 // old set. A failure leaves DIR as it was. DIR may hold only files of these names (it is replaced

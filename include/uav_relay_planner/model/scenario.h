@@ -9,6 +9,7 @@
 #include "uav_relay_planner/model/initial_state.h"
 #include "uav_relay_planner/model/input_error.h"
 #include "uav_relay_planner/model/no_fly_zone.h"
+#include "uav_relay_planner/model/vehicle_profile.h"
 
 namespace uav_relay_planner {
 
@@ -20,6 +21,10 @@ constexpr int kMaxSlots = 20000;
 constexpr int kMaxEves = 16;
 // Largest eve uncertainty radius we accept [m] (a disk wider than any mission is not an estimate).
 constexpr double kMaxEveUncertainty_m = 1e5;
+
+// Most samples the flight reference may have (horizon_s * vehicle.setpoint_rate_hz, about 100 MB
+// of reference.csv).
+constexpr double kMaxReferenceSamples = 5e5;
 
 // Least average budget a resumed horizon keeps, as a fraction of the mission's (scenario.cpp).
 constexpr double kMinRemainingBudgetFraction = 1e-9;
@@ -47,6 +52,7 @@ struct Scenario {
                                          // flown path [m/s^2]; empty = none (families/accel.cpp)
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
   std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
+  VehicleProfile vehicle;                // start / end velocity, yaw and climb limits, setpoint rate
 
   int slots() const;                     // N
   double step_m() const { return max_speed_mps * slot_s; }  // V: max move per slot [m]
@@ -66,6 +72,9 @@ struct Scenario {
   int first_relay_slot() const { return initial_state ? 0 : 1; }
   double eve_radius_m(size_t k) const { return k < eve_uncertainty_m.size() ? eve_uncertainty_m[k] : 0.0; }
   bool has_eve_uncertainty() const;      // some eve has r > 0
+  // The velocity the UAV has at a fixed start [m/s]: the carried one of a mission under way, else
+  // the profile's (at rest by default).
+  Vec2 start_velocity_mps() const { return initial_state ? initial_state->velocity_mps : vehicle.start_velocity_mps; }
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 

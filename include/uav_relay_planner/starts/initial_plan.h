@@ -13,6 +13,10 @@ namespace uav_relay_planner {
 // Straight line at constant speed from start to end (paper Sec. V-A). A free start or end is
 // replaced by Alice's or Bob's ground point, shrunk about its middle if out of reach.
 Plan straight_line_trajectory(const Scenario& scenario);
+// The straight line with its moves ramped under max_accel_mps2 (speed_profile.h): from the start
+// velocity at a fixed start, to rest at a fixed end the profile stops at, equal power. None
+// without a limit or when the ramps do not fit the horizon.
+std::optional<Plan> ramped_line_plan(const Scenario& scenario);
 
 // Each budget spread evenly over its active slots (ps over 1..N-1, pr over 2..N, or 1..N when
 // the relay carries a buffer in).

@@ -1,6 +1,9 @@
 // Acceleration limit: |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 <= max_accel_mps2 over the flown
 // path, the fixed start and end included (a plan a real multirotor can follow). Off unless
-// max_accel_mps2 is set. A convex second-order constraint, enforced exactly (not linearised) in
+// max_accel_mps2 is set. A fixed start is left with the vehicle profile's start velocity (at rest
+// by default: the point one slot before it is the start), and a fixed end is reached at rest
+// unless vehicle.end_at_rest is false (the point one slot after it is the end), so the flight
+// reference (flight/reference.h) starts and stops within the limit too. A convex second-order constraint, enforced exactly (not linearised) in
 // the trajectory SCP and the joint NLP, so an accel-feasible current plan stays feasible there.
 // A mission under way (initial_state) adds the point flown one slot before the start,
 // start - velocity_mps * slot_s: the first hop then respects the UAV's current velocity, so the
@@ -25,16 +28,21 @@ namespace {
 using families_detail::FlownPoints;
 using families_detail::positive_part;
 
-// Where the UAV was one slot before a resumed horizon's start (one point per velocity it carries
-// in), or none for a fresh mission.
+// Where the UAV was one slot before a fixed start (one point per velocity it carries in): a
+// resumed horizon's carried velocities, or a fresh mission's start velocity from the vehicle
+// profile (at rest by default: the point is the start itself). None with a free start.
 std::vector<Vec2> points_before_start(const Scenario& s) {
   std::vector<Vec2> before;
-  if (!s.initial_state || !s.start) return before;
-  before.push_back(*s.start - s.initial_state->velocity_mps * s.slot_s);
+  if (!s.start) return before;
+  before.push_back(*s.start - s.start_velocity_mps() * s.slot_s);
+  if (!s.initial_state) return before;
   if (s.initial_state->flown_velocity_mps)
     before.push_back(*s.start - *s.initial_state->flown_velocity_mps * s.slot_s);
   return before;
 }
+
+// A fixed end the vehicle profile stops at: one more second difference, to the end held a slot.
+bool stops_at_end(const Scenario& s) { return s.end.has_value() && s.vehicle.end_at_rest; }
 
 // Half-width of the band each linear second-difference row is held in [km], times max(1, |bound|)
 // (the fixed endpoints' part, at most kMaxBandScale km here).
@@ -56,6 +64,8 @@ class Accel final : public ConstraintFamily {
       worst = std::max(worst, (c.path[i + 1] - 2.0 * c.path[i] + c.path[i - 1]).norm() / dt2);
     for (const Vec2& before : points_before_start(c.scenario))
       if (c.path.size() >= 2) worst = std::max(worst, (c.path[1] - 2.0 * c.path[0] + before).norm() / dt2);
+    if (stops_at_end(c.scenario) && c.path.size() >= 2)  // the point after the end is the end
+      worst = std::max(worst, (c.path[c.path.size() - 2] - c.path.back()).norm() / dt2);
     if (measure) *measure = worst;
     if (!c.scenario.max_accel_mps2) return 0.0;
     return positive_part(worst - *c.scenario.max_accel_mps2) / *c.scenario.max_accel_mps2;
@@ -80,6 +90,8 @@ class Accel final : public ConstraintFamily {
     if (points.size() >= 2)
       for (size_t j = 0; j < before.size(); ++j) triples.push_back({-2 - static_cast<int>(j), points[0], points[1]});
     for (size_t i = 1; i + 1 < points.size(); ++i) triples.push_back({points[i - 1], points[i], points[i + 1]});
+    // The end held one slot (index slots + 1 is fixed at the end, FlownPoints::where).
+    if (stops_at_end(sc) && points.size() >= 2) triples.push_back({points[points.size() - 2], path.slots, path.slots + 1});
     if (triples.empty()) return;
     const int count = static_cast<int>(triples.size());
     const int a = c.problem.add_variables("accel", 2 * count, -1.0, 1.0, 0.0);

@@ -1,6 +1,8 @@
 // plan.csv, history.csv and summary.json writers (output_io.h).
 #include "uav_relay_planner/io/output_io.h"
 
+#include "uav_relay_planner/flight/reference.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -104,6 +106,15 @@ std::string format_history_csv(const SolveResult& result) {
   return out.str();
 }
 
+bool has_reference(const Scenario& scenario, const SolveResult& result) {
+  return result.plan.slots() == scenario.slots() && result.plan.slots() >= 1;
+}
+
+std::string format_reference_csv(const Scenario& scenario, const SolveResult& result) {
+  const FlightReference reference(scenario, result.plan);
+  return format_reference_csv(sample_reference(scenario, reference));
+}
+
 std::string format_summary_json(const Scenario& scenario, const SolveResult& result, const std::string& mode_name,
                                 const JsonFields& extra) {
   const Evaluation& e = result.evaluation;
@@ -161,6 +172,21 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   add("eves", std::to_string(scenario.eves.size()));
   add("free_start", boolean(!scenario.start.has_value()));
   add("free_end", boolean(!scenario.end.has_value()));
+  if (has_reference(scenario, result)) {  // the flight reference (flight/reference.h)
+    const FlightReference reference(scenario, result.plan);
+    const ReferenceReport r = report_reference(scenario, result.plan, reference, sample_reference(scenario, reference),
+                                               e.avg_secrecy_rate_bps_hz);
+    add("reference_duration_s", json_num(r.duration_s));
+    add("reference_samples", std::to_string(r.samples));
+    add("setpoint_rate_hz", json_num(scenario.vehicle.setpoint_rate_hz));
+    add("reference_worst_speed_mps", json_num(r.worst_speed_mps));
+    add("reference_worst_accel_mps2", json_num(r.worst_accel_mps2));
+    add("reference_worst_yaw_rate_radps", json_num(r.worst_yaw_rate_radps));
+    add("reference_start_speed_mps", json_num(r.start_speed_mps));
+    add("reference_max_deviation_m", json_num(r.max_deviation_m));
+    add("reference_avg_secrecy_rate_bps_hz", json_num(r.avg_secrecy_rate_bps_hz));
+    add("reference_secrecy_ratio", json_num(r.secrecy_ratio));
+  }
   kv.insert(kv.end(), extra.begin(), extra.end());
 
   std::string out = "{\n";
@@ -173,7 +199,9 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
 namespace {
 
 // Every name write_outputs() may write; a directory holding anything else is not replaced.
-const char* const kOutputNames[] = {"plan.csv", "history.csv", "summary.json", "iterates.csv"};
+// flown.csv and flight.json are relay_fly's (a flight of the plan; stale once the plan is replaced).
+const char* const kOutputNames[] = {"plan.csv",      "history.csv", "summary.json", "iterates.csv",
+                                    "reference.csv", "flown.csv",   "flight.json"};
 
 bool is_output_name(const std::string& name) {
   for (const char* n : kOutputNames)
@@ -259,6 +287,7 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
       {"summary.json", format_summary_json(scenario, result, mode_name, extra_summary)},
   };
   if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
+  if (has_reference(scenario, result)) files.emplace_back("reference.csv", format_reference_csv(scenario, result));
 
   const fs::path root = target_directory(dir);
   check_replaceable(root);

@@ -205,6 +205,26 @@ void read_initial_path(const YAML::Node& node, InitialPathOptions& o) {
   read_mapping(node, "initial_path", h);
 }
 
+// The vehicle profile (vehicle_profile.h): every key optional.
+void read_vehicle(const YAML::Node& node, VehicleProfile& v) {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) fail("vehicle", "must be a mapping of vehicle profile keys (got " + describe(node) + ")");
+  const std::string p = "vehicle.";
+  std::map<std::string, Handler> h;
+  h["start_velocity_mps"] = [&](const YAML::Node& n) { v.start_velocity_mps = read_vec<2>(n, p + "start_velocity_mps"); };
+  h["end_at_rest"] = [&](const YAML::Node& n) { v.end_at_rest = read_bool(n, p + "end_at_rest"); };
+  h["max_yaw_rate_radps"] = [&](const YAML::Node& n) { v.max_yaw_rate_radps = read_double(n, p + "max_yaw_rate_radps"); };
+  h["max_climb_rate_mps"] = [&](const YAML::Node& n) { v.max_climb_rate_mps = read_double(n, p + "max_climb_rate_mps"); };
+  h["yaw_policy"] = [&](const YAML::Node& n) {
+    if (!plain_scalar(n)) fail(p + "yaw_policy", "must be motion, fixed or face_bob (got " + describe(n) + ")");
+    v.yaw_policy = parse_yaw_policy(n.Scalar(), p + "yaw_policy");
+  };
+  h["yaw_hold_speed_mps"] = [&](const YAML::Node& n) { v.yaw_hold_speed_mps = read_double(n, p + "yaw_hold_speed_mps"); };
+  h["fixed_yaw_rad"] = [&](const YAML::Node& n) { v.fixed_yaw_rad = read_double(n, p + "fixed_yaw_rad"); };
+  h["setpoint_rate_hz"] = [&](const YAML::Node& n) { v.setpoint_rate_hz = read_double(n, p + "setpoint_rate_hz"); };
+  read_mapping(node, "vehicle", h);
+}
+
 std::string key_list(const std::map<std::string, Handler>& handlers) {
   std::string out;
   for (const auto& kv : handlers) out += (out.empty() ? "" : ", ") + kv.first;
@@ -295,6 +315,7 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
       };
     }
   }
+  h["vehicle"] = [&](const YAML::Node& n) { read_vehicle(n, s.vehicle); };
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };
   read_mapping(root, "", h);

@@ -180,6 +180,12 @@ void validate_scene(const Scenario& s) {
 
   validate_airspace(s);
   validate_family_keys(s);
+  validate(s.vehicle);
+  // The reference is sampled over the whole flight: keep reference.csv and ~trajectory bounded.
+  const double reference_samples = (s.horizon_s + 3.0 * s.slot_s) * s.vehicle.setpoint_rate_hz;
+  if (!(reference_samples <= kMaxReferenceSamples))
+    fail("vehicle.setpoint_rate_hz", "gives " + num(std::ceil(reference_samples)) + " reference samples over the flight; at most " +
+                                         num(kMaxReferenceSamples) + " (lower the rate or shorten horizon_s)");
   if (s.initial_state) validate_initial_state(s);
 }
 

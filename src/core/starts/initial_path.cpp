@@ -270,9 +270,13 @@ namespace {
 // With an acceleration limit, the ramp ends of edge e of `edges` (speed_profile.h): free at the
 // path's ends (the velocity there is free), a / 2 into and out of each corner, so a turn of any
 // angle changes the move by at most |d_out| + |d_in| <= a.
-RampEnds corner_ramp(size_t e, size_t edges) {
+// A fixed start is left from rest and a fixed end reached at rest when the vehicle profile says so.
+RampEnds corner_ramp(const Scenario& s, size_t e, size_t edges) {
   constexpr double kCornerEnd = -0.5;  // (1 + kCornerEnd) a = a / 2
-  return RampEnds{e == 0 ? kFreeEnd : kCornerEnd, e + 1 == edges ? kFreeEnd : kCornerEnd};
+  const bool rest_start = s.start && s.start_velocity_mps().norm() == 0.0;
+  const bool rest_end = s.end && s.vehicle.end_at_rest;
+  return RampEnds{e == 0 ? (rest_start ? 0.0 : kFreeEnd) : kCornerEnd,
+                  e + 1 == edges ? (rest_end ? 0.0 : kFreeEnd) : kCornerEnd};
 }
 
 // A start a little inside the limit: the SCP's accel rows are held slightly tighter than A
@@ -300,7 +304,7 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
   for (size_t e = 0; e < edges; ++e) {
     length[e] = (corners[e + 1] - corners[e]).norm();
     // An edge of exactly k moves (a straight line shrunk to the reach) needs k, not k + 1.
-    const int needed = ramped ? fewest_ramped_moves(length[e], accel_m, step, corner_ramp(e, edges), moves)
+    const int needed = ramped ? fewest_ramped_moves(length[e], accel_m, step, corner_ramp(scenario, e, edges), moves)
                               : checked_count(std::ceil(length[e] / step * (1.0 - kReachSlack)), moves);  // -1: more than the horizon has
     if (needed < 0) return std::nullopt;
     count[e] = std::max(1, needed);
@@ -320,7 +324,7 @@ std::optional<Plan> path_plan(const Scenario& scenario, const std::vector<Vec2>&
       for (int j = 1; j <= count[e]; ++j) after.push_back(corners[e] + (double(j) / count[e]) * (corners[e + 1] - corners[e]));
       continue;
     }
-    const std::vector<double> d = ramped_moves_m(length[e], count[e], accel_m, step, corner_ramp(e, edges));
+    const std::vector<double> d = ramped_moves_m(length[e], count[e], accel_m, step, corner_ramp(scenario, e, edges));
     const Vec2 direction = (corners[e + 1] - corners[e]) / length[e];
     double flown = 0.0;
     for (size_t j = 0; j < d.size(); ++j) {

@@ -5,6 +5,7 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
+#include "uav_relay_planner/starts/speed_profile.h"
 
 namespace uav_relay_planner {
 
@@ -24,6 +25,33 @@ Plan straight_line_trajectory(const Scenario& scenario) {
   Plan plan = hover_plan(slots, from);
   const int offset = scenario.start ? 1 : 0;
   for (int n = 0; n < slots; ++n) plan.set_position(n, from + (to - from) * (double(n + offset) / moves));
+  return plan;
+}
+
+std::optional<Plan> ramped_line_plan(const Scenario& scenario) {
+  if (!scenario.max_accel_mps2) return std::nullopt;
+  const Plan line = straight_line_trajectory(scenario);
+  const std::vector<Vec2> path = flown_path(scenario, line);
+  const Vec2 from = path.front(), to = path.back();
+  const double length = (to - from).norm();
+  const int moves = scenario.moves();
+  // A little inside the limit: the SCP holds its accel rows slightly tighter than A.
+  const double a = 0.99 * *scenario.max_accel_mps2 * scenario.slot_s * scenario.slot_s;
+  const RampEnds ends{scenario.start ? scenario.start_velocity_mps().norm() * scenario.slot_s / a : kFreeEnd,
+                      scenario.end && scenario.vehicle.end_at_rest ? 0.0 : kFreeEnd};
+  std::vector<double> d = length > 0.0 ? ramped_moves_m(length, moves, a, scenario.step_m(), ends)
+                                       : std::vector<double>(moves, 0.0);
+  if (static_cast<int>(d.size()) != moves) return std::nullopt;  // the ramps do not fit the horizon
+  Plan plan = line;
+  const Vec2 direction = length > 0.0 ? Vec2((to - from) / length) : Vec2::Zero();
+  double flown = 0.0;
+  int move = 0;
+  if (!scenario.start) plan.set_position(0, from);  // a free start is the first slot itself
+  for (int n = scenario.start ? 0 : 1; n < plan.slots(); ++n) {
+    flown += d[move++];
+    plan.set_position(n, from + flown * direction);
+  }
+  set_equal_power(scenario, plan);
   return plan;
 }
 
@@ -72,8 +100,11 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
   std::vector<Plan> plans{initial_plan(scenario)};
   // A resumed horizon: the straight line ignores the velocity carried in; the braking start flies it.
+  // A fresh start at rest (the vehicle profile) under an acceleration limit: the line, ramped.
   if (scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
     if (std::optional<Plan> braking = braking_start_plan(scenario)) plans[0] = std::move(*braking);
+  if (!scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
+    if (std::optional<Plan> ramped = ramped_line_plan(scenario)) plans[0] = std::move(*ramped);
   const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
   // A start that breaks the acceleration limit (a polyline's corners) is left out: no stage
   // repairs it. The straight line (constant velocity) and a hover always respect it.
