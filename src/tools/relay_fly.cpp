@@ -1,0 +1,293 @@
+// relay_fly: fly a plan with a simulated vehicle in wind and compare the secrecy it realizes with
+// the plan's (flight/vehicle_sim.h).
+//
+//   relay_fly --config SCENARIO.yaml --plan DIR [--wind-mps VX,VY] [--gust-mps G] [--seed S]
+//             [--noise-m SIGMA] [--set key=value ...] [--out DIR]
+//
+// Exit codes: 0 = flown, 2 = bad input or usage (one line naming the flag), 3 = unexpected error
+// (e.g. the outputs could not be written).
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "uav_relay_planner/flight/vehicle_sim.h"
+#include "uav_relay_planner/io/plan_csv.h"
+#include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/model/input_error.h"
+#include "uav_relay_planner/model/planner_options.h"
+#include "uav_relay_planner/model/scenario.h"
+
+namespace urp = uav_relay_planner;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string usage() {
+  return "usage: relay_fly --config SCENARIO.yaml --plan DIR [--wind-mps VX,VY] [--gust-mps G] [--seed S]\n"
+         "                 [--noise-m SIGMA] [--set key=value ...] [--out DIR]\n"
+         "\n"
+         "Flies DIR/plan.csv (written by relay_plan --out DIR for the same scenario) with a simulated\n"
+         "vehicle that tracks the plan's flight reference in wind, and reports the secrecy its actual\n"
+         "positions realize beside the plan's.\n"
+         "\n"
+         "  --config FILE     scenario YAML the plan was made for (its N must match the plan's)\n"
+         "  --plan DIR        directory holding plan.csv\n"
+         "  --wind-mps VX,VY  mean wind [m/s] (default 0,0)\n"
+         "  --gust-mps G      gust standard deviation per axis [m/s], >= 0 (default 0)\n"
+         "  --seed S          seed of the gusts and the noise, 0..4294967295 (default 1)\n"
+         "  --noise-m SIGMA   std of the noise on the measured position [m], >= 0 (default 0)\n"
+         "  --set KEY=VAL     override a scenario key, as relay_plan --set; repeatable\n"
+         "  --out DIR         write DIR/flown.csv and DIR/flight.json (DIR is created)\n"
+         "  -h, --help        this help\n"
+         "\n"
+         "Exit status: 0 flown, 2 bad input, 3 other error.\n";
+}
+
+// One line naming the flag and the rule.
+[[noreturn]] void flag_error(const std::string& flag, const std::string& rule) {
+  std::cerr << "relay_fly: error: " << flag << ": " << rule << "\n";
+  std::exit(2);
+}
+
+double parse_number(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+    flag_error(flag, "must be a finite number (got '" + text + "')");
+  return v;
+}
+
+struct Args {
+  std::string config;
+  std::string plan;
+  std::string out;
+  std::vector<std::string> overrides;
+  urp::WindParams wind;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    bool has_inline = false;
+    if (arg.rfind("--", 0) == 0) {
+      const auto eq = arg.find('=');
+      if (eq != std::string::npos) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        has_inline = true;
+      }
+    }
+    auto take = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= argc) flag_error(arg, "needs a value");
+      return argv[++i];
+    };
+    if ((arg == "-h" || arg == "--help") && !has_inline) {
+      std::cout << usage();
+      std::exit(0);
+    } else if (arg == "--config") {
+      a.config = take();
+      if (a.config.empty()) flag_error(arg, "needs a non-empty file name");
+    } else if (arg == "--plan") {
+      a.plan = take();
+      if (a.plan.empty()) flag_error(arg, "needs a non-empty directory");
+    } else if (arg == "--out") {
+      a.out = take();
+      if (a.out.empty()) flag_error(arg, "needs a non-empty directory");
+    } else if (arg == "--set") {
+      a.overrides.push_back(take());
+    } else if (arg == "--wind-mps") {
+      const std::string text = take();
+      const auto comma = text.find(',');
+      if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+        flag_error(arg, "must be VX,VY: two numbers separated by a comma (got '" + text + "')");
+      a.wind.mean_mps = urp::Vec2(parse_number(arg, text.substr(0, comma)), parse_number(arg, text.substr(comma + 1)));
+    } else if (arg == "--gust-mps") {
+      a.wind.gust_mps = parse_number(arg, take());
+      if (a.wind.gust_mps < 0.0) flag_error(arg, "must be >= 0 (got " + urp::format_number(a.wind.gust_mps) + ")");
+    } else if (arg == "--noise-m") {
+      a.wind.position_noise_m = parse_number(arg, take());
+      if (a.wind.position_noise_m < 0.0)
+        flag_error(arg, "must be >= 0 (got " + urp::format_number(a.wind.position_noise_m) + ")");
+    } else if (arg == "--seed") {
+      const std::string text = take();
+      char* end = nullptr;
+      errno = 0;
+      const long long v = std::strtoll(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || errno == ERANGE || v < 0 || v > 4294967295LL)
+        flag_error(arg, "must be an integer in [0, 4294967295] (got '" + text + "')");
+      a.wind.seed = static_cast<std::uint32_t>(v);
+    } else if (arg.rfind("-", 0) == 0) {
+      flag_error(arg, "unknown flag (see relay_fly --help)");
+    } else {
+      flag_error("'" + arg + "'", "unexpected argument (see relay_fly --help)");
+    }
+  }
+  if (a.config.empty()) flag_error("--config", "is required");
+  if (a.plan.empty()) flag_error("--plan", "is required");
+  return a;
+}
+
+std::string num(double v) { return std::isfinite(v) ? urp::format_number(v, 17) : std::string("null"); }
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string flight_json(const Args& a, const urp::Scenario& s, const urp::FlightOptions& o, const urp::FlightResult& r) {
+  const double dt = s.slot_s;
+  std::string j = "{\n";
+  auto field = [&](const std::string& key, const std::string& value, bool last = false) {
+    j += "  \"" + key + "\": " + value + (last ? "\n" : ",\n");
+  };
+  field("config", json_string(a.config));
+  field("plan", json_string((fs::path(a.plan) / "plan.csv").string()));
+  field("slots", std::to_string(s.slots()));
+  field("slot_s", num(dt));
+  field("planned_secrecy_bits_per_hz", num(r.planned_secrecy_bits_per_hz));
+  field("realized_secrecy_bits_per_hz", num(r.realized_secrecy_bits_per_hz));
+  field("realized_ratio", num(r.realized_ratio));
+  field("realized_received_bits_per_hz", num(r.realized.received_total * dt));
+  field("realized_delivered_bits_per_hz", num(r.realized.delivered_total * dt));
+  field("realized_bob_shortfall_bits_per_hz", num(r.realized.shortfall_total * dt));
+  field("max_tracking_error_m", num(r.max_tracking_error_m));
+  field("mean_tracking_error_m", num(r.mean_tracking_error_m));
+  field("worst_commanded_accel_mps2", num(r.worst_commanded_accel_mps2));
+  field("worst_demanded_accel_mps2", num(r.worst_demanded_accel_mps2));
+  field("saturated_fraction", num(r.saturated_fraction));
+  field("accel_limit_mps2", num(r.accel_limit_mps2));
+  field("max_speed_mps", num(s.max_speed_mps));
+  field("wind_mps", "[" + num(o.wind.mean_mps.x()) + ", " + num(o.wind.mean_mps.y()) + "]");
+  field("gust_mps", num(o.wind.gust_mps));
+  field("gust_tau_s", num(o.wind.gust_tau_s));
+  field("noise_m", num(o.wind.position_noise_m));
+  field("seed", std::to_string(o.wind.seed));
+  field("bandwidth_radps", num(o.tracking.bandwidth_radps));
+  field("damping", num(o.tracking.damping));
+  field("drag_per_s", num(o.tracking.drag_per_s));
+  field("step_s", num(r.step_s));
+  field("duration_s", num(r.samples.empty() ? 0.0 : r.samples.back().t_s));
+  field("samples", std::to_string(r.samples.size()), true);
+  return j + "}\n";
+}
+
+// Each file whole or not at all: written beside its place, then renamed over it.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write '" + tmp.string() + "'");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot rename to '" + path.string() + "': " + ec.message());
+  }
+}
+
+int run(int argc, char** argv) {
+  const Args args = parse_args(argc, argv);
+
+  urp::Scenario scenario;
+  urp::PlannerOptions planner_options;
+  try {
+    urp::load_scenario_file(args.config, scenario, planner_options, args.overrides);
+  } catch (const urp::InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("--set", 0) == 0) {
+      std::cerr << "relay_fly: error: " << what << "\n";
+    } else {
+      std::cerr << "relay_fly: error: --config: " << what << "\n";
+    }
+    return 2;
+  }
+
+  const fs::path plan_path = fs::path(args.plan) / "plan.csv";
+  std::error_code ec;
+  if (!fs::is_regular_file(plan_path, ec)) flag_error("--plan", "no plan.csv in '" + args.plan + "'");
+  urp::Plan plan;
+  try {
+    plan = urp::read_plan_csv_file(plan_path.string(), scenario.slot_s);
+  } catch (const urp::InputError& e) {
+    flag_error("--plan", e.what());
+  }
+  if (plan.slots() != scenario.slots())
+    flag_error("--plan", plan_path.string() + " has " + std::to_string(plan.slots()) + " slots, but --config plans N = " +
+                             std::to_string(scenario.slots()));
+
+  if (!args.out.empty() && fs::exists(args.out, ec) && !fs::is_directory(args.out, ec))
+    flag_error("--out", "'" + args.out + "' exists and is not a directory");
+
+  urp::FlightOptions options;
+  options.wind = args.wind;
+  urp::FlightResult result;
+  try {
+    result = urp::fly(scenario, plan, options);
+  } catch (const urp::InputError& e) {
+    flag_error("--plan", e.what());
+  }
+
+  if (!args.out.empty()) {
+    fs::create_directories(args.out, ec);
+    if (ec) flag_error("--out", "cannot create '" + args.out + "': " + ec.message());
+    write_atomically(fs::path(args.out) / "flown.csv", urp::format_flown_csv(result.samples));
+    write_atomically(fs::path(args.out) / "flight.json", flight_json(args, scenario, options, result));
+  }
+
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "planned %.6f bits/Hz, realized %.6f bits/Hz (ratio %.6f); tracking error max %.4f m, mean %.4f m; "
+                "worst accel %.4f m/s^2 (limit %.4g, demand %.4g); wind (%g, %g) m/s, gust %g m/s, seed %u",
+                result.planned_secrecy_bits_per_hz, result.realized_secrecy_bits_per_hz, result.realized_ratio,
+                result.max_tracking_error_m, result.mean_tracking_error_m, result.worst_commanded_accel_mps2,
+                result.accel_limit_mps2, result.worst_demanded_accel_mps2, options.wind.mean_mps.x(),
+                options.wind.mean_mps.y(), options.wind.gust_mps, static_cast<unsigned>(options.wind.seed));
+  std::cout << line << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "relay_fly: error: " << e.what() << "\n";
+    return 3;
+  } catch (...) {
+    std::cerr << "relay_fly: error: unknown exception\n";
+    return 3;
+  }
+}
