@@ -526,7 +526,7 @@ urp::SolveResult fake_result(const urp::Scenario& s) {
 
 }  // namespace
 
-TEST(OutputIo, WritesTheThreeFilesWithTheirHeaders) {
+TEST(OutputIo, WritesTheFourFilesWithTheirHeaders) {
   TempDir tmp;
   urp::Scenario s;
   s.horizon_s = 2.0;  // N = 4
@@ -537,7 +537,9 @@ TEST(OutputIo, WritesTheThreeFilesWithTheirHeaders) {
   const fs::path dir = tmp.path() / "new" / "out";  // created
   urp::write_outputs(dir.string(), s, r, "ao");
 
-  EXPECT_EQ(dir_entries(dir), (std::vector<std::string>{"history.csv", "plan.csv", "summary.json"}));
+  EXPECT_EQ(dir_entries(dir), (std::vector<std::string>{"history.csv", "plan.csv", "reference.csv", "summary.json"}));
+  EXPECT_EQ(first_line(dir / "reference.csv"),
+            "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2,yaw_rad,yaw_rate_rad_s");
   EXPECT_EQ(first_line(dir / "plan.csv"),
             "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve");
   EXPECT_EQ(first_line(dir / "history.csv"),
@@ -733,7 +735,7 @@ TEST(OutputIo, FilesOfAnEarlierRunThatThisRunDoesNotWriteAreRemoved) {
   urp::write_outputs(tmp.path().string(), s, with_iterates, "ao");
   EXPECT_TRUE(fs::exists(tmp.path() / "iterates.csv"));
   urp::write_outputs(tmp.path().string(), s, fake_result(s), "ao");
-  EXPECT_EQ(dir_entries(tmp.path()), (std::vector<std::string>{"history.csv", "plan.csv", "summary.json"}))
+  EXPECT_EQ(dir_entries(tmp.path()), (std::vector<std::string>{"history.csv", "plan.csv", "reference.csv", "summary.json"}))
       << "a stale iterates.csv would sit beside a newer plan";
 }
 
