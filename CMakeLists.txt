@@ -102,6 +102,12 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_bench.cpp")
   list(APPEND UAV_RELAY_EXECUTABLES relay_bench)
 endif()
 
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/tools/relay_fly.cpp")
+  add_executable(relay_fly src/tools/relay_fly.cpp)
+  target_link_libraries(relay_fly uav_relay_planner_core)
+  list(APPEND UAV_RELAY_EXECUTABLES relay_fly)
+endif()
+
 # ---------------------------------------------------------------------------------------------
 # ROS: conversions and the parameter loader (uav_relay_planner_ros), and the nodes
 # ---------------------------------------------------------------------------------------------
@@ -149,6 +155,19 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(cli_tests PRIVATE
       UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>")
+  endif()
+
+  # relay_fly's command line: outputs and the flag-naming exit 2, in child processes.
+  if(TARGET relay_fly)
+    catkin_add_gtest(fly_cli_tests test/cli/test_relay_fly_cli.cpp
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    if(TARGET fly_cli_tests)
+      target_link_libraries(fly_cli_tests GTest::gtest_main)
+      add_dependencies(fly_cli_tests relay_fly)
+      target_compile_definitions(fly_cli_tests PRIVATE
+        UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        RELAY_FLY_BINARY="$<TARGET_FILE:relay_fly>")
+    endif()
   endif()
 
   # ROS unit tests without a master: conversions and the parameter loader.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 namespace uav_relay_planner {
@@ -29,12 +30,17 @@ struct VehicleProfile {
   double yaw_hold_speed_mps = 0.5;      // below it, the motion policy holds its last heading [m/s]
   double fixed_yaw_rad = 0.0;           // the fixed policy's heading [rad], ENU (0 = +x)
   double setpoint_rate_hz = 50.0;       // reference / setpoint sample rate [Hz]
+  // Height of the UAV at the start when it is not altitude_m (e.g. on the ground, or a planner
+  // node's ENDPOINT_CURRENT from the UAV's tf): the reference climbs (or descends) there at
+  // max_climb_rate_mps, at rest horizontally, before the mission's first slot. Empty = at altitude.
+  std::optional<double> start_altitude_m;
 
   bool operator==(const VehicleProfile& o) const {
     return start_velocity_mps == o.start_velocity_mps && end_at_rest == o.end_at_rest &&
            max_yaw_rate_radps == o.max_yaw_rate_radps && max_climb_rate_mps == o.max_climb_rate_mps &&
            yaw_policy == o.yaw_policy && yaw_hold_speed_mps == o.yaw_hold_speed_mps &&
-           fixed_yaw_rad == o.fixed_yaw_rad && setpoint_rate_hz == o.setpoint_rate_hz;
+           fixed_yaw_rad == o.fixed_yaw_rad && setpoint_rate_hz == o.setpoint_rate_hz &&
+           start_altitude_m == o.start_altitude_m;
   }
 };
 

@@ -54,6 +54,7 @@ void validate(const VehicleProfile& v) {
   require_in("yaw_hold_speed_mps", v.yaw_hold_speed_mps, 0.0, kMaxStartSpeed_mps, "m/s", false);
   require_in("fixed_yaw_rad", v.fixed_yaw_rad, -2.0 * M_PI, 2.0 * M_PI, "rad", false);
   require_in("setpoint_rate_hz", v.setpoint_rate_hz, 0.0, kMaxSetpointRate_hz, "Hz", true);
+  if (v.start_altitude_m) require_in("start_altitude_m", *v.start_altitude_m, -1e6, 1e6, "m", false);
 }
 
 }  // namespace uav_relay_planner
