@@ -191,3 +191,35 @@ TEST(VehicleProfile, YamlKeysAreReadAndValidated) {
   EXPECT_NE(error_of({"vehicle.wheels=4"}).find("vehicle.wheels: unknown key"), std::string::npos);
   EXPECT_NE(error_of({"vehicle.setpoint_rate_hz=5000"}).find("reference samples"), std::string::npos);
 }
+
+TEST(FlightReference, AStartBelowTheAltitudeClimbsFirstWithinTheProfile) {
+  // ENDPOINT_CURRENT from a UAV at 20 m used to put point 0 at 100 m with no climb.
+  urp::Scenario s = load("quadrotor.yaml", nullptr, {"vehicle.start_altitude_m=20"});
+  ASSERT_TRUE(s.vehicle.start_altitude_m);
+  const urp::SolveResult& r = quadrotor_plan();
+  const urp::FlightReference flat(load("quadrotor.yaml"), r.plan);
+  const urp::FlightReference ref(s, r.plan);
+  // 80 m at 3 m/s, ramps at 4 m/s^2: 80 / 3 + 3 / 4 s.
+  EXPECT_NEAR(ref.climb_s(), 80.0 / 3.0 + 0.75, 1e-12);
+  EXPECT_NEAR(ref.duration_s(), flat.duration_s() + ref.climb_s(), 1e-9);
+  EXPECT_NEAR(ref.slot_window_start_s(0), flat.slot_window_start_s(0) + ref.climb_s(), 1e-9);
+  EXPECT_DOUBLE_EQ(ref.position(0.0).z(), 20.0);
+  EXPECT_LE((ref.position(0.0).head<2>() - *s.start).norm(), 1e-12) << "straight up above the start";
+  EXPECT_NEAR(ref.position(ref.climb_s()).z(), 100.0, 1e-9);
+  double worst_vz = 0.0;
+  for (double t = 0.0; t <= ref.climb_s(); t += 0.01) {
+    worst_vz = std::max(worst_vz, std::abs(ref.velocity(t).z()));
+    EXPECT_LE(std::abs(ref.accel(t).z()), 4.0 + 1e-12);
+    EXPECT_LE(ref.velocity(t).head<2>().norm(), 1e-12) << "at rest horizontally while climbing";
+    const double h = 1e-6;
+    if (t > h && t + h < ref.climb_s())
+      EXPECT_NEAR((ref.position(t + h).z() - ref.position(t - h).z()) / (2 * h), ref.velocity(t).z(), 1e-5) << t;
+  }
+  EXPECT_NEAR(worst_vz, 3.0, 1e-9);
+  EXPECT_LE(ref.velocity(ref.climb_s()).norm(), 1e-9) << "the climb ends at rest, where the flight starts";
+  for (double t : {0.3, 17.2, 60.0})  // after the climb: the flat reference, later by climb_s
+    EXPECT_LE((ref.position(t + ref.climb_s()) - flat.position(t)).norm(), 1e-9);
+  urp::Scenario down = load("quadrotor.yaml", nullptr, {"vehicle.start_altitude_m=130"});
+  const urp::FlightReference descent(down, r.plan);
+  EXPECT_NEAR(descent.position(descent.climb_s() / 2).z(), 115.0, 1e-9) << "a descent is the mirror image";
+}

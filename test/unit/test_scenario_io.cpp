@@ -569,7 +569,7 @@ TEST(OutputIo, WritesTheFourFilesWithTheirHeaders) {
 
   // Writing again replaces the files and leaves no temporaries.
   urp::write_outputs(dir.string(), s, r, "power");
-  EXPECT_EQ(dir_entries(dir), (std::vector<std::string>{"history.csv", "plan.csv", "summary.json"}));
+  EXPECT_EQ(dir_entries(dir), (std::vector<std::string>{"history.csv", "plan.csv", "reference.csv", "summary.json"}));
   EXPECT_NE(read_text(dir / "summary.json").find("\"mode\": \"power\""), std::string::npos);
 }
 

@@ -15,6 +15,11 @@
 // fixed end the end itself when vehicle.end_at_rest (it arrives at rest). A free start or end, or
 // end_at_rest: false, is flown through at the plan's first / last velocity.
 //
+// A start height other than altitude_m (vehicle.start_altitude_m): the reference first climbs (or
+// descends) vertically above the first knot, at rest horizontally, with a trapezoidal speed
+// profile (max_climb_rate_mps, accelerating at max_accel_mps2 or kDefaultClimbAccel_mps2), and
+// every time below is then later by climb_s().
+//
 // The flight clock: t = 0 when the reference leaves its first knot (at the start, at rest, for a
 // fresh mission); waypoint k of the flown path is passed nearest at (k + 1/2) slot_s, and slot n's
 // schedule applies in its window [(n + s) slot_s, (n + s + 1) slot_s), s = 1 with a fixed start,
@@ -30,6 +35,9 @@
 #include "uav_relay_planner/model/scenario.h"
 
 namespace uav_relay_planner {
+
+// Vertical acceleration of a climb without an acceleration limit [m/s^2].
+constexpr double kDefaultClimbAccel_mps2 = 2.0;
 
 // One sample of the reference on the flight clock.
 struct ReferenceSample {
@@ -47,10 +55,12 @@ class FlightReference {
   FlightReference() = default;
   FlightReference(const Scenario& scenario, const Plan& plan);
 
-  double duration_s() const { return segments() * slot_s_; }
+  double duration_s() const { return climb_s_ + segments() * slot_s_; }
   double slot_s() const { return slot_s_; }
   // Mission time where slot n's schedule window begins.
-  double slot_window_start_s(int n) const { return (n + slot_offset_) * slot_s_; }
+  double slot_window_start_s(int n) const { return climb_s_ + (n + slot_offset_) * slot_s_; }
+  // The climb (or descent) from vehicle.start_altitude_m before the horizontal flight [s]; 0 without.
+  double climb_s() const { return climb_s_; }
   int slots() const { return slots_; }
   // Clamped to [0, duration_s()]: before it the vehicle holds at the first knot, after it at the last.
   Vec3 position(double t_s) const;
@@ -66,9 +76,16 @@ class FlightReference {
   // The segment holding t and the local parameter u in [0, 1].
   int locate(double t_s, double* u) const;
 
+  // The vertical profile of the climb at time t in [0, climb_s_]: height, vertical speed, accel.
+  void climb_at(double t_s, double* z, double* vz, double* az) const;
+
   std::vector<Vec2> control_;
   double slot_s_ = 1.0;
   double altitude_m_ = 0.0;
+  double climb_from_m_ = 0.0;    // the start's height
+  double climb_speed_mps_ = 0.0;  // cruise vertical speed (max_climb_rate_mps, or less on a short climb)
+  double climb_accel_mps2_ = 0.0;
+  double climb_s_ = 0.0;
   int slot_offset_ = 0;  // 1 with a fixed start
   int slots_ = 0;
 };

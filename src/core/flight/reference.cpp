@@ -43,6 +43,31 @@ FlightReference::FlightReference(const Scenario& s, const Plan& plan)
   control_.push_back(before);
   control_.insert(control_.end(), path.begin(), path.end());
   control_.push_back(after);
+  if (s.vehicle.start_altitude_m && *s.vehicle.start_altitude_m != s.altitude_m) {
+    climb_from_m_ = *s.vehicle.start_altitude_m;
+    const double height = std::abs(s.altitude_m - climb_from_m_);
+    climb_accel_mps2_ = s.max_accel_mps2.value_or(kDefaultClimbAccel_mps2);
+    climb_speed_mps_ = std::min(s.vehicle.max_climb_rate_mps, std::sqrt(height * climb_accel_mps2_));  // triangle if short
+    climb_s_ = height / climb_speed_mps_ + climb_speed_mps_ / climb_accel_mps2_;
+  }
+}
+
+void FlightReference::climb_at(double t_s, double* z, double* vz, double* az) const {
+  const double a = climb_accel_mps2_, v = climb_speed_mps_, ramp = v / a;
+  const double sign = altitude_m_ >= climb_from_m_ ? 1.0 : -1.0;
+  const double t = std::clamp(t_s, 0.0, climb_s_);
+  double h = 0.0, speed = 0.0, accel = 0.0;
+  if (t < ramp) {
+    h = 0.5 * a * t * t, speed = a * t, accel = a;
+  } else if (t <= climb_s_ - ramp) {
+    h = 0.5 * v * ramp + v * (t - ramp), speed = v;
+  } else {
+    const double left = climb_s_ - t;
+    h = std::abs(altitude_m_ - climb_from_m_) - 0.5 * a * left * left, speed = a * left, accel = -a;
+  }
+  *z = climb_from_m_ + sign * h;
+  *vz = sign * speed;
+  *az = t_s < 0.0 || t_s > climb_s_ ? 0.0 : sign * accel;
 }
 
 int FlightReference::locate(double t_s, double* u) const {
@@ -55,6 +80,12 @@ int FlightReference::locate(double t_s, double* u) const {
 
 Vec3 FlightReference::position(double t_s) const {
   if (control_.size() < 3) return Vec3::Zero();
+  if (climb_s_ > 0.0 && t_s < climb_s_) {
+    double z = 0.0, vz = 0.0, az = 0.0;
+    climb_at(t_s, &z, &vz, &az);
+    return lift(control_[0] + 0.5 * (control_[1] - control_[0]), z);  // above the first knot
+  }
+  t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
   const Vec2 p = 0.5 * (1.0 - u) * (1.0 - u) * control_[j] + (0.5 + u - u * u) * control_[j + 1] +
@@ -64,6 +95,12 @@ Vec3 FlightReference::position(double t_s) const {
 
 Vec3 FlightReference::velocity(double t_s) const {
   if (control_.size() < 3) return Vec3::Zero();
+  if (climb_s_ > 0.0 && t_s < climb_s_) {
+    double z = 0.0, vz = 0.0, az = 0.0;
+    climb_at(t_s, &z, &vz, &az);
+    return Vec3(0.0, 0.0, vz);
+  }
+  t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
   if (t_s < 0.0) u = 0.0;  // held before the start: the first knot's velocity
@@ -73,6 +110,12 @@ Vec3 FlightReference::velocity(double t_s) const {
 
 Vec3 FlightReference::accel(double t_s) const {
   if (control_.size() < 3 || t_s < 0.0 || t_s > duration_s()) return Vec3::Zero();
+  if (climb_s_ > 0.0 && t_s < climb_s_) {
+    double z = 0.0, vz = 0.0, az = 0.0;
+    climb_at(t_s, &z, &vz, &az);
+    return Vec3(0.0, 0.0, az);
+  }
+  t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
   return lift((control_[j] - 2.0 * control_[j + 1] + control_[j + 2]) / (slot_s_ * slot_s_), 0.0);
@@ -80,13 +123,13 @@ Vec3 FlightReference::accel(double t_s) const {
 
 double FlightReference::worst_speed_mps() const {
   // The velocity is linear on each segment: its norm peaks at a knot.
-  double worst = 0.0;
+  double worst = climb_speed_mps_;
   for (size_t i = 0; i + 1 < control_.size(); ++i) worst = std::max(worst, (control_[i + 1] - control_[i]).norm() / slot_s_);
   return worst;
 }
 
 double FlightReference::worst_accel_mps2() const {
-  double worst = 0.0;
+  double worst = climb_s_ > 0.0 ? climb_accel_mps2_ : 0.0;
   for (size_t i = 1; i + 1 < control_.size(); ++i)
     worst = std::max(worst, (control_[i + 1] - 2.0 * control_[i] + control_[i - 1]).norm() / (slot_s_ * slot_s_));
   return worst;

@@ -222,6 +222,13 @@ void read_vehicle(const YAML::Node& node, VehicleProfile& v) {
   h["yaw_hold_speed_mps"] = [&](const YAML::Node& n) { v.yaw_hold_speed_mps = read_double(n, p + "yaw_hold_speed_mps"); };
   h["fixed_yaw_rad"] = [&](const YAML::Node& n) { v.fixed_yaw_rad = read_double(n, p + "fixed_yaw_rad"); };
   h["setpoint_rate_hz"] = [&](const YAML::Node& n) { v.setpoint_rate_hz = read_double(n, p + "setpoint_rate_hz"); };
+  h["start_altitude_m"] = [&](const YAML::Node& n) {
+    if (n.IsNull()) {
+      v.start_altitude_m.reset();
+    } else {
+      v.start_altitude_m = read_double(n, p + "start_altitude_m", "a number or null");
+    }
+  };
   read_mapping(node, "vehicle", h);
 }
 
