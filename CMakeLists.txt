@@ -117,7 +117,7 @@ include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
 #catkin_lint: ignore_once external_directory
 include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
 add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp
-  src/ros/replanner.cpp)
+  src/ros/replanner.cpp src/ros/setpoints.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
 add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
@@ -183,7 +183,7 @@ if(CATKIN_ENABLE_TESTING)
   # Their XML lands in test_results/ as well, and scripts/test counts it. Every <test> has a
   # time-limit, so nothing hangs.
   find_package(rostest REQUIRED)
-  foreach(_t planner_service planner_action relay_sim service_torture replan)
+  foreach(_t planner_service planner_action relay_sim service_torture replan setpoints)
     add_rostest_gtest(${_t}_test test/ros/${_t}.test test/ros/test_${_t}.cpp)
     target_link_libraries(${_t}_test uav_relay_planner_ros GTest::gtest)
     target_compile_definitions(${_t}_test PRIVATE

@@ -44,6 +44,19 @@ geometry_msgs/Point flight_area_min
 geometry_msgs/Point flight_area_max
 float64 max_accel_mps2             # the acceleration limit it was planned with [m/s^2]; 0 = none
 
+# The vehicle profile it was planned for (the scenario's `vehicle:` block, vehicle_profile.h), so a
+# consumer can rebuild the flight reference (ros_bridge::reference_from_msg).
+geometry_msgs/Vector3 start_velocity_mps  # velocity at a fixed start [m/s] (x, y; z unused, 0)
+bool end_at_rest                   # the reference comes to rest at a fixed end
+float64 max_yaw_rate_radps         # yaw-rate limit of the reference [rad/s]
+float64 max_climb_rate_mps         # vertical speed of a climb to altitude_m [m/s]
+string yaw_policy                  # motion | fixed | face_bob
+float64 yaw_hold_speed_mps         # below it the motion policy holds its heading [m/s]
+float64 fixed_yaw_rad              # the fixed policy's heading [rad], ENU (0 = +x)
+float64 setpoint_rate_hz           # the rate ~trajectory and the setpoints are sampled at [Hz]
+bool has_start_altitude            # the UAV starts at start_altitude_m, not altitude_m (a climb first)
+float64 start_altitude_m           # its height at the start [m] (when has_start_altitude)
+
 # The schedule, one entry per slot.
 geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)
 float64[] source_power_w           # Alice's transmit power [W] (0 in the last slot)
@@ -62,6 +75,14 @@ bool feasible                      # every constraint holds (evaluator tolerance
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
 float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear
 float64 worst_accel_mps2           # largest |q[n+1]-2q[n]+q[n-1]|/slot_s^2 of the flown path, fixed start and end included [m/s^2]
+# The flight reference of this plan (flight/reference.h; all 0 for a plan without slots).
+float64 reference_duration_s       # its length on the flight clock [s]
+float64 reference_worst_speed_mps  # exact, over the whole curve
+float64 reference_worst_accel_mps2 # exact, over the whole curve
+float64 reference_worst_yaw_rate_radps      # of its samples at setpoint_rate_hz
+float64 reference_start_speed_mps  # its speed at t = 0
+float64 reference_avg_secrecy_rate_bps_hz   # the plan's powers at the reference's positions
+float64 reference_secrecy_ratio    # reference / plan secrecy (1 when the plan's is 0)
 string worst_constraint            # the worst constraint family, "" when nothing is violated
 string status                      # one of the STATUS_* values above
 string status_message              # detail of the status

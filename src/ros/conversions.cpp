@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/flight/reference.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/model/format.h"
 
@@ -262,6 +263,19 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
     m.flight_area_max = to_point(s.flight_area->max_m.x(), s.flight_area->max_m.y(), 0.0);
   }
 
+  const VehicleProfile& v = s.vehicle;
+  m.start_velocity_mps.x = v.start_velocity_mps.x();
+  m.start_velocity_mps.y = v.start_velocity_mps.y();
+  m.end_at_rest = v.end_at_rest;
+  m.max_yaw_rate_radps = v.max_yaw_rate_radps;
+  m.max_climb_rate_mps = v.max_climb_rate_mps;
+  m.yaw_policy = yaw_policy_name(v.yaw_policy);
+  m.yaw_hold_speed_mps = v.yaw_hold_speed_mps;
+  m.fixed_yaw_rad = v.fixed_yaw_rad;
+  m.setpoint_rate_hz = v.setpoint_rate_hz;
+  m.has_start_altitude = v.start_altitude_m.has_value();
+  m.start_altitude_m = v.start_altitude_m.value_or(0.0);
+
   const Plan& plan = r.plan;
   const int n = plan.slots();
   m.positions.reserve(n);
@@ -288,6 +302,17 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.iterations = r.iterations;
   m.ipopt_iterations = r.ipopt_iterations;
   m.solve_time_s = r.solve_time_s;
+  if (n > 0 && plan.source_power_w.size() == static_cast<size_t>(n) && plan.relay_power_w.size() == static_cast<size_t>(n)) {
+    const FlightReference reference(s, plan);
+    const ReferenceReport rr = report_reference(s, plan, reference, sample_reference(s, reference), e.avg_secrecy_rate_bps_hz);
+    m.reference_duration_s = rr.duration_s;
+    m.reference_worst_speed_mps = rr.worst_speed_mps;
+    m.reference_worst_accel_mps2 = rr.worst_accel_mps2;
+    m.reference_worst_yaw_rate_radps = rr.worst_yaw_rate_radps;
+    m.reference_start_speed_mps = rr.start_speed_mps;
+    m.reference_avg_secrecy_rate_bps_hz = rr.avg_secrecy_rate_bps_hz;
+    m.reference_secrecy_ratio = rr.secrecy_ratio;
+  }
   return m;
 }
 
@@ -339,6 +364,23 @@ Scenario scenario_from_msg(const RelayPlan& m) {
     s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
   s.max_accel_mps2.reset();
   if (m.max_accel_mps2 > 0.0) s.max_accel_mps2 = m.max_accel_mps2;
+  VehicleProfile& v = s.vehicle;
+  v.start_velocity_mps = Vec2(m.start_velocity_mps.x, m.start_velocity_mps.y);
+  v.end_at_rest = m.end_at_rest;
+  v.max_yaw_rate_radps = m.max_yaw_rate_radps;
+  v.max_climb_rate_mps = m.max_climb_rate_mps;
+  v.yaw_policy = parse_yaw_policy(m.yaw_policy, "plan.yaw_policy");
+  v.yaw_hold_speed_mps = m.yaw_hold_speed_mps;
+  v.fixed_yaw_rad = m.fixed_yaw_rad;
+  v.setpoint_rate_hz = m.setpoint_rate_hz;
+  v.start_altitude_m.reset();
+  if (m.has_start_altitude) v.start_altitude_m = m.start_altitude_m;
+  try {
+    validate(v);
+  } catch (const InputError& e) {
+    const std::string what = e.what();  // "vehicle.<field>: ...": the message has no vehicle block
+    throw InputError("plan." + (what.rfind("vehicle.", 0) == 0 ? what.substr(8) : what));
+  }
   return s;
 }
 
@@ -359,6 +401,12 @@ Plan plan_from_msg(const RelayPlan& m) {
   p.source_power_w = m.source_power_w;
   p.relay_power_w = m.relay_power_w;
   return p;
+}
+
+FlightReference reference_from_msg(const RelayPlan& m) {
+  const Plan plan = plan_from_msg(m);
+  if (plan.slots() == 0) throw InputError("plan: has no slots, so no flight reference");
+  return FlightReference(scenario_from_msg(m), plan);
 }
 
 visualization_msgs::MarkerArray to_marker_array(const RelayPlan& p) {

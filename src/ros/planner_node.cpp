@@ -4,8 +4,10 @@
 //   service ~plan_relay  (uav_relay_planner/PlanRelay: a PlanRequest in, a RelayPlan out)
 //   action  ~plan_action (uav_relay_planner/PlanRelayAction: the same, with feedback and cancel)
 //   latched ~plan (RelayPlan), ~path (nav_msgs/Path), ~trajectory
-//           (trajectory_msgs/MultiDOFJointTrajectory), ~markers (visualization_msgs/MarkerArray):
-//           the last feasible plan
+//           (trajectory_msgs/MultiDOFJointTrajectory: the flight reference at setpoint_rate_hz),
+//           ~markers (visualization_msgs/MarkerArray): the last feasible plan, never a cancelled one
+//   streamed ~setpoint/pose, ~setpoint/twist at setpoint_rate_hz, ~mavros_trajectory released
+//           when MAVROS must receive it (setpoints.h)
 //   params  ~scenario/* (the keys of config/paper.yaml), ~mode ("best"), ~world_frame ("map"):
 //           re-read for every request, so `rosparam set` applies to the next one;
 //           ~base_frame ("base_link": the UAV frame for ENDPOINT_CURRENT), ~threads (4),
@@ -55,6 +57,7 @@
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replanner.h"
+#include "uav_relay_planner/ros/setpoints.h"
 #include "uav_relay_planner/ros/trajectory.h"
 
 namespace urp = uav_relay_planner;
@@ -116,6 +119,7 @@ class PlannerNode {
         path_pub_(pnh.advertise<nav_msgs::Path>("path", 1, true)),
         trajectory_pub_(pnh.advertise<trajectory_msgs::MultiDOFJointTrajectory>("trajectory", 1, true)),
         markers_pub_(pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, true)),
+        setpoints_(pnh),
         action_nh_(make_action_nh(pnh, &action_queue_)),
         action_(action_nh_, "plan_action", [this](const urp::PlanRelayGoalConstPtr& goal) { on_goal(goal); }, false),
         action_spinner_(1, &action_queue_) {
@@ -176,7 +180,8 @@ class PlannerNode {
     ROS_INFO("plan (%s): mode %s, N %d, avg secrecy rate %.6f bps/Hz, %s, status %s, %.3f s", via,
              urp::to_string(in.mode).c_str(), in.scenario.slots(), r.evaluation.avg_secrecy_rate_bps_hz,
              r.evaluation.feasible ? "feasible" : "infeasible", urp::to_string(r.status).c_str(), r.solve_time_s);
-    if (out.success) publish(out.plan);
+    // A cancelled plan goes back to its caller only: a flight stack must not fly a half-solved plan.
+    if (out.success && !out.cancelled) publish(out.plan);
     return out;
   }
 
@@ -290,14 +295,23 @@ class PlannerNode {
   }
 
   void publish(const urp::RelayPlan& plan) {
+    if (plan.status == urp::RelayPlan::STATUS_CANCELLED) return;  // never flown (see plan_and_publish)
+    std::shared_ptr<const rb::SampledPlan> sampled;
+    try {
+      sampled = std::make_shared<const rb::SampledPlan>(rb::sample_plan(plan));
+    } catch (const urp::InputError& e) {  // a plan without a reference is not flown either
+      ROS_ERROR_STREAM("plan not published: " << e.what());
+      return;
+    }
     const nav_msgs::Path path = rb::to_path_msg(plan);
-    const trajectory_msgs::MultiDOFJointTrajectory trajectory = rb::to_trajectory_msg(plan);
+    const trajectory_msgs::MultiDOFJointTrajectory trajectory = rb::to_trajectory_msg(*sampled);
     const visualization_msgs::MarkerArray markers = rb::to_marker_array(plan);
     std::lock_guard<std::mutex> lock(publish_mutex_);
     plan_pub_.publish(plan);
     path_pub_.publish(path);
     trajectory_pub_.publish(trajectory);
     markers_pub_.publish(markers);
+    setpoints_.offer(sampled, trajectory);
     if (replanner_) replanner_->set_running(plan);  // what ~replan resumes
   }
 
@@ -309,6 +323,7 @@ class PlannerNode {
   std::mutex publish_mutex_;
   std::atomic<int> waiting_{0};   // service calls in on_plan
   ros::Publisher plan_pub_, path_pub_, trajectory_pub_, markers_pub_;
+  rb::SetpointPublisher setpoints_;  // ~setpoint/*, ~mavros_trajectory
   ros::ServiceServer service_;
   ros::CallbackQueue action_queue_;
   ros::NodeHandle action_nh_;

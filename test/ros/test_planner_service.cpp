@@ -235,9 +235,13 @@ TEST(PlannerService, LatchedTopicsCarryTheLastPlan) {
   auto flight = ros::topic::waitForMessage<trajectory_msgs::MultiDOFJointTrajectory>(
       "/uav_relay_planner/trajectory", nh, ros::Duration(10.0));
   ASSERT_TRUE(flight);
-  ASSERT_EQ(flight->points.size(), 27u);
-  EXPECT_DOUBLE_EQ(flight->points[8].transforms[0].translation.y, res.plan.positions[7].y);
-  EXPECT_DOUBLE_EQ(flight->points[26].time_from_start.toSec(), 26 * 4.0);
+  // The flight reference at 50 Hz: 27 waypoints of 4 s, from the fixed start to the fixed end.
+  ASSERT_EQ(flight->points.size(), 27u * 4u * 50u + 1u);
+  EXPECT_EQ(flight->header.stamp, res.plan.header.stamp);
+  EXPECT_DOUBLE_EQ(flight->points.front().transforms[0].translation.x, res.plan.start.x);
+  EXPECT_NEAR(flight->points.back().transforms[0].translation.x, res.plan.end.x, 1e-9);
+  EXPECT_NEAR(flight->points.back().time_from_start.toSec(), 27 * 4.0, 1e-9);
+  EXPECT_NEAR(flight->points.back().time_from_start.toSec(), res.plan.reference_duration_s, 1e-9);
   EXPECT_EQ(path->header.frame_id, "map");
   int nodes = 0, trajectory = 0;
   for (const auto& m : markers->markers) {

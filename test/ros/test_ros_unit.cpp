@@ -448,6 +448,13 @@ urp::RelayPlan small_plan() {
   p.alice = rb::to_point(0, 0, 0);
   p.bob = rb::to_point(50, 0, 0);
   p.eves = {rb::to_point(20, 10, 0)};
+  // The vehicle profile (vehicle_profile.h defaults, sampled at 10 Hz).
+  p.end_at_rest = true;
+  p.max_yaw_rate_radps = 1.0;
+  p.max_climb_rate_mps = 3.0;
+  p.yaw_policy = "motion";
+  p.yaw_hold_speed_mps = 0.5;
+  p.setpoint_rate_hz = 10.0;
   return p;
 }
 
@@ -455,42 +462,150 @@ urp::RelayPlan::ConstPtr shared(const urp::RelayPlan& p) { return boost::make_sh
 
 }  // namespace
 
-// The flight-stack outputs match the plan: the fixed start and end are included, waypoint k is at
-// k * slot_s, and the velocities are the finite differences of the positions.
-TEST(Trajectory, PathAndTrajectoryMatchThePlanIncludingTheFixedEndpoints) {
+// The Path has one pose per waypoint at k * slot_s, the fixed start and end included.
+TEST(Trajectory, PathMatchesThePlanIncludingTheFixedEndpoints) {
   const urp::RelayPlan p = small_plan();
   const nav_msgs::Path path = rb::to_path_msg(p);
-  const trajectory_msgs::MultiDOFJointTrajectory traj = rb::to_trajectory_msg(p);
   std::vector<geometry_msgs::Point> expected = {p.start};
   for (const auto& q : p.positions) expected.push_back(q);
   expected.push_back(p.end);
   ASSERT_EQ(path.poses.size(), expected.size());
-  ASSERT_EQ(traj.points.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_DOUBLE_EQ((path.poses[k].header.stamp - p.header.stamp).toSec(), 2.0 * k) << "pose " << k;
+    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.x, expected[k].x) << "pose " << k;
+    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.y, expected[k].y) << "pose " << k;
+  }
+}
+
+// ~trajectory is the flight reference sampled at setpoint_rate_hz: time_from_start from the stamp
+// (the mission start), velocities and accelerations the curve's derivatives, yaw along the motion,
+// starting and ending at rest at the fixed endpoints (issue 17: today it was one point per waypoint
+// with central differences, cumulative times and no accelerations).
+TEST(Trajectory, IsTheReferenceSampledAtTheSetpointRate) {
+  const urp::RelayPlan p = small_plan();
+  const urp::FlightReference ref = rb::reference_from_msg(p);
+  const trajectory_msgs::MultiDOFJointTrajectory traj = rb::to_trajectory_msg(p);
+  const double period = 0.1, duration = ref.duration_s();
+  EXPECT_DOUBLE_EQ(duration, 5 * 2.0);  // 5 waypoints, one slot each
+  ASSERT_EQ(traj.points.size(), static_cast<std::size_t>(std::lround(duration / period)) + 1);
   ASSERT_EQ(traj.joint_names.size(), 1u);
   EXPECT_EQ(traj.header.stamp, p.header.stamp);
   EXPECT_EQ(traj.header.frame_id, "map");
-  for (std::size_t k = 0; k < expected.size(); ++k) {
-    const double t = 2.0 * k;
-    EXPECT_DOUBLE_EQ((path.poses[k].header.stamp - p.header.stamp).toSec(), t) << "pose " << k;
-    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.x, expected[k].x) << "pose " << k;
-    EXPECT_DOUBLE_EQ(path.poses[k].pose.position.y, expected[k].y) << "pose " << k;
+  for (std::size_t k = 0; k < traj.points.size(); ++k) {
     const auto& pt = traj.points[k];
     ASSERT_EQ(pt.transforms.size(), 1u);
     ASSERT_EQ(pt.velocities.size(), 1u);
-    EXPECT_TRUE(pt.accelerations.empty()) << "the plan model has no accelerations";
-    EXPECT_DOUBLE_EQ(pt.time_from_start.toSec(), t) << "point " << k;
-    EXPECT_DOUBLE_EQ(pt.transforms[0].translation.x, expected[k].x);
-    EXPECT_DOUBLE_EQ(pt.transforms[0].translation.z, 100.0);
-    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, expected.size() - 1);
-    const double vx = (expected[b].x - expected[a].x) / (2.0 * (b - a));
-    const double vy = (expected[b].y - expected[a].y) / (2.0 * (b - a));
-    EXPECT_NEAR(pt.velocities[0].linear.x, vx, 1e-12) << "point " << k;
-    EXPECT_NEAR(pt.velocities[0].linear.y, vy, 1e-12) << "point " << k;
-    EXPECT_LE(std::hypot(vx, vy), p.max_speed_mps + 1e-9) << "a feasible plan keeps the speed limit";
-    // Heading along the motion (every move here is (10, -5)).
+    ASSERT_EQ(pt.accelerations.size(), 1u);
+    const double t = pt.time_from_start.toSec();
+    EXPECT_NEAR(t, k * period, 1e-9) << "point " << k;
+    EXPECT_NEAR(pt.transforms[0].translation.x, ref.position(t).x(), 1e-9);
+    EXPECT_NEAR(pt.transforms[0].translation.z, 100.0, 1e-12);
+    EXPECT_NEAR(pt.velocities[0].linear.y, ref.velocity(t).y(), 1e-9);
+    if (k > 0 && k + 1 < traj.points.size())
+      EXPECT_NEAR(pt.accelerations[0].linear.x, ref.accel(t).x(), 1e-9);
+    EXPECT_LE(std::hypot(pt.velocities[0].linear.x, pt.velocities[0].linear.y), p.max_speed_mps + 1e-9);
+    EXPECT_LE(std::abs(pt.velocities[0].angular.z), p.max_yaw_rate_radps + 1e-9);
+    // Every move here is (10, -5): the motion policy heads that way from the start.
     const double yaw = 2.0 * std::atan2(pt.transforms[0].rotation.z, pt.transforms[0].rotation.w);
-    EXPECT_NEAR(yaw, std::atan2(-5.0, 10.0), 1e-12);
+    EXPECT_NEAR(yaw, std::atan2(-5.0, 10.0), 1e-9) << "point " << k;
   }
+  const auto& a = traj.points.front(), &b = traj.points.back();
+  EXPECT_NEAR(a.transforms[0].translation.x, 0.0, 1e-12);
+  EXPECT_NEAR(b.transforms[0].translation.x, 40.0, 1e-9);
+  EXPECT_NEAR(std::hypot(a.velocities[0].linear.x, a.velocities[0].linear.y), 0.0, 1e-12) << "leaves at rest";
+  EXPECT_NEAR(std::hypot(b.velocities[0].linear.x, b.velocities[0].linear.y), 0.0, 1e-9) << "arrives at rest";
+}
+
+// A replan's trajectory starts at its splice, stamped there (never at the old point 0).
+TEST(Trajectory, AReplanStartsAtTheSplice) {
+  urp::RelayPlan p = small_plan();
+  p.valid_from_s = 4.0;
+  const trajectory_msgs::MultiDOFJointTrajectory traj = rb::to_trajectory_msg(p);
+  const urp::FlightReference ref = rb::reference_from_msg(p);
+  EXPECT_EQ(traj.header.stamp, p.header.stamp + ros::Duration(4.0));
+  ASSERT_EQ(traj.points.size(), 61u);  // 4 s .. 10 s at 10 Hz
+  EXPECT_EQ(traj.points[0].time_from_start.toSec(), 0.0);
+  EXPECT_NEAR(traj.points[0].transforms[0].translation.x, ref.position(4.0).x(), 1e-9);
+  EXPECT_NEAR(traj.points.back().time_from_start.toSec(), 6.0, 1e-9);
+}
+
+// MAVROS's setpoint_trajectory plugin waits points[k].time_from_start after sending point k (and
+// points[0]'s before point 0): rebuilt here from the plugin, its send times equal each point's
+// mission time when the message arrives at mavros_release_time (issue 17: cumulative times made
+// the last point of the paper mission go out after 10050 s instead of 100.5 s).
+TEST(Trajectory, MavrosTimingIsTheMissionClock) {
+  for (const double valid_from_s : {0.0, 4.0}) {
+    urp::RelayPlan p = small_plan();
+    p.valid_from_s = valid_from_s;
+    const trajectory_msgs::MultiDOFJointTrajectory traj = rb::to_trajectory_msg(p);
+    const trajectory_msgs::MultiDOFJointTrajectory mav = rb::to_mavros_trajectory_msg(traj);
+    ASSERT_EQ(mav.points.size(), traj.points.size());
+    EXPECT_EQ(mav.header.stamp, traj.header.stamp);
+    const ros::Time receipt = rb::mavros_release_time(mav);
+    EXPECT_NEAR((traj.header.stamp - receipt).toSec(), 0.1, 1e-9) << "one interval ahead of the first point";
+    ros::Time send = receipt + mav.points[0].time_from_start;  // the plugin's timer chain
+    for (std::size_t k = 0; k < mav.points.size(); ++k) {
+      const ros::Time mission = traj.header.stamp + traj.points[k].time_from_start;
+      EXPECT_NEAR((send - mission).toSec(), 0.0, 1e-9) << "point " << k << " (valid_from " << valid_from_s << ")";
+      EXPECT_EQ(mav.points[k].transforms[0].translation.x, traj.points[k].transforms[0].translation.x);
+      EXPECT_GT(mav.points[k].time_from_start.toSec(), 0.0) << "a zero wait";
+      send += mav.points[k].time_from_start;
+    }
+    // The running sum from the stamp (mavros_point_times) is the same clock.
+    const std::vector<ros::Time> due = rb::mavros_point_times(mav);
+    for (std::size_t k = 0; k < due.size(); ++k)
+      EXPECT_EQ(due[k], traj.header.stamp + traj.points[k].time_from_start) << "point " << k;
+    // Received late, only the points MAVROS can still send on time remain, restamped.
+    const ros::Time late = traj.header.stamp + ros::Duration(1.05);
+    const trajectory_msgs::MultiDOFJointTrajectory rest = rb::mavros_suffix(mav, late);
+    ASSERT_FALSE(rest.points.empty());
+    EXPECT_GE(rb::mavros_release_time(rest), late);
+    EXPECT_NEAR((rest.header.stamp - traj.header.stamp).toSec(), 1.2, 1e-9);
+    EXPECT_EQ(rest.points.size(), mav.points.size() - 12);
+  }
+}
+
+// The vehicle profile travels in RelayPlan both ways, so any consumer rebuilds the reference.
+TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/quadrotor.yaml", s, o);
+  s.horizon_s = 10.0;
+  s.start = urp::Vec2(0, 0);
+  s.end = urp::Vec2(60, 0);
+  s.vehicle.start_velocity_mps = urp::Vec2(1.5, -0.5);
+  s.vehicle.yaw_policy = urp::YawPolicy::kFaceBob;
+  s.vehicle.fixed_yaw_rad = 0.25;
+  s.vehicle.setpoint_rate_hz = 25.0;
+  s.vehicle.start_altitude_m = 20.0;
+  urp::SolveResult r;
+  r.plan = urp::hover_plan(s.slots(), urp::Vec2(30, 0));
+  r.evaluation = urp::evaluate(s, r.plan);
+  const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kPower, "map", ros::Time(5, 0));
+  EXPECT_EQ(m.yaw_policy, "face_bob");
+  EXPECT_TRUE(m.has_start_altitude);
+  const urp::Scenario back = rb::scenario_from_msg(m);
+  EXPECT_TRUE(back.vehicle == s.vehicle);
+  const urp::FlightReference a(s, r.plan), b = rb::reference_from_msg(m);
+  for (double t = -1.0; t <= a.duration_s() + 1.0; t += 0.05) {
+    EXPECT_EQ(a.position(t), b.position(t)) << "t = " << t;
+    EXPECT_EQ(a.velocity(t), b.velocity(t)) << "t = " << t;
+  }
+  EXPECT_DOUBLE_EQ(m.reference_duration_s, a.duration_s());
+  EXPECT_DOUBLE_EQ(m.reference_worst_accel_mps2, a.worst_accel_mps2());
+  EXPECT_GT(m.reference_secrecy_ratio, 0.0);
+
+  urp::RelayPlan bad = m;
+  bad.yaw_policy = "spin";
+  try {
+    rb::scenario_from_msg(bad);
+    ADD_FAILURE() << "an unknown yaw policy was accepted";
+  } catch (const urp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan.yaw_policy"), std::string::npos) << e.what();
+  }
+  bad = m;
+  bad.setpoint_rate_hz = 0.0;
+  EXPECT_THROW(rb::reference_from_msg(bad), urp::InputError);
 }
 
 TEST(Replay, FliesTheWaypointsOnTheMissionClock) {

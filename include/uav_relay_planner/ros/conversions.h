@@ -15,6 +15,7 @@
 #include "uav_relay_planner/PlanRelayAction.h"
 #include "uav_relay_planner/PlanRequest.h"
 #include "uav_relay_planner/RelayPlan.h"
+#include "uav_relay_planner/flight/reference.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/model/scenario.h"
@@ -56,8 +57,8 @@ geometry_msgs::Point to_point(const Vec3& v);
 geometry_msgs::Point to_point(double x, double y, double z);
 Vec3 to_vec3(const geometry_msgs::Point& p);
 
-// A solve result -> RelayPlan (scenario, schedule, evaluation, status). stamp: the mission start;
-// planned_at: when the solve began.
+// A solve result -> RelayPlan (scenario and vehicle profile, schedule, evaluation, status, the
+// flight reference's stats). stamp: the mission start; planned_at: when the solve began.
 RelayPlan to_plan_msg(const Scenario& scenario, const SolveResult& result, PlanMode mode,
                       const std::string& frame_id, const ros::Time& stamp, const ros::Time& planned_at = ros::Time());
 PlanIterate to_msg(const IterateRecord& record);
@@ -65,8 +66,13 @@ std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history);
 
 // RelayPlan -> the core's types, e.g. to re-evaluate a received plan. Throws InputError when the
 // per-slot arrays disagree in length.
+// scenario_from_msg carries the vehicle profile too (yaw_policy by name; a profile that fails
+// validate(VehicleProfile) throws InputError naming plan.<field>).
 Scenario scenario_from_msg(const RelayPlan& plan);
 Plan plan_from_msg(const RelayPlan& plan);
+// The plan's flight reference, as the planner built it (flight/reference.h): what relay_sim or a
+// flight stack tracks. Throws InputError for a plan without slots or with a bad profile.
+FlightReference reference_from_msg(const RelayPlan& plan);
 
 // Alice, Bob, the eves, start / end, the no-fly zones (prisms and clearance rings) and the
 // trajectory coloured by relay power (blue = 0, red =
