@@ -1,16 +1,20 @@
 <?xml version="1.0"?>
 <!-- The planner alone: service /uav_relay_planner/plan_relay, action /uav_relay_planner/plan_action,
-     latched topics /uav_relay_planner/{plan,path,trajectory,markers}.
+     latched topics /uav_relay_planner/{plan,path,trajectory,markers}, the setpoint stream
+     /uav_relay_planner/setpoint/{pose,twist} and /uav_relay_planner/mavros_trajectory.
        roslaunch uav_relay_planner planner.launch [scenario:=FILE.yaml] [mode:=MODE]
                                                   [free_endpoints:=true] [world_frame:=map]
                                                   [base_frame:=base_link]
      modes: best | ao | trajectory | power | static | ferry | joint (default: the arg below)
-     The scenario file holds the defaults every request builds on (the keys of config/paper.yaml).
+     The scenario file holds the defaults every request builds on (the keys of config/paper.yaml;
+     default config/quadrotor.yaml, whose vehicle block the reference and setpoints follow).
      clear_params: a later launch never inherits the zones or settings of an earlier one. The
      parameter server cannot hold YAML null: leave a key out, or use the string "free" (start, end) /
      "none" (bandwidth_hz); free_endpoints:=true does that for start and end. -->
 <launch>
-  <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml"/>
+  <!-- a flyable quadrotor on the paper's scene (15 m/s, 4 m/s^2, 1 rad/s); scenario:=.../paper.yaml
+       is the paper's own plan (50 m/s, no acceleration limit: about 9.6 g) -->
+  <arg name="scenario" default="$(find uav_relay_planner)/config/quadrotor.yaml"/>
   <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="world_frame" default="map"/>
