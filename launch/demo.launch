@@ -4,12 +4,16 @@
        roslaunch uav_relay_planner demo.launch [rviz:=true] [overrides:="['slot_s: 2']"]
                                                [mode:=trajectory] [time_scale:=10] [loop:=true]
                                                [scenario:=FILE.yaml] [no_fly_zones:=true]
+     The scenario is config/quadrotor.yaml (the paper's scene, a quadrotor that can fly it);
      no_fly_zones:=true plans config/paper_obstacles.yaml (the paper scenario with three no-fly
-     zones across its optimal path) instead of config/paper.yaml. -->
+     zones across its optimal path). relay_sim flies a simulated vehicle that tracks the plan in
+     wind (sim_mode:=replay replays the path exactly): mean wind [wind_x_mps, wind_y_mps] plus
+     gusts of gust_mps (a seeded Gauss-Markov process), and the client prints the planned and the
+     realized secrecy at the end. The planner hears the vehicle's odometry (/relay_sim/odom). -->
 <launch>
   <arg name="no_fly_zones" default="false"/>
   <arg name="scenario" default="$(find uav_relay_planner)/config/paper_obstacles.yaml" if="$(arg no_fly_zones)"/>
-  <arg name="scenario" default="$(find uav_relay_planner)/config/paper.yaml" unless="$(arg no_fly_zones)"/>
+  <arg name="scenario" default="$(find uav_relay_planner)/config/quadrotor.yaml" unless="$(arg no_fly_zones)"/>
   <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="overrides" default="[]"/>      <!-- the demo request's `key: value` override lines -->
@@ -22,6 +26,11 @@
   <arg name="move_eve_m" default="300"/>
   <arg name="world_frame" default="map"/>
   <arg name="base_frame" default="base_link"/>
+  <arg name="sim_mode" default="vehicle"/>   <!-- vehicle | replay -->
+  <arg name="wind_x_mps" default="5"/>
+  <arg name="wind_y_mps" default="0"/>
+  <arg name="gust_mps" default="2"/>
+  <arg name="seed" default="1"/>
 
   <include file="$(find uav_relay_planner)/launch/planner.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -31,6 +40,7 @@
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="replan_lead_time_s" value="30.0"/>
     <arg name="replan_mode" value="ao"/>
+    <arg name="odom_topic" value="/relay_sim/odom" if="$(eval sim_mode == 'vehicle')"/>
   </include>
 
   <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true"
@@ -41,6 +51,11 @@
     <param name="time_scale" value="$(arg time_scale)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
     <param name="loop" value="$(arg loop)"/>
+    <param name="mode" value="$(arg sim_mode)"/>
+    <param name="wind_x_mps" value="$(arg wind_x_mps)" type="double"/>
+    <param name="wind_y_mps" value="$(arg wind_y_mps)" type="double"/>
+    <param name="gust_mps" value="$(arg gust_mps)" type="double"/>
+    <param name="seed" value="$(arg seed)" type="int"/>
   </node>
 
   <node name="demo_client" pkg="uav_relay_planner" type="demo_client" output="screen" required="false"

@@ -22,3 +22,18 @@ float64 buffer_bits_per_hz         # received but not yet forwarded to Bob [bits
 float64 secrecy_bits_per_hz        # forwarded to Bob minus leaked to the strongest eve [bits/Hz]
 float64 buffer_bits                # the same times the plan's bandwidth_hz [bits]; 0 without one
 float64 secrecy_bits
+# The simulated vehicle (relay_sim ~mode vehicle: a point mass tracking the plan's flight reference
+# in wind, flight/vehicle_sim.h; in ~mode replay the position above is the plan's and these are 0).
+string mode                        # vehicle | replay
+geometry_msgs/Point reference_position  # the flight reference at t_s [m]
+geometry_msgs/Vector3 velocity_mps # the vehicle's ground velocity [m/s]
+geometry_msgs/Vector3 wind_mps     # the wind it flies in [m/s]
+float64 tracking_error_m           # |position - reference_position| [m]
+float64 max_tracking_error_m       # worst since the mission start [m]
+# Realized: the plan's powers sent from the actual positions, each slot's rates averaged over its
+# window of the flight clock, and both causality chains on those rates (the relay forwards at
+# most what it actually holds), since the mission start [bits/Hz]:
+float64 realized_secrecy_bits_per_hz
+float64 planned_secrecy_bits_per_hz    # the plan's own over the same (partly) flown windows
+float64 realized_ratio                 # realized / planned (1 while planned is 0)
+float64 bob_shortfall_bits_per_hz      # Bob's realized rate the relay's buffer could not fill

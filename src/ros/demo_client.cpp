@@ -115,6 +115,40 @@ int replan_demo(ros::NodeHandle& nh, ros::NodeHandle& pnh, const urp::RelayPlan&
   return 0;
 }
 
+// The flight's end as relay_sim saw it: planned vs realized secrecy (vehicle mode).
+void print_flight(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  std::string state_topic;
+  double wait_s = 60.0;
+  pnh.param<std::string>("state_topic", state_topic, "/relay_sim/state");
+  pnh.param("flight_wait_s", wait_s, 60.0);
+  std::mutex mutex;
+  std::optional<urp::RelayState> state;
+  ros::Subscriber sub = nh.subscribe<urp::RelayState>(state_topic, 50, [&](const urp::RelayState::ConstPtr& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    state = *s;
+  });
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  auto latest = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return state;
+  };
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
+  while (ros::ok() && ros::WallTime::now() < deadline && !(latest() && latest()->finished)) ros::WallDuration(0.02).sleep();
+  ros::WallDuration(0.5).sleep();  // the vehicle's last half slot
+  const std::optional<urp::RelayState> s = latest();
+  if (!s || s->mode != "vehicle") {
+    std::printf("demo_client: flight: no vehicle state on %s (relay_sim ~mode replay?)\n", state_topic.c_str());
+    return;
+  }
+  std::printf("demo_client: flight (vehicle in wind %.1f, %.1f m/s at the end): planned secrecy %.4f bits/Hz, realized "
+              "%.4f bits/Hz (ratio %.4f), tracking error max %.2f m, Bob's shortfall %.4f bits/Hz, t = %.1f s%s\n",
+              s->wind_mps.x, s->wind_mps.y, s->planned_secrecy_bits_per_hz, s->realized_secrecy_bits_per_hz,
+              s->realized_ratio, s->max_tracking_error_m, s->bob_shortfall_bits_per_hz, s->t_s,
+              s->finished ? "" : " (not finished)");
+  std::fflush(stdout);
+}
+
 int run() {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
@@ -179,6 +213,7 @@ int run() {
     }
   }
   const int replanned = srv.response.success ? replan_demo(nh, pnh, p) : 0;
+  if (srv.response.success) print_flight(nh, pnh);
   std::printf("demo_client: done\n");
   std::fflush(stdout);
   return srv.response.success && replanned == 0 ? 0 : 1;

@@ -8,10 +8,19 @@
 //   params     ~world_frame (map), ~uav_frame (base_link): REP-105 names, REP-103 ENU axes;
 //              ~alice_frame (alice), ~bob_frame (bob), ~eve_frame_prefix (eve_),
 //              ~time_scale (10: mission seconds per ROS second), ~rate_hz (20),
-//              ~loop (false: hold the last position at the end)
+//              ~loop (false: hold the last position at the end),
+//              ~mode (vehicle: a simulated vehicle tracks the plan's flight reference in wind;
+//              replay: the exact replay of the flown path, as a perfect vehicle would),
+//              ~wind_x_mps, ~wind_y_mps (0: mean wind), ~gust_mps (0), ~gust_tau_s (2),
+//              ~position_noise_m (0), ~seed (1): the vehicle mode's disturbances
+//   publishes  ~odom (nav_msgs/Odometry of the vehicle, twist in the body frame) in vehicle mode,
+//              so the planner's ~odom_topic closes the loop
 //
-// The mission clock, plan switching at a splice and the accumulated bits are replay.h's Replay.
+// The mission clock, plan switching at a splice and the accumulated bits are replay.h's Replay;
+// the vehicle, its tf and RelayState's vehicle fields are vehicle_flight.h's (from the *actual*
+// position). The vehicle mode does not loop.
 #include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -19,12 +28,14 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/RelayState.h"
 #include "uav_relay_planner/ros/replay.h"
+#include "uav_relay_planner/ros/vehicle_flight.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -39,7 +50,10 @@ struct SimParams {
   std::string eve_frame_prefix = "eve_";
   double time_scale = 10.0;             // mission seconds per ROS second
   double rate_hz = 20.0;                // state and tf rate
-  bool loop = false;                    // start over at the end instead of holding
+  bool loop = false;                    // start over at the end instead of holding (replay mode)
+  std::string mode = "vehicle";         // vehicle | replay
+  urp::WindParams wind;                 // the vehicle mode's wind, gusts and position noise
+  urp::TrackingParams tracking;         // and its tracking loop (defaults)
 };
 
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
@@ -59,7 +73,11 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
 class RelaySim {
  public:
   RelaySim(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SimParams& params)
-      : p_(params), replay_(params.time_scale, params.loop) {
+      : p_(params), replay_(params.time_scale, params.loop && params.mode == "replay") {
+    if (p_.mode == "vehicle") {
+      vehicle_.emplace(p_.tracking, p_.wind);
+      odom_pub_ = pnh.advertise<nav_msgs::Odometry>("odom", 10);
+    }
     state_pub_ = pnh.advertise<urp::RelayState>("state", 10);
     static_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf_static", 1, true);
     plan_sub_ = nh.subscribe("plan", 2, &RelaySim::on_plan, this);
@@ -116,6 +134,14 @@ class RelaySim {
     if (!replay_.tick(now, s, &ev)) return;
     const urp::RelayPlan& plan = *replay_.current();
     if (ev.clock_reset) ROS_WARN("relay_sim: the clock jumped backwards; the replay restarts at mission time 0");
+    s.mode = "replay";
+    if (vehicle_) {
+      if (ev.clock_reset) vehicle_->reset();
+      // The replay's clock, not clamped at the end (the reference lasts a slot longer).
+      const double t = ev.clock_reset ? s.t_s : std::max(s.t_s, (now - plan.header.stamp).toSec() * p_.time_scale);
+      vehicle_->fly(replay_.current(), t, s);
+      publish_odom(s, now);
+    }
     if (ev.switched) ROS_INFO("relay_sim: switched to the plan taking over at mission time %g s", s.t_s);
     if (replay_.current() != static_for_) {
       publish_static(plan, now);
@@ -136,12 +162,29 @@ class RelaySim {
     if (!s.finished) finished_logged_ = false;
   }
 
+  // REP-105: pose in the world frame, twist in the body frame.
+  void publish_odom(const urp::RelayState& s, const ros::Time& now) {
+    nav_msgs::Odometry o;
+    o.header.stamp = now;
+    o.header.frame_id = p_.world_frame;
+    o.child_frame_id = p_.uav_frame;
+    o.pose.pose.position = s.position;
+    o.pose.pose.orientation.z = std::sin(s.heading_rad / 2.0);
+    o.pose.pose.orientation.w = std::cos(s.heading_rad / 2.0);
+    const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+    o.twist.twist.linear.x = c * s.velocity_mps.x + sn * s.velocity_mps.y;
+    o.twist.twist.linear.y = -sn * s.velocity_mps.x + c * s.velocity_mps.y;
+    o.twist.twist.linear.z = s.velocity_mps.z;
+    odom_pub_.publish(o);
+  }
+
   const SimParams p_;
   std::mutex mutex_;
   rb::Replay replay_;
+  std::optional<rb::VehicleFlight> vehicle_;
   urp::RelayPlan::ConstPtr static_for_;
   bool finished_logged_ = false;
-  ros::Publisher state_pub_, static_pub_;
+  ros::Publisher state_pub_, static_pub_, odom_pub_;
   ros::Subscriber plan_sub_;
   ros::Timer timer_;
   tf2_ros::TransformBroadcaster broadcaster_;
@@ -162,6 +205,29 @@ int main(int argc, char** argv) {
   pnh.param("time_scale", p.time_scale, p.time_scale);
   pnh.param("rate_hz", p.rate_hz, p.rate_hz);
   pnh.param("loop", p.loop, p.loop);
+  pnh.param("mode", p.mode, p.mode);
+  pnh.param("wind_x_mps", p.wind.mean_mps.x(), 0.0);
+  pnh.param("wind_y_mps", p.wind.mean_mps.y(), 0.0);
+  pnh.param("gust_mps", p.wind.gust_mps, p.wind.gust_mps);
+  pnh.param("gust_tau_s", p.wind.gust_tau_s, p.wind.gust_tau_s);
+  pnh.param("position_noise_m", p.wind.position_noise_m, p.wind.position_noise_m);
+  int seed = static_cast<int>(p.wind.seed);
+  pnh.param("seed", seed, seed);
+  if (p.mode != "vehicle" && p.mode != "replay") {
+    ROS_FATAL("relay_sim: ~mode must be vehicle or replay (got '%s')", p.mode.c_str());
+    return 1;
+  }
+  if (seed < 0) {
+    ROS_FATAL("relay_sim: ~seed must be >= 0 (got %d)", seed);
+    return 1;
+  }
+  p.wind.seed = static_cast<std::uint32_t>(seed);
+  try {
+    urp::validate(p.wind);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("relay_sim: ~" << e.what());
+    return 1;
+  }
   if (!(std::isfinite(p.time_scale) && p.time_scale > 0.0) || !(std::isfinite(p.rate_hz) && p.rate_hz > 0.0 && p.rate_hz <= 1000.0)) {
     ROS_FATAL("relay_sim: ~time_scale must be > 0 and ~rate_hz in (0, 1000] (got %g, %g)", p.time_scale, p.rate_hz);
     return 1;

@@ -216,7 +216,8 @@ void read_vehicle(const YAML::Node& node, VehicleProfile& v) {
   h["max_yaw_rate_radps"] = [&](const YAML::Node& n) { v.max_yaw_rate_radps = read_double(n, p + "max_yaw_rate_radps"); };
   h["max_climb_rate_mps"] = [&](const YAML::Node& n) { v.max_climb_rate_mps = read_double(n, p + "max_climb_rate_mps"); };
   h["yaw_policy"] = [&](const YAML::Node& n) {
-    if (!plain_scalar(n)) fail(p + "yaw_policy", "must be motion, fixed or face_bob (got " + describe(n) + ")");
+    // A name, quoted or not (rosparam's YAML quotes strings).
+    if (!n.IsScalar()) fail(p + "yaw_policy", "must be motion, fixed or face_bob (got " + describe(n) + ")");
     v.yaw_policy = parse_yaw_policy(n.Scalar(), p + "yaw_policy");
   };
   h["yaw_hold_speed_mps"] = [&](const YAML::Node& n) { v.yaw_hold_speed_mps = read_double(n, p + "yaw_hold_speed_mps"); };

@@ -1,0 +1,122 @@
+// relay_sim's vehicle mode: the core's simulated vehicle (flight/vehicle_sim.h) flying the running
+// plan's flight reference on replay.h's mission clock, with the realized secrecy so far.
+// Header-only, no node handle needed (testable without a master).
+//
+// Mission time t = (now - plan stamp) * time_scale (the replay's clock, not clamped at the end:
+// the reference lasts a slot longer than the replayed waypoints). A plan of the same mission (a
+// replan: same stamp) swaps the reference under the vehicle, which flies on from where it is;
+// the realized information is recomputed for the new plan from the whole flown track, so the
+// kept slots count as flown. A plan of another mission restarts the track, the vehicle still
+// where it was (it cannot jump). The first plan puts the vehicle on its reference at t.
+#pragma once
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "uav_relay_planner/RelayPlan.h"
+#include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/flight/vehicle_sim.h"
+#include "uav_relay_planner/ros/conversions.h"
+
+namespace uav_relay_planner {
+namespace ros_bridge {
+
+class VehicleFlight {
+ public:
+  VehicleFlight(const TrackingParams& tracking, const WindParams& wind) : tracking_(tracking), wind_(wind) {}
+
+  // Flies to mission time t_s of `plan` (the replay's running plan) and fills the vehicle part of
+  // `s`. Throws InputError (reference_from_msg's) for a plan without a reference.
+  void fly(const RelayPlan::ConstPtr& plan, double t_s, RelayState& s) {
+    if (plan != plan_) switch_to(plan, t_s);
+    if (t_s > t_s_) {
+      const Vec3 p0 = sim_->state().position_m;
+      const VehicleState& now = sim_->step(t_s - t_s_, t_s_);
+      links_->add(t_s_, p0, t_s, now.position_m);
+      track_.emplace_back(t_s, now.position_m);
+      t_s_ = t_s;
+    }
+    fill(s);
+  }
+
+  // The clock went backwards (relay_sim restarts the mission): forget the running plan.
+  void reset() { plan_.reset(); }
+
+ private:
+  void switch_to(const RelayPlan::ConstPtr& plan, double t_s) {
+    const bool same_mission = plan_ && plan->header.stamp == plan_->header.stamp;
+    scenario_ = scenario_from_msg(*plan);
+    plan_core_ = plan_from_msg(*plan);
+    reference_ = reference_from_msg(*plan);
+    samples_ = sample_reference(scenario_, reference_);
+    if (!sim_) {
+      sim_ = std::make_unique<VehicleSim>(scenario_, reference_, tracking_, wind_);
+      sim_->reset_on_reference(t_s);
+    } else {
+      const VehicleState kept = sim_->state();
+      sim_->set_reference(reference_, 0.0);
+      if (!same_mission) sim_->reset(t_s, kept.position_m, kept.velocity_mps);
+    }
+    if (!same_mission) {
+      track_.assign(1, {t_s, sim_->state().position_m});
+      max_error_m_ = 0.0;
+      t_s_ = t_s;
+    }
+    links_ = std::make_unique<RealizedLinks>(scenario_, plan_core_, reference_);
+    for (std::size_t i = 1; i < track_.size(); ++i)
+      links_->add(track_[i - 1].first, track_[i - 1].second, track_[i].first, track_[i].second);
+    plan_ = plan;
+  }
+
+  void fill(RelayState& s) {
+    const VehicleState& v = sim_->state();
+    s.mode = "vehicle";
+    s.position = to_point(v.position_m);
+    s.reference_position = to_point(reference_.position(t_s_));
+    s.velocity_mps.x = v.velocity_mps.x();
+    s.velocity_mps.y = v.velocity_mps.y();
+    s.velocity_mps.z = v.velocity_mps.z();
+    s.wind_mps.x = v.wind_mps.x();
+    s.wind_mps.y = v.wind_mps.y();
+    s.tracking_error_m = v.tracking_error_m;
+    max_error_m_ = std::max(max_error_m_, v.tracking_error_m);
+    s.max_tracking_error_m = max_error_m_;
+    if (!samples_.empty()) {  // the reference's rate-limited yaw at t
+      const double rate = scenario_.vehicle.setpoint_rate_hz;
+      const long k = std::clamp(static_cast<long>(t_s_ * rate + 0.5), 0L, static_cast<long>(samples_.size()) - 1);
+      s.heading_rad = samples_[k].yaw_rad;
+    }
+    const RealizedInformation r = links_->result();
+    s.realized_secrecy_bits_per_hz = r.secrecy_bits_per_hz;
+    s.bob_shortfall_bits_per_hz = r.shortfall_total * scenario_.slot_s;
+    // The plan's secrecy over the same windows, each counted for the share of it flown.
+    double planned = 0.0;
+    const std::size_t n = std::min(plan_->rate_bob.size(), plan_->rate_eve.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const double share = std::clamp((t_s_ - reference_.slot_window_start_s(static_cast<int>(k))) / scenario_.slot_s, 0.0, 1.0);
+      planned += share * (plan_->rate_bob[k] - plan_->rate_eve[k]) * scenario_.slot_s;
+    }
+    s.planned_secrecy_bits_per_hz = planned;
+    s.realized_ratio = planned != 0.0 ? s.realized_secrecy_bits_per_hz / planned : 1.0;
+  }
+
+  const TrackingParams tracking_;
+  const WindParams wind_;
+  RelayPlan::ConstPtr plan_;
+  Scenario scenario_;
+  Plan plan_core_;
+  FlightReference reference_;
+  std::vector<ReferenceSample> samples_;
+  std::unique_ptr<VehicleSim> sim_;
+  std::unique_ptr<RealizedLinks> links_;
+  std::vector<std::pair<double, Vec3>> track_;  // (mission time, actual position) since the mission start
+  double t_s_ = 0.0;
+  double max_error_m_ = 0.0;
+};
+
+}  // namespace ros_bridge
+}  // namespace uav_relay_planner
