@@ -3,6 +3,7 @@
 // and a planner restart.
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -17,6 +18,7 @@
 
 #include "uav_relay_planner/PlanRelay.h"
 #include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/flight/reference.h"
 #include "uav_relay_planner/ros/conversions.h"
 
 namespace urp = uav_relay_planner;
@@ -79,7 +81,8 @@ double yaw_of(const geometry_msgs::Quaternion& q) { return 2.0 * std::atan2(q.z,
 
 double angle_diff(double a, double b) { return std::remainder(a - b, 2.0 * M_PI); }
 
-urp::PlanRelay::Response plan(const std::vector<geometry_msgs::Point>& eves) {
+urp::PlanRelay::Response plan(const std::vector<geometry_msgs::Point>& eves,
+                              const std::vector<std::string>& overrides = {"slot_s: 4"}) {
   ros::NodeHandle nh;
   ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
   EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
@@ -87,7 +90,7 @@ urp::PlanRelay::Response plan(const std::vector<geometry_msgs::Point>& eves) {
   srv.request.request.alice = rb::to_point(0, 0, 0);
   srv.request.request.bob = rb::to_point(2000, 0, 0);
   srv.request.request.eves = eves;
-  srv.request.request.overrides = {"slot_s: 4"};  // N = 25, 104 s of flight: 5.2 s of replay at 20x
+  srv.request.request.overrides = overrides;  // slot_s 4: N = 25, 104 s of flight: 5.2 s of replay at 20x
   srv.request.request.mode = urp::PlanRequest::MODE_TRAJECTORY;
   EXPECT_TRUE(client.call(srv));
   return srv.response;
@@ -262,6 +265,56 @@ TEST(RelaySim, SurvivesAPlanMidReplayAndAPlannerRestart) {
   const std::vector<urp::RelayState> got3 = wait_for_states(states, third.header.stamp, 5, 10.0);
   ASSERT_GE(got3.size(), 5u) << "the plan from the restarted planner was not taken";
   for (const auto& st : got3) EXPECT_NEAR(st.position.y, expected_position(third, st.t_s).y, 1e-6);
+}
+
+TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
+  // relay_sim used to replay the plan exactly, so nothing showed a vehicle that tracks it. Here a
+  // quadrotor plan (15 m/s, 4 m/s^2) is flown by the vehicle mode (relay_vehicle) in still air.
+  ros::NodeHandle nh;
+  States states;
+  std::mutex odom_mutex;
+  std::vector<nav_msgs::Odometry> odoms;
+  ros::Subscriber sub = nh.subscribe<urp::RelayState>("/relay_vehicle/state", 500, [&](const urp::RelayState::ConstPtr& s) {
+    states.add(s);
+  });
+  ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("/relay_vehicle/odom", 500, [&](const nav_msgs::Odometry::ConstPtr& o) {
+    std::lock_guard<std::mutex> lock(odom_mutex);
+    odoms.push_back(*o);
+  });
+  const urp::PlanRelay::Response res =
+      plan({rb::to_point(1000, 100, 0)}, {"slot_s: 4", "max_speed_mps: 15", "max_accel_mps2: 4", "horizon_s: 120"});
+  ASSERT_TRUE(res.success) << res.message;
+  const urp::FlightReference reference = rb::reference_from_msg(res.plan);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  std::vector<urp::RelayState> got;
+  while (ros::WallTime::now() < deadline) {
+    got = states.of(res.plan.header.stamp);
+    if (!got.empty() && got.back().finished && got.back().t_s >= reference.duration_s()) break;
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_GE(got.size(), 50u);
+  ASSERT_TRUE(got.back().finished) << "the flight did not end in 30 s";
+  for (const auto& s : got) {
+    ASSERT_EQ(s.mode, "vehicle");
+    const urp::Vec3 ref = reference.position(s.t_s);
+    EXPECT_NEAR(s.reference_position.x, ref.x(), 1e-6) << "t = " << s.t_s << ": the vehicle tracks the flight reference";
+    EXPECT_NEAR(s.reference_position.y, ref.y(), 1e-6) << "t = " << s.t_s;
+    const double off = std::hypot(s.position.x - ref.x(), s.position.y - ref.y());
+    EXPECT_NEAR(s.tracking_error_m, off, 1e-6) << "t = " << s.t_s;
+    EXPECT_LE(s.tracking_error_m, 0.5) << "t = " << s.t_s << ": still air, on the reference from the start";
+    EXPECT_LE(std::hypot(s.velocity_mps.x, s.velocity_mps.y), 15.0 + 1e-9);
+  }
+  const urp::RelayState& last = got.back();
+  EXPECT_GE(last.realized_ratio, 0.995) << "realized " << last.realized_secrecy_bits_per_hz << " of planned "
+                                        << last.planned_secrecy_bits_per_hz << " bits/Hz";
+  EXPECT_NEAR(last.planned_secrecy_bits_per_hz, res.plan.secrecy_rate_bits_per_hz * res.plan.slot_s,
+              1e-6 * std::abs(res.plan.secrecy_rate_bits_per_hz * res.plan.slot_s))
+      << "every window flown, the planned secrecy is the plan's";
+  std::lock_guard<std::mutex> lock(odom_mutex);
+  ASSERT_FALSE(odoms.empty()) << "no odometry on /relay_vehicle/odom";
+  EXPECT_EQ(odoms.back().header.frame_id, "map");
+  EXPECT_EQ(odoms.back().child_frame_id, "vehicle_base_link");
+  EXPECT_NEAR(odoms.back().pose.pose.position.x, res.plan.end.x, 0.5) << "at rest at the end";
 }
 
 int main(int argc, char** argv) {

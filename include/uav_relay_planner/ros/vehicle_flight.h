@@ -6,11 +6,15 @@
 // the reference lasts a slot longer than the replayed waypoints). A plan of the same mission (a
 // replan: same stamp) swaps the reference under the vehicle, which flies on from where it is;
 // the realized information is recomputed for the new plan from the whole flown track, so the
-// kept slots count as flown. A plan of another mission restarts the track, the vehicle still
-// where it was (it cannot jump). The first plan puts the vehicle on its reference at t.
+// kept slots count as flown. A plan of another mission (another stamp) is a new flight: the
+// vehicle is put on its reference at t, with that plan's limits and a fresh wind (as the replay
+// restarts), and the track restarts.
+// RelayState's clock (t_s, mission_time, finished) and schedule (slot, powers, rates) are the flight
+// clock's: slot n's schedule in its window [slot_window_start_s(n), + slot_s).
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,13 +57,11 @@ class VehicleFlight {
     plan_core_ = plan_from_msg(*plan);
     reference_ = reference_from_msg(*plan);
     samples_ = sample_reference(scenario_, reference_);
-    if (!sim_) {
+    if (same_mission) {
+      sim_->set_reference(reference_, 0.0);  // the vehicle and the wind fly on
+    } else {  // a new flight: the vehicle on the new reference, its own limits and wind
       sim_ = std::make_unique<VehicleSim>(scenario_, reference_, tracking_, wind_);
       sim_->reset_on_reference(t_s);
-    } else {
-      const VehicleState kept = sim_->state();
-      sim_->set_reference(reference_, 0.0);
-      if (!same_mission) sim_->reset(t_s, kept.position_m, kept.velocity_mps);
     }
     if (!same_mission) {
       track_.assign(1, {t_s, sim_->state().position_m});
@@ -75,6 +77,24 @@ class VehicleFlight {
   void fill(RelayState& s) {
     const VehicleState& v = sim_->state();
     s.mode = "vehicle";
+    // The flight clock and its slot windows (flight/reference.h), not the replay's.
+    const double duration = reference_.duration_s();
+    s.t_s = std::min(t_s_, duration);
+    s.mission_time = plan_->header.stamp + ros::Duration(s.t_s);
+    s.finished = t_s_ >= duration;
+    const int slots = static_cast<int>(plan_->positions.size());
+    const int n = static_cast<int>(std::floor((t_s_ - reference_.slot_window_start_s(0)) / scenario_.slot_s));
+    const bool communicating = n >= 0 && n < slots;
+    s.slot = std::clamp(n, 0, slots - 1);
+    auto at = [&](const std::vector<double>& x) {
+      return communicating && static_cast<std::size_t>(n) < x.size() ? x[n] : 0.0;
+    };
+    s.source_power_w = at(plan_->source_power_w);
+    s.relay_power_w = at(plan_->relay_power_w);
+    s.rate_relay = at(plan_->rate_relay);
+    s.rate_bob = at(plan_->rate_bob);
+    s.rate_eve = at(plan_->rate_eve);
+    s.secrecy_rate_bps_hz = s.rate_bob - s.rate_eve;
     s.position = to_point(v.position_m);
     s.reference_position = to_point(reference_.position(t_s_));
     s.velocity_mps.x = v.velocity_mps.x();
@@ -95,8 +115,8 @@ class VehicleFlight {
     s.bob_shortfall_bits_per_hz = r.shortfall_total * scenario_.slot_s;
     // The plan's secrecy over the same windows, each counted for the share of it flown.
     double planned = 0.0;
-    const std::size_t n = std::min(plan_->rate_bob.size(), plan_->rate_eve.size());
-    for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t rated = std::min(plan_->rate_bob.size(), plan_->rate_eve.size());
+    for (std::size_t k = 0; k < rated; ++k) {
       const double share = std::clamp((t_s_ - reference_.slot_window_start_s(static_cast<int>(k))) / scenario_.slot_s, 0.0, 1.0);
       planned += share * (plan_->rate_bob[k] - plan_->rate_eve[k]) * scenario_.slot_s;
     }
