@@ -46,7 +46,8 @@ float64 max_accel_mps2             # the acceleration limit it was planned with 
 
 # The vehicle profile it was planned for (the scenario's `vehicle:` block, vehicle_profile.h), so a
 # consumer can rebuild the flight reference (ros_bridge::reference_from_msg).
-geometry_msgs/Vector3 start_velocity_mps  # velocity at a fixed start [m/s] (x, y; z unused, 0)
+geometry_msgs/Vector3 start_velocity_mps  # velocity at a fixed start [m/s] (x, y; z unused, 0): the
+                                   # UAV's for a plan from ENDPOINT_CURRENT, else the profile's
 bool end_at_rest                   # the reference comes to rest at a fixed end
 float64 max_yaw_rate_radps         # yaw-rate limit of the reference [rad/s]
 float64 max_climb_rate_mps         # vertical speed of a climb to altitude_m [m/s]

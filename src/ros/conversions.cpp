@@ -264,8 +264,11 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   }
 
   const VehicleProfile& v = s.vehicle;
-  m.start_velocity_mps.x = v.start_velocity_mps.x();
-  m.start_velocity_mps.y = v.start_velocity_mps.y();
+  // The velocity it really starts with (a plan from ENDPOINT_CURRENT: the UAV's, in initial_state),
+  // so the message alone rebuilds the plan's accel rows and reference.
+  const Vec2 start_velocity_mps = s.start_velocity_mps();
+  m.start_velocity_mps.x = start_velocity_mps.x();
+  m.start_velocity_mps.y = start_velocity_mps.y();
   m.end_at_rest = v.end_at_rest;
   m.max_yaw_rate_radps = v.max_yaw_rate_radps;
   m.max_climb_rate_mps = v.max_climb_rate_mps;
