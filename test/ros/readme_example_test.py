@@ -2,8 +2,10 @@
 # (Debian's python3: a pyenv/venv python3 on PATH lacks rospy.)
 """rostest client (readme_example.test).
 
-- The README's `rosservice call /uav_relay_planner/plan_relay "..."` example, with the request read
-  from test/ros/readme_request.yaml, is in README.md verbatim and answers success with a feasible plan.
+- The README's `rosservice call /uav_relay_planner/plan_relay '...'` example, with the request read
+  from test/ros/readme_request.yaml, is in README.md verbatim; that line, read from README.md, run
+  through bash as a user pastes it, answers success with a feasible plan (issue 17: nested double
+  quotes broke it in bash, which a test passing the request as one argument could not see).
 - planner_node refuses to start on invalid parameters, with a fatal message naming the field.
 - Parameter hygiene (issue 12): a planner.launch after a launch that left no-fly zones on the
   parameter server plans without them (clear_params), says so in its start-up log, and a
@@ -49,17 +51,30 @@ def readme_request():
         return f.read().strip()
 
 
+def readme_command_line():
+    """The README's `rosservice call <SERVICE> ...` line, as it stands in a ```bash block."""
+    with open(os.path.join(package_dir(), "README.md")) as f:
+        readme = f.read()
+    in_bash = False
+    for line in readme.splitlines():
+        if line.startswith("```"):
+            in_bash = line.strip() == "```bash"
+        elif in_bash and line.startswith("rosservice call %s " % SERVICE):
+            return line
+    return None
+
+
 class ReadmeExample(unittest.TestCase):
     def test_readme_documents_the_request(self):
-        with open(os.path.join(package_dir(), "README.md")) as f:
-            readme = f.read()
-        command = 'rosservice call %s "%s"' % (SERVICE, readme_request())
-        self.assertIn(command, readme, "README.md must show this exact command")
+        command = "rosservice call %s '%s'" % (SERVICE, readme_request())
+        self.assertEqual(readme_command_line(), command, "README.md must show this exact command in a bash block")
 
     def test_readme_request_plans(self):
         rospy.wait_for_service(SERVICE, timeout=60)
-        out = subprocess.run(["rosservice", "call", SERVICE, readme_request()], capture_output=True, text=True,
-                             timeout=150, env=tool_env())
+        line = readme_command_line()
+        self.assertIsNotNone(line, "README.md has no rosservice call line in a bash block")
+        # Exactly as pasted into bash: bash does the quoting, not this test.
+        out = subprocess.run(["bash", "-c", line], capture_output=True, text=True, timeout=150, env=tool_env())
         self.assertEqual(out.returncode, 0, out.stderr)
         res = yaml.safe_load(out.stdout)
         self.assertIs(res["success"], True, res.get("message"))
@@ -125,7 +140,8 @@ class ReadmeExample(unittest.TestCase):
         rospy.set_param(node + "/scenario/clearance_m", 20.0)
         env = tool_env()
         env["ROS_NAMESPACE"] = ns
-        launch = subprocess.Popen(["roslaunch", "--wait", PKG, "planner.launch"], stdout=subprocess.PIPE,
+        paper = "scenario:=" + os.path.join(package_dir(), "config", "paper.yaml")  # the counts below are the paper's
+        launch = subprocess.Popen(["roslaunch", "--wait", PKG, "planner.launch", paper], stdout=subprocess.PIPE,
                                   stderr=subprocess.STDOUT, text=True, env=env, start_new_session=True)
         try:
             service = node + "/plan_relay"
