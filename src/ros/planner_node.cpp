@@ -42,6 +42,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -138,7 +139,9 @@ class PlannerNode {
     rb::PlanInput in;
     try {
       const rb::NodeDefaults defaults = rb::load_node_defaults(pnh_);  // re-read per request
-      in = rb::plan_input_from_request(request, defaults, current_xy(request, defaults.world_frame));
+      const std::optional<urp::Vec3> uav = current_position(request, defaults.world_frame);
+      in = rb::plan_input_from_request(request, defaults, uav ? std::optional<urp::Vec2>(uav->head<2>()) : std::nullopt);
+      if (uav) start_at_current_height(in, uav->z());
       if (request.start == urp::PlanRequest::ENDPOINT_CURRENT) start_at_current_velocity(in);
       out.plan.header.frame_id = defaults.world_frame;
     } catch (const urp::InputError& e) {
@@ -206,13 +209,22 @@ class PlannerNode {
     urp::validate(in.scenario);
   }
 
-  // The UAV's (x, y) in the world frame from tf at the request stamp, for ENDPOINT_CURRENT.
-  std::optional<urp::Vec2> current_xy(const urp::PlanRequest& request, const std::string& world_frame) {
+  // A plan from where the UAV is, at a height other than the plan's altitude, climbs (or descends)
+  // there first (the reference's climb, vehicle.start_altitude_m), rather than dropping the height.
+  // Within 1 cm it counts as at altitude (a hovering UAV's tf noise must not add a climb).
+  static void start_at_current_height(rb::PlanInput& in, double z_m) {
+    if (urp::mode_info(in.mode).ignores_endpoints || std::abs(z_m - in.scenario.altitude_m) <= 0.01) return;
+    in.scenario.vehicle.start_altitude_m = z_m;
+    urp::validate(in.scenario);
+  }
+
+  // The UAV's position in the world frame from tf at the request stamp, for ENDPOINT_CURRENT.
+  std::optional<urp::Vec3> current_position(const urp::PlanRequest& request, const std::string& world_frame) {
     if (request.start != urp::PlanRequest::ENDPOINT_CURRENT) return std::nullopt;
     try {
       const geometry_msgs::TransformStamped t =
           tf_buffer_.lookupTransform(world_frame, params_.base_frame, request.header.stamp, ros::Duration(1.0));
-      return urp::Vec2(t.transform.translation.x, t.transform.translation.y);
+      return urp::Vec3(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
     } catch (const std::exception& e) {
       throw urp::InputError("start: ENDPOINT_CURRENT: no tf " + world_frame + " -> " + params_.base_frame + " at " +
                             std::to_string(request.header.stamp.toSec()) + " (" + e.what() + ")");

@@ -77,14 +77,14 @@ void expect_passes_evaluator(const urp::RelayPlan& m) {
 }
 
 // The UAV (map -> base_link, REP-105) at `at`, 100 m up, level.
-void send_uav_pose(tf2_ros::StaticTransformBroadcaster& tf, const urp::Vec2& at) {
+void send_uav_pose(tf2_ros::StaticTransformBroadcaster& tf, const urp::Vec2& at, double z_m = 100.0) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = ros::Time::now();
   t.header.frame_id = "map";
   t.child_frame_id = "base_link";
   t.transform.translation.x = at.x();
   t.transform.translation.y = at.y();
-  t.transform.translation.z = 100;
+  t.transform.translation.z = z_m;
   t.transform.rotation.w = 1;
   tf.sendTransform(t);
 }
@@ -325,7 +325,27 @@ TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
     EXPECT_LE(first_move, res.plan.max_speed_mps * res.plan.slot_s * (1 + 1e-6))
         << "the first slot is one move from the UAV";
     expect_passes_evaluator(res.plan);
+    EXPECT_FALSE(res.plan.has_start_altitude) << "at altitude: no climb";
   }
+
+  // Issue 17: from 20 m up, the reference climbs to the plan's 100 m first (not silently dropped),
+  // and ~trajectory starts at the UAV's height.
+  send_uav_pose(tf, urp::Vec2(150.0, -40.0), 20.0);
+  ros::Duration(0.5).sleep();
+  const urp::PlanRelay::Response low = call(req);
+  ASSERT_TRUE(low.success) << low.message;
+  EXPECT_TRUE(low.plan.has_start_altitude);
+  EXPECT_DOUBLE_EQ(low.plan.start_altitude_m, 20.0);
+  const urp::FlightReference ref = rb::reference_from_msg(low.plan);
+  EXPECT_GT(ref.climb_s(), 0.0);
+  EXPECT_NEAR(ref.position(0.0).z(), 20.0, 1e-9);
+  ros::NodeHandle nh;
+  auto flight = ros::topic::waitForMessage<trajectory_msgs::MultiDOFJointTrajectory>(
+      "/uav_relay_planner/trajectory", nh, ros::Duration(10.0));
+  ASSERT_TRUE(flight);
+  EXPECT_NEAR(flight->points.front().transforms[0].translation.z, 20.0, 1e-9);
+  EXPECT_NEAR(flight->points.back().transforms[0].translation.z, 100.0, 1e-9);
+  expect_passes_evaluator(low.plan);
 }
 
 // Issue 12: under an acceleration limit a plan from where the UAV is starts at its current
