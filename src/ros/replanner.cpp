@@ -226,7 +226,10 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
     const Plan old = plan_from_msg(*running);
     const PlanMode mode = parse_plan_mode(settings_.mode.empty() ? running->mode : settings_.mode);
     const double now_s = mission_time_now_s(*running), splice_s = now_s + settings_.lead_time_s;
-    const int kept = kept_slots_at(mission, splice_s,
+    // A mission that climbs first (vehicle.start_altitude_m) starts its slots climb_s later on the
+    // flight clock (flight/reference.h): the slots are counted after the climb.
+    const double climb_s = mission.vehicle.start_altitude_m ? FlightReference(mission, old).climb_s() : 0.0;
+    const int kept = kept_slots_at(mission, splice_s - climb_s,
                                    "splice (mission time " + format_number(now_s, 6) + " s + ~replan_lead_time_s)");
     const std::optional<Vec2> velocity = measured_velocity_mps(mission.max_speed_mps);
     std::unique_lock<std::timed_mutex> turn(solver_);
@@ -238,7 +241,7 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
     res.old_plan_feasible = r.old_plan.feasible;
     res.plan = to_plan_msg(mission, r.mission, mode, running->header.frame_id, running->header.stamp);
     // The switch: where both plans are at the last kept slot's waypoint (replay.h), so no jump.
-    res.plan.valid_from_s = slot_time(res.plan, kept - 1);
+    res.plan.valid_from_s = slot_time(res.plan, kept - 1) + climb_s;
     res.splice_time_s = res.plan.valid_from_s;
     res.message = to_string(r.mission.status) + ": " + r.mission.message;
     const double done_s = mission_time_now_s(*running);
