@@ -90,7 +90,7 @@ TEST(RelayPlanCli, SigintMidSolveExits130AndLeavesTheConvergedPlan) {
   const CliRun good = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--quiet"});
   ASSERT_EQ(good.exit_code, 0) << good.err;
   const auto before = snapshot(out);
-  ASSERT_EQ(before.size(), 3u);
+  ASSERT_EQ(before.size(), 4u);  // plan, history, summary, reference
 
   // N = 3200 solves for several seconds; the first AO iterate exists after about a second.
   const CliRun cut = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--mode", "ao", "--set", "slot_s=0.03125"}, 1.5);
