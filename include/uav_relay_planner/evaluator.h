@@ -54,6 +54,17 @@ struct Evaluation {
   double no_fly_violation_m = 0.0;       // deepest incursion into any zone [m], 0 when clear
   double max_violation = 0.0;
   bool feasible = false;
+  // Propulsion (model/propulsion.h, scenario.vehicle.propulsion) over flown_path(): a move of
+  // length d costs P(d / slot_s) * slot_s. Reporting only: it judges nothing. NaN, with a note, when
+  // a move cannot be flown (a fixed wing slower than its min_speed_mps).
+  std::vector<double> move_power_w;        // per move of flown_path() (scenario.moves() of them) [W]
+  double propulsion_energy_j = 0.0;        // sum over the moves [J]
+  double mean_propulsion_power_w = 0.0;    // energy / (moves * slot_s) [W]
+  double peak_propulsion_power_w = 0.0;    // the largest move power [W]
+  // Secret bits per Hz per joule: avg_secrecy_rate_bps_hz * horizon_s / propulsion_energy_j (times
+  // the bandwidth, secrecy bits per joule). NaN when the energy is NaN or 0.
+  double secrecy_bits_per_hz_per_joule = 0.0;
+  std::string propulsion_note;             // empty when the energy is defined; else why not
 };
 
 // The secrecy rate sum of a plan with the eves fixed at `eve_positions` (one per scenario eve):

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "uav_relay_planner/model/eve_disk.h"
 #include "uav_relay_planner/model/channel.h"
+#include "uav_relay_planner/model/propulsion.h"
 
 namespace uav_relay_planner {
 
@@ -122,6 +125,16 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
 
   ev.max_violation = ev.violations.max();
   ev.feasible = ev.max_violation <= kFeasibilityTolerance;
+
+  PathEnergy energy = path_energy(scenario.vehicle.propulsion, path, scenario.slot_s);
+  ev.move_power_w = std::move(energy.move_power_w);
+  ev.propulsion_energy_j = energy.energy_j;
+  ev.mean_propulsion_power_w = energy.mean_power_w;
+  ev.peak_propulsion_power_w = energy.peak_power_w;
+  ev.propulsion_note = std::move(energy.note);
+  ev.secrecy_bits_per_hz_per_joule = ev.propulsion_energy_j > 0.0
+                                         ? ev.avg_secrecy_rate_bps_hz * scenario.horizon_s / ev.propulsion_energy_j
+                                         : std::numeric_limits<double>::quiet_NaN();
   return ev;
 }
 

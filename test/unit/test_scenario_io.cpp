@@ -541,14 +541,15 @@ TEST(OutputIo, WritesTheFourFilesWithTheirHeaders) {
   EXPECT_EQ(first_line(dir / "reference.csv"),
             "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2,yaw_rad,yaw_rate_rad_s");
   EXPECT_EQ(first_line(dir / "plan.csv"),
-            "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve");
+            "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve,propulsion_power_w");
   EXPECT_EQ(first_line(dir / "history.csv"),
             "outer,inner,stage,secrecy_rate_bits_per_hz,avg_secrecy_rate_bps_hz,max_violation,feasible,"
             "ipopt_iterations,elapsed_s");
 
   const std::string plan = read_text(dir / "plan.csv");
   EXPECT_EQ(std::count(plan.begin(), plan.end(), '\n'), 1 + 4);
-  EXPECT_NE(plan.find("\n1,0.25,1000,-50,100,0.01,0,1.5,1.25,0.25\n"), std::string::npos) << plan;
+  // A free start's first slot has no move into it: an empty propulsion_power_w cell.
+  EXPECT_NE(plan.find("\n1,0.25,1000,-50,100,0.01,0,1.5,1.25,0.25,\n"), std::string::npos) << plan;
   EXPECT_NE(plan.find("\n4,1.75,1000,-50,100,0,0.01,"), std::string::npos) << plan;
 
   const std::string hist = read_text(dir / "history.csv");

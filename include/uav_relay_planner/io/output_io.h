@@ -18,10 +18,11 @@ class OutputError : public std::runtime_error {
 };
 
 // plan.csv: one row per slot,
-//   n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve
+//   n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve,propulsion_power_w
 // n counts from 1 (the paper's slot index); t_s is the slot's midpoint (n - 0.5) * slot_s;
 // z_m is the fixed altitude; rates are the evaluator's per-slot values in bits/s/Hz (rate_eve is
-// the strongest eavesdropper's). Numbers are written with full precision (%.17g).
+// the strongest eavesdropper's); propulsion_power_w is Evaluation::move_power_w of the move into
+// the slot's point (empty for slot 1 with a free start). Numbers are written with full precision (%.17g).
 std::string format_plan_csv(const Scenario& scenario, const SolveResult& result);
 
 // history.csv: one row per iterate,

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "uav_relay_planner/model/propulsion.h"
+
 namespace uav_relay_planner {
 
 enum class YawPolicy {
@@ -34,13 +36,16 @@ struct VehicleProfile {
   // node's ENDPOINT_CURRENT from the UAV's tf): the reference climbs (or descends) there at
   // max_climb_rate_mps, at rest horizontally, before the mission's first slot. Empty = at altitude.
   std::optional<double> start_altitude_m;
+  // Propulsion power model (propulsion.h): `vehicle.propulsion` picks the kind, `vehicle.rotary_wing`
+  // and `vehicle.fixed_wing` set its parameters. Reporting only (a plan's energy): no plan changes.
+  PropulsionModel propulsion;
 
   bool operator==(const VehicleProfile& o) const {
     return start_velocity_mps == o.start_velocity_mps && end_at_rest == o.end_at_rest &&
            max_yaw_rate_radps == o.max_yaw_rate_radps && max_climb_rate_mps == o.max_climb_rate_mps &&
            yaw_policy == o.yaw_policy && yaw_hold_speed_mps == o.yaw_hold_speed_mps &&
            fixed_yaw_rad == o.fixed_yaw_rad && setpoint_rate_hz == o.setpoint_rate_hz &&
-           start_altitude_m == o.start_altitude_m;
+           start_altitude_m == o.start_altitude_m && propulsion == o.propulsion;
   }
 };
 

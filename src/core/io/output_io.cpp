@@ -70,13 +70,18 @@ std::string format_plan_csv(const Scenario& scenario, const SolveResult& result)
   const Plan& p = result.plan;
   const Evaluation& e = result.evaluation;
   std::ostringstream out;
-  out << "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve\n";
+  out << "n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve,propulsion_power_w\n";
   for (std::size_t i = 0; i < p.x_m.size(); ++i) {
     const double t = (static_cast<double>(i) + 0.5) * scenario.slot_s;  // slot midpoint
     out << (i + 1) << ',' << csv_num(t) << ',' << csv_num(p.x_m[i]) << ',' << csv_num(at(p.y_m, i)) << ','
         << csv_num(scenario.altitude_m) << ',' << csv_num(at(p.source_power_w, i)) << ','
         << csv_num(at(p.relay_power_w, i)) << ',' << csv_num(at(e.rate_relay, i)) << ','
-        << csv_num(at(e.rate_bob, i)) << ',' << csv_num(at(e.rate_eve, i)) << '\n';
+        << csv_num(at(e.rate_bob, i)) << ',' << csv_num(at(e.rate_eve, i)) << ',';
+    // The power of the move into this slot's point (flown_path(): a fixed start is point 0). A free
+    // start's first slot has no move into it: empty. The move from the last slot to a fixed end
+    // is in summary.json's totals only.
+    if (scenario.start || i > 0) out << csv_num(at(e.move_power_w, scenario.start ? i : i - 1));
+    out << '\n';
   }
   return out.str();
 }
@@ -132,6 +137,17 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   add("secrecy_rate_bits_per_hz", json_num(e.secrecy_rate_bits_per_hz));
   add("secrecy_bits", scenario.bandwidth_hz ? json_num(e.secrecy_bits) : "null");
   add("bandwidth_hz", scenario.bandwidth_hz ? json_num(*scenario.bandwidth_hz) : "null");
+  // Propulsion (model/propulsion.h) over the flown path; null where undefined (propulsion_note).
+  const PropulsionModel& propulsion = scenario.vehicle.propulsion;
+  add("propulsion", json_str(propulsion_name(propulsion.kind)));
+  add("propulsion_energy_j", json_num(e.propulsion_energy_j));
+  add("mean_propulsion_power_w", json_num(e.mean_propulsion_power_w));
+  add("peak_propulsion_power_w", json_num(e.peak_propulsion_power_w));
+  add("hover_power_w", json_num(propulsion.hover_power_w()));
+  add("secrecy_bits_per_hz_per_joule", json_num(e.secrecy_bits_per_hz_per_joule));
+  add("secrecy_bits_per_joule",
+      scenario.bandwidth_hz ? json_num(e.secrecy_bits_per_hz_per_joule * *scenario.bandwidth_hz) : "null");
+  add("propulsion_note", json_str(e.propulsion_note));
   if (scenario.has_eve_uncertainty()) {  // each eve's rate at its disk's worst case, per slot
     add("avg_guaranteed_secrecy_rate_bps_hz", json_num(e.avg_guaranteed_secrecy_rate_bps_hz));
     add("guaranteed_secrecy_rate_bits_per_hz", json_num(e.guaranteed_secrecy_rate_bits_per_hz));

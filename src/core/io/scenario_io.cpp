@@ -205,6 +205,38 @@ void read_initial_path(const YAML::Node& node, InitialPathOptions& o) {
   read_mapping(node, "initial_path", h);
 }
 
+// The propulsion parameters (propulsion.h): every key optional, ranges checked by validate().
+void read_rotary_wing(const YAML::Node& node, RotaryWingParams& r) {
+  if (node.IsNull()) return;
+  const std::string p = "vehicle.rotary_wing";
+  if (!node.IsMap()) fail(p, "must be a mapping of rotary-wing parameters (got " + describe(node) + ")");
+  std::map<std::string, Handler> h;
+  auto number = [&](const char* key, double& target) {
+    h[key] = [&, key](const YAML::Node& n) { target = read_double(n, p + "." + key); };
+  };
+  number("weight_n", r.weight_n);
+  number("air_density_kg_m3", r.air_density_kg_m3);
+  number("rotor_radius_m", r.rotor_radius_m);
+  number("rotor_disc_area_m2", r.rotor_disc_area_m2);
+  number("blade_angular_velocity_radps", r.blade_angular_velocity_radps);
+  number("rotor_solidity", r.rotor_solidity);
+  number("fuselage_drag_ratio", r.fuselage_drag_ratio);
+  number("profile_drag_coefficient", r.profile_drag_coefficient);
+  number("induced_power_correction", r.induced_power_correction);
+  read_mapping(node, p, h);
+}
+
+void read_fixed_wing(const YAML::Node& node, FixedWingParams& f) {
+  if (node.IsNull()) return;
+  const std::string p = "vehicle.fixed_wing";
+  if (!node.IsMap()) fail(p, "must be a mapping of fixed-wing parameters (got " + describe(node) + ")");
+  std::map<std::string, Handler> h;
+  h["c1_kg_per_m"] = [&](const YAML::Node& n) { f.c1_kg_per_m = read_double(n, p + ".c1_kg_per_m"); };
+  h["c2_kg_m3_per_s4"] = [&](const YAML::Node& n) { f.c2_kg_m3_per_s4 = read_double(n, p + ".c2_kg_m3_per_s4"); };
+  h["min_speed_mps"] = [&](const YAML::Node& n) { f.min_speed_mps = read_double(n, p + ".min_speed_mps"); };
+  read_mapping(node, p, h);
+}
+
 // The vehicle profile (vehicle_profile.h): every key optional.
 void read_vehicle(const YAML::Node& node, VehicleProfile& v) {
   if (node.IsNull()) return;
@@ -230,6 +262,13 @@ void read_vehicle(const YAML::Node& node, VehicleProfile& v) {
       v.start_altitude_m = read_double(n, p + "start_altitude_m", "a number or null");
     }
   };
+  h["propulsion"] = [&](const YAML::Node& n) {
+    // A name, quoted or not (rosparam's YAML quotes strings).
+    if (!n.IsScalar()) fail(p + "propulsion", "must be rotary_wing or fixed_wing (got " + describe(n) + ")");
+    v.propulsion.kind = parse_propulsion(n.Scalar(), p + "propulsion");
+  };
+  h["rotary_wing"] = [&](const YAML::Node& n) { read_rotary_wing(n, v.propulsion.rotary_wing); };
+  h["fixed_wing"] = [&](const YAML::Node& n) { read_fixed_wing(n, v.propulsion.fixed_wing); };
   read_mapping(node, "vehicle", h);
 }
 

@@ -55,6 +55,7 @@ void validate(const VehicleProfile& v) {
   require_in("fixed_yaw_rad", v.fixed_yaw_rad, -2.0 * M_PI, 2.0 * M_PI, "rad", false);
   require_in("setpoint_rate_hz", v.setpoint_rate_hz, 0.0, kMaxSetpointRate_hz, "Hz", true);
   if (v.start_altitude_m) require_in("start_altitude_m", *v.start_altitude_m, -1e6, 1e6, "m", false);
+  validate(v.propulsion, "vehicle.");
 }
 
 }  // namespace uav_relay_planner
