@@ -57,6 +57,20 @@ float64 fixed_yaw_rad              # the fixed policy's heading [rad], ENU (0 = 
 float64 setpoint_rate_hz           # the rate ~trajectory and the setpoints are sampled at [Hz]
 bool has_start_altitude            # the UAV starts at start_altitude_m, not altitude_m (a climb first)
 float64 start_altitude_m           # its height at the start [m] (when has_start_altitude)
+# Its propulsion model (vehicle.propulsion, model/propulsion.h): only the kind's parameters are used.
+string propulsion                  # rotary_wing | fixed_wing
+float64 rotary_wing_weight_n                       # W [N]
+float64 rotary_wing_air_density_kg_m3              # rho [kg/m^3]
+float64 rotary_wing_rotor_radius_m                 # R [m]
+float64 rotary_wing_rotor_disc_area_m2             # A [m^2]
+float64 rotary_wing_blade_angular_velocity_radps   # Omega [rad/s]
+float64 rotary_wing_rotor_solidity                 # s
+float64 rotary_wing_fuselage_drag_ratio            # d0
+float64 rotary_wing_profile_drag_coefficient       # delta
+float64 rotary_wing_induced_power_correction       # k
+float64 fixed_wing_c1_kg_per_m                     # P = c1 V^3 + c2 / V
+float64 fixed_wing_c2_kg_m3_per_s4
+float64 fixed_wing_min_speed_mps                   # stall speed: slower moves cannot be flown [m/s]
 
 # The schedule, one entry per slot.
 geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)
@@ -76,6 +90,16 @@ bool feasible                      # every constraint holds (evaluator tolerance
 float64 max_violation              # scaled worst constraint violation (see evaluator.h)
 float64 no_fly_violation_m         # deepest incursion into a zone (inflated by clearance_m) [m]; 0 = clear
 float64 worst_accel_mps2           # largest |q[n+1]-2q[n]+q[n-1]|/slot_s^2 of the flown path, fixed start and end included [m/s^2]
+# The propulsion energy of the flown path (fixed start, every slot, fixed end): a move of length d
+# costs P(d / slot_s) * slot_s. NaN where undefined (a fixed wing slower than its min speed; see
+# propulsion_note). Reporting only.
+float64 propulsion_energy_j        # [J]
+float64 mean_propulsion_power_w    # energy / (moves * slot_s) [W]
+float64 peak_propulsion_power_w    # [W]
+float64 hover_power_w              # P(0) [W]; inf for a fixed wing
+float64 secrecy_bits_per_hz_per_joule  # avg secrecy rate * horizon_s / energy [bits/Hz/J]
+float64[] move_propulsion_power_w  # per move of the flown path [W]
+string propulsion_note             # "" when the energy is defined, else why not
 # The flight reference of this plan (flight/reference.h; all 0 for a plan without slots).
 float64 reference_duration_s       # its length on the flight clock [s]
 float64 reference_worst_speed_mps  # exact, over the whole curve

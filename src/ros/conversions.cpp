@@ -278,6 +278,20 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.setpoint_rate_hz = v.setpoint_rate_hz;
   m.has_start_altitude = v.start_altitude_m.has_value();
   m.start_altitude_m = v.start_altitude_m.value_or(0.0);
+  const PropulsionModel& pm = v.propulsion;
+  m.propulsion = propulsion_name(pm.kind);
+  m.rotary_wing_weight_n = pm.rotary_wing.weight_n;
+  m.rotary_wing_air_density_kg_m3 = pm.rotary_wing.air_density_kg_m3;
+  m.rotary_wing_rotor_radius_m = pm.rotary_wing.rotor_radius_m;
+  m.rotary_wing_rotor_disc_area_m2 = pm.rotary_wing.rotor_disc_area_m2;
+  m.rotary_wing_blade_angular_velocity_radps = pm.rotary_wing.blade_angular_velocity_radps;
+  m.rotary_wing_rotor_solidity = pm.rotary_wing.rotor_solidity;
+  m.rotary_wing_fuselage_drag_ratio = pm.rotary_wing.fuselage_drag_ratio;
+  m.rotary_wing_profile_drag_coefficient = pm.rotary_wing.profile_drag_coefficient;
+  m.rotary_wing_induced_power_correction = pm.rotary_wing.induced_power_correction;
+  m.fixed_wing_c1_kg_per_m = pm.fixed_wing.c1_kg_per_m;
+  m.fixed_wing_c2_kg_m3_per_s4 = pm.fixed_wing.c2_kg_m3_per_s4;
+  m.fixed_wing_min_speed_mps = pm.fixed_wing.min_speed_mps;
 
   const Plan& plan = r.plan;
   const int n = plan.slots();
@@ -300,6 +314,13 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.max_accel_mps2 = s.max_accel_mps2.value_or(0.0);
   m.worst_accel_mps2 = e.measures.empty() ? 0.0 : e.measures[family_index("accel")];
   m.worst_constraint = e.max_violation > 0.0 ? e.violations.worst() : "";
+  m.propulsion_energy_j = e.propulsion_energy_j;
+  m.mean_propulsion_power_w = e.mean_propulsion_power_w;
+  m.peak_propulsion_power_w = e.peak_propulsion_power_w;
+  m.hover_power_w = pm.hover_power_w();
+  m.secrecy_bits_per_hz_per_joule = e.secrecy_bits_per_hz_per_joule;
+  m.move_propulsion_power_w = e.move_power_w;
+  m.propulsion_note = e.propulsion_note;
   m.status = to_string(r.status);
   m.status_message = r.message;
   m.iterations = r.iterations;
@@ -378,6 +399,25 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   v.setpoint_rate_hz = m.setpoint_rate_hz;
   v.start_altitude_m.reset();
   if (m.has_start_altitude) v.start_altitude_m = m.start_altitude_m;
+  // A message from before the propulsion fields has an empty name: the default model.
+  v.propulsion = PropulsionModel{};
+  if (!m.propulsion.empty()) {
+    v.propulsion.kind = parse_propulsion(m.propulsion, "plan.propulsion");
+    RotaryWingParams& rw = v.propulsion.rotary_wing;
+    rw.weight_n = m.rotary_wing_weight_n;
+    rw.air_density_kg_m3 = m.rotary_wing_air_density_kg_m3;
+    rw.rotor_radius_m = m.rotary_wing_rotor_radius_m;
+    rw.rotor_disc_area_m2 = m.rotary_wing_rotor_disc_area_m2;
+    rw.blade_angular_velocity_radps = m.rotary_wing_blade_angular_velocity_radps;
+    rw.rotor_solidity = m.rotary_wing_rotor_solidity;
+    rw.fuselage_drag_ratio = m.rotary_wing_fuselage_drag_ratio;
+    rw.profile_drag_coefficient = m.rotary_wing_profile_drag_coefficient;
+    rw.induced_power_correction = m.rotary_wing_induced_power_correction;
+    FixedWingParams& fw = v.propulsion.fixed_wing;
+    fw.c1_kg_per_m = m.fixed_wing_c1_kg_per_m;
+    fw.c2_kg_m3_per_s4 = m.fixed_wing_c2_kg_m3_per_s4;
+    fw.min_speed_mps = m.fixed_wing_min_speed_mps;
+  }
   try {
     validate(v);
   } catch (const InputError& e) {

@@ -26,6 +26,7 @@
 #include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/model/propulsion.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/replan/splice.h"
@@ -189,6 +190,25 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// One line: "propulsion energy (rotary_wing, 201 moves): E J, mean W, peak W; hover W, Kx hovering
+// as long; bits/Hz per J (bits/J)", or "undefined (why)" (model/propulsion.h).
+std::string energy_line(const urp::Scenario& s, const urp::Evaluation& e) {
+  const urp::PropulsionModel& m = s.vehicle.propulsion;
+  std::string line = std::string("propulsion energy (") + urp::propulsion_name(m.kind) + ", " +
+                     std::to_string(e.move_power_w.size()) + " moves): ";
+  if (!e.propulsion_note.empty()) return line + "undefined (" + e.propulsion_note + ")";
+  const double hover_w = m.hover_power_w();
+  const double flight_s = static_cast<double>(e.move_power_w.size()) * s.slot_s;
+  line += fmt("%.6g", e.propulsion_energy_j) + " J, mean " + fmt("%.4g", e.mean_propulsion_power_w) + " W, peak " +
+          fmt("%.4g", e.peak_propulsion_power_w) + " W";
+  if (std::isfinite(hover_w) && flight_s > 0.0)
+    line += "; hover " + fmt("%.4g", hover_w) + " W, " + fmt("%.3f", e.propulsion_energy_j / (hover_w * flight_s)) +
+            "x hovering as long";
+  line += "; " + fmt("%.6g", e.secrecy_bits_per_hz_per_joule) + " secret bits/Hz per J";
+  if (s.bandwidth_hz) line += " (" + fmt("%.6g", e.secrecy_bits_per_hz_per_joule * *s.bandwidth_hz) + " bits/J)";
+  return line;
+}
+
 void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std::string& mode,
                    const std::string& out_dir) {
   const urp::Evaluation& e = r.evaluation;
@@ -214,6 +234,7 @@ void print_summary(const urp::Scenario& s, const urp::SolveResult& r, const std:
   std::cout << "secrecy rate sum: " << fmt("%.6f", e.secrecy_rate_bits_per_hz) << " bits/Hz";
   if (s.bandwidth_hz) std::cout << "   secrecy bits: " << fmt("%.6g", e.secrecy_bits) << " (" << fmt("%.6g", *s.bandwidth_hz) << " Hz)";
   std::cout << "\n";
+  std::cout << energy_line(s, e) << "\n";
   std::cout << "iterations: " << r.iterations << " outer, " << r.ipopt_iterations << " Ipopt   solve time: "
             << fmt("%.3f", r.solve_time_s) << " s\n";
   if (!out_dir.empty()) {
@@ -285,6 +306,7 @@ int run_evaluate(const Args& args) {
   std::cout << "monte carlo: " << mc.samples << " samples, seed " << mc.seed << ": mean " << fmt("%.6f", mc.mean_bps_hz)
             << ", p5 " << fmt("%.6f", mc.p5_bps_hz) << ", p50 " << fmt("%.6f", mc.p50_bps_hz) << ", min "
             << fmt("%.6f", mc.min_bps_hz) << ", max " << fmt("%.6f", mc.max_bps_hz) << " bps/Hz\n";
+  std::cout << energy_line(s, e) << "\n";
   const urp::Violations& v = e.violations;
   std::cout << "feasible: " << yes_no(e.feasible) << "   max violation: " << fmt("%.3g", e.max_violation)
             << " (tolerance " << fmt("%.0e", urp::kFeasibilityTolerance) << ")\n";
