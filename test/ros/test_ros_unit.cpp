@@ -578,11 +578,17 @@ TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
   s.vehicle.fixed_yaw_rad = 0.25;
   s.vehicle.setpoint_rate_hz = 25.0;
   s.vehicle.start_altitude_m = 20.0;
+  s.vehicle.propulsion.kind = urp::PropulsionKind::kFixedWing;  // the model travels with the plan
+  s.vehicle.propulsion.rotary_wing.weight_n = 30.0;
+  s.vehicle.propulsion.fixed_wing.min_speed_mps = 8.0;
   urp::SolveResult r;
   r.plan = urp::hover_plan(s.slots(), urp::Vec2(30, 0));
   r.evaluation = urp::evaluate(s, r.plan);
   const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kPower, "map", ros::Time(5, 0));
   EXPECT_EQ(m.yaw_policy, "face_bob");
+  EXPECT_EQ(m.propulsion, "fixed_wing");
+  EXPECT_EQ(m.move_propulsion_power_w.size(), static_cast<size_t>(s.moves()));
+  EXPECT_NE(m.propulsion_note.find("fixed wing cannot hover"), std::string::npos) << m.propulsion_note;  // a hover plan
   EXPECT_TRUE(m.has_start_altitude);
   const urp::Scenario back = rb::scenario_from_msg(m);
   EXPECT_TRUE(back.vehicle == s.vehicle);
