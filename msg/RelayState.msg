@@ -37,3 +37,8 @@ float64 realized_secrecy_bits_per_hz
 float64 planned_secrecy_bits_per_hz    # the plan's own over the same (partly) flown windows
 float64 realized_ratio                 # realized / planned (1 while planned is 0)
 float64 bob_shortfall_bits_per_hz      # Bob's realized rate the relay's buffer could not fill
+# Propulsion (vehicle mode): the vehicle profile's power model (model/propulsion.h) at the
+# vehicle's airspeed |velocity - wind|, integrated over the flight so far.
+float64 propulsion_power_w         # now [W]
+float64 energy_used_j              # since the mission start [J]
+float64 planned_energy_j           # the plan's propulsion_energy_j, for the whole flight [J]

@@ -146,6 +146,8 @@ void print_flight(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
               s->wind_mps.x, s->wind_mps.y, s->planned_secrecy_bits_per_hz, s->realized_secrecy_bits_per_hz,
               s->realized_ratio, s->max_tracking_error_m, s->bob_shortfall_bits_per_hz, s->t_s,
               s->finished ? "" : " (not finished)");
+  std::printf("demo_client: flight energy: %.0f J flown (the plan: %.0f J in still air)\n", s->energy_used_j,
+              s->planned_energy_j);
   std::fflush(stdout);
 }
 

@@ -310,6 +310,11 @@ TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
   EXPECT_NEAR(last.planned_secrecy_bits_per_hz, res.plan.secrecy_rate_bits_per_hz * res.plan.slot_s,
               1e-6 * std::abs(res.plan.secrecy_rate_bits_per_hz * res.plan.slot_s))
       << "every window flown, the planned secrecy is the plan's";
+  // The propulsion energy of the flight: the reference's speeds are the plan's moves blended, so
+  // in still air it is close to the plan's move-by-move energy.
+  EXPECT_GT(last.planned_energy_j, 0.0);
+  EXPECT_NEAR(last.energy_used_j, last.planned_energy_j, 0.05 * last.planned_energy_j)
+      << "flown " << last.energy_used_j << " J, planned " << last.planned_energy_j << " J";
   std::lock_guard<std::mutex> lock(odom_mutex);
   ASSERT_FALSE(odoms.empty()) << "no odometry on /relay_vehicle/odom";
   EXPECT_EQ(odoms.back().header.frame_id, "map");

@@ -39,8 +39,10 @@ class VehicleFlight {
     if (plan != plan_) switch_to(plan, t_s);
     if (t_s > t_s_) {
       const Vec3 p0 = sim_->state().position_m;
+      const double power0_w = power_now_w();
       const VehicleState& now = sim_->step(t_s - t_s_, t_s_);
       links_->add(t_s_, p0, t_s, now.position_m);
+      energy_j_ += 0.5 * (power0_w + power_now_w()) * (t_s - t_s_);  // trapezoid
       track_.emplace_back(t_s, now.position_m);
       t_s_ = t_s;
     }
@@ -66,6 +68,7 @@ class VehicleFlight {
     if (!same_mission) {
       track_.assign(1, {t_s, sim_->state().position_m});
       max_error_m_ = 0.0;
+      energy_j_ = 0.0;
       t_s_ = t_s;
     }
     links_ = std::make_unique<RealizedLinks>(scenario_, plan_core_, reference_);
@@ -74,8 +77,18 @@ class VehicleFlight {
     plan_ = plan;
   }
 
+  // The propulsion power at the vehicle's airspeed (the model is for level flight in still air:
+  // a headwind costs more than the ground speed says).
+  double power_now_w() const {
+    const VehicleState& v = sim_->state();
+    return scenario_.vehicle.propulsion.power_w((v.velocity_mps.head<2>() - v.wind_mps).norm());
+  }
+
   void fill(RelayState& s) {
     const VehicleState& v = sim_->state();
+    s.propulsion_power_w = power_now_w();
+    s.energy_used_j = energy_j_;
+    s.planned_energy_j = plan_->propulsion_energy_j;
     s.mode = "vehicle";
     // The flight clock and its slot windows (flight/reference.h), not the replay's.
     const double duration = reference_.duration_s();
@@ -136,6 +149,7 @@ class VehicleFlight {
   std::vector<std::pair<double, Vec3>> track_;  // (mission time, actual position) since the mission start
   double t_s_ = 0.0;
   double max_error_m_ = 0.0;
+  double energy_j_ = 0.0;  // propulsion energy since the mission start [J]
 };
 
 }  // namespace ros_bridge
