@@ -181,6 +181,8 @@ std::string flight_json(const Args& a, const urp::Scenario& s, const urp::Flight
   field("worst_demanded_accel_mps2", num(r.worst_demanded_accel_mps2));
   field("saturated_fraction", num(r.saturated_fraction));
   field("accel_limit_mps2", num(r.accel_limit_mps2));
+  field("energy_used_j", num(r.energy_used_j));
+  field("planned_energy_j", num(r.planned_energy_j));
   field("max_speed_mps", num(s.max_speed_mps));
   field("wind_mps", "[" + num(o.wind.mean_mps.x()) + ", " + num(o.wind.mean_mps.y()) + "]");
   field("gust_mps", num(o.wind.gust_mps));
@@ -269,10 +271,12 @@ int run(int argc, char** argv) {
   char line[512];
   std::snprintf(line, sizeof(line),
                 "planned %.6f bits/Hz, realized %.6f bits/Hz (ratio %.6f); tracking error max %.4f m, mean %.4f m; "
-                "worst accel %.4f m/s^2 (limit %.4g, demand %.4g); wind (%g, %g) m/s, gust %g m/s, seed %u",
+                "worst accel %.4f m/s^2 (limit %.4g, demand %.4g); energy %.0f J (planned %.0f J); wind (%g, %g) m/s, "
+                "gust %g m/s, seed %u",
                 result.planned_secrecy_bits_per_hz, result.realized_secrecy_bits_per_hz, result.realized_ratio,
                 result.max_tracking_error_m, result.mean_tracking_error_m, result.worst_commanded_accel_mps2,
-                result.accel_limit_mps2, result.worst_demanded_accel_mps2, options.wind.mean_mps.x(),
+                result.accel_limit_mps2, result.worst_demanded_accel_mps2, result.energy_used_j,
+                result.planned_energy_j, options.wind.mean_mps.x(),
                 options.wind.mean_mps.y(), options.wind.gust_mps, static_cast<unsigned>(options.wind.seed));
   std::cout << line << "\n";
   return 0;

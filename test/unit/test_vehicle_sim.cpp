@@ -227,3 +227,18 @@ TEST(VehicleSim, FlownCsvHasTheHeaderAndOneRowPerSample) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t_s,x_m,y_m,z_m,vx_mps,vy_mps,tracking_error_m");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 }
+
+TEST(VehicleSim, TheFlightsEnergyIsThePlansInStillAirAndAHeadwindCostsMore) {
+  // The propulsion model (model/propulsion.h) at the airspeed: in still air the reference's
+  // speeds are the plan's moves blended, so the flown energy is close to the plan's move-by-move
+  // energy; flying into a 5 m/s headwind takes more.
+  const urp::Scenario s = quadrotor_scene();
+  const urp::FlightResult calm = urp::fly(s, quadrotor_plan());
+  ASSERT_GT(calm.planned_energy_j, 0.0);
+  EXPECT_NEAR(calm.energy_used_j, calm.planned_energy_j, 0.05 * calm.planned_energy_j);
+  urp::FlightOptions head;
+  head.wind.mean_mps = urp::Vec2(-5.0, 0.0);  // the mission flies +x
+  const urp::FlightResult windy_flight = urp::fly(s, quadrotor_plan(), head);
+  EXPECT_GT(windy_flight.energy_used_j, calm.energy_used_j)
+      << "headwind " << windy_flight.energy_used_j << " J, still air " << calm.energy_used_j << " J";
+}

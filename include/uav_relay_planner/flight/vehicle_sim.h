@@ -184,6 +184,8 @@ struct FlightResult {
   double worst_demanded_accel_mps2 = 0.0;     // before it
   double saturated_fraction = 0.0;            // share of steps whose demand passed the limit
   double accel_limit_mps2 = 0.0;              // the limit flown with
+  double energy_used_j = 0.0;                 // propulsion energy at the airspeed |v - wind| [J]
+  double planned_energy_j = 0.0;              // the plan's (evaluator: move by move) [J]
   double step_s = 0.0;
   RealizedInformation realized;
   std::vector<FlightSample> samples;          // every step, t = 0 to the reference's end

@@ -273,6 +273,7 @@ FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions
 
   FlightResult result;
   result.planned_secrecy_bits_per_hz = planned.secrecy_rate_bits_per_hz * scenario.slot_s;
+  result.planned_energy_j = planned.propulsion_energy_j;
 
   // A whole number of steps per slot, so every step lies in one slot window.
   const int per_slot = std::max(1, static_cast<int>(std::ceil(scenario.slot_s * options.tracking.step_hz - 1e-9)));
@@ -297,12 +298,20 @@ FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions
   };
   result.samples.reserve(steps + 1);
   record(sim.state());
+  // Propulsion power at the airspeed (the model is level flight in still air; a headwind costs more).
+  auto power_w = [&](const VehicleState& s) {
+    return scenario.vehicle.propulsion.power_w((s.velocity_mps.head<2>() - s.wind_mps).norm());
+  };
+  double power0_w = power_w(sim.state());
   int saturated = 0;
   for (int i = 0; i < steps; ++i) {
     const double t0 = i * h;
     const Vec3 p0 = sim.state().position_m;
     const VehicleState& s = sim.step(h, t0);
     links.add(t0, p0, (i + 1) * h, s.position_m);
+    const double power1_w = power_w(s);
+    result.energy_used_j += 0.5 * (power0_w + power1_w) * h;  // trapezoid
+    power0_w = power1_w;
     record(s);
     result.worst_commanded_accel_mps2 = std::max(result.worst_commanded_accel_mps2, s.commanded_accel_mps2.norm());
     result.worst_demanded_accel_mps2 = std::max(result.worst_demanded_accel_mps2, s.demanded_accel_mps2);
