@@ -41,6 +41,30 @@ geometry_msgs::Point moved_eve(const urp::RelayPlan& plan, int from, double move
   return rb::to_point(eve.x + f * (nearest.x - eve.x), eve.y + f * (nearest.y - eve.y), eve.z);
 }
 
+// The newest RelayState on a topic (of the plan stamped `stamp`, when given), kept by a spinner
+// thread of its own.
+class LatestState {
+ public:
+  LatestState(ros::NodeHandle& nh, const std::string& topic, std::optional<ros::Time> stamp = std::nullopt)
+      : spinner_(1) {
+    sub_ = nh.subscribe<urp::RelayState>(topic, 50, [this, stamp](const urp::RelayState::ConstPtr& s) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!stamp || s->plan_stamp == *stamp) state_ = *s;
+    });
+    spinner_.start();
+  }
+  std::optional<urp::RelayState> get() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return state_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::optional<urp::RelayState> state_;
+  ros::Subscriber sub_;
+  ros::AsyncSpinner spinner_;
+};
+
 // The replan demo (see the top). Returns 0 when the replan succeeded.
 int replan_demo(ros::NodeHandle& nh, ros::NodeHandle& pnh, const urp::RelayPlan& old) {
   double move_m = 0.0, at_s = 30.0, wait_s = 60.0;
@@ -52,18 +76,8 @@ int replan_demo(ros::NodeHandle& nh, ros::NodeHandle& pnh, const urp::RelayPlan&
   pnh.param<std::string>("replan_service", replan_service, "/uav_relay_planner/replan");
   if (!(move_m > 0.0) || old.positions.empty() || old.eves.empty()) return 0;
 
-  std::mutex mutex;
-  std::optional<urp::RelayState> state;
-  ros::Subscriber sub = nh.subscribe<urp::RelayState>(state_topic, 50, [&](const urp::RelayState::ConstPtr& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (s->plan_stamp == old.header.stamp) state = *s;
-  });
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  auto latest = [&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return state;
-  };
+  LatestState states(nh, state_topic, old.header.stamp);
+  auto latest = [&] { return states.get(); };
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
   while (ros::ok() && ros::WallTime::now() < deadline && !(latest() && latest()->t_s >= at_s))
     ros::WallDuration(0.01).sleep();
@@ -121,18 +135,8 @@ void print_flight(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   double wait_s = 60.0;
   pnh.param<std::string>("state_topic", state_topic, "/relay_sim/state");
   pnh.param("flight_wait_s", wait_s, 60.0);
-  std::mutex mutex;
-  std::optional<urp::RelayState> state;
-  ros::Subscriber sub = nh.subscribe<urp::RelayState>(state_topic, 50, [&](const urp::RelayState::ConstPtr& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    state = *s;
-  });
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  auto latest = [&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return state;
-  };
+  LatestState states(nh, state_topic);
+  auto latest = [&] { return states.get(); };
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_s);
   while (ros::ok() && ros::WallTime::now() < deadline && !(latest() && latest()->finished)) ros::WallDuration(0.02).sleep();
   ros::WallDuration(0.5).sleep();  // the vehicle's last half slot

@@ -18,6 +18,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "cli_args.h"
 #include "uav_relay_planner/flight/vehicle_sim.h"
 #include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
@@ -77,23 +78,11 @@ struct Args {
 
 Args parse_args(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    bool has_inline = false;
-    if (arg.rfind("--", 0) == 0) {
-      const auto eq = arg.find('=');
-      if (eq != std::string::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-        has_inline = true;
-      }
-    }
-    auto take = [&]() -> std::string {
-      if (has_inline) return value;
-      if (i + 1 >= argc) flag_error(arg, "needs a value");
-      return argv[++i];
-    };
+  uav_relay_planner::cli::FlagCursor cursor(argc, argv, [](const std::string& flag) { flag_error(flag, "needs a value"); });
+  while (cursor.next()) {
+    const std::string arg = cursor.flag();
+    const bool has_inline = cursor.has_inline();
+    auto take = [&] { return cursor.value(); };
     if ((arg == "-h" || arg == "--help") && !has_inline) {
       std::cout << usage();
       std::exit(0);

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_args.h"
 #include "uav_relay_planner/families/registry.h"
 #include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
@@ -116,23 +117,11 @@ long long parse_integer(const std::string& option, const std::string& text, long
 
 Args parse_args(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    bool has_inline = false;
-    if (arg.rfind("--", 0) == 0) {
-      const auto eq = arg.find('=');
-      if (eq != std::string::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-        has_inline = true;
-      }
-    }
-    auto take = [&]() -> std::string {
-      if (has_inline) return value;
-      if (i + 1 >= argc) usage_error("option " + arg + " needs a value");
-      return argv[++i];
-    };
+  uav_relay_planner::cli::FlagCursor cursor(argc, argv, [](const std::string& flag) { usage_error("option " + flag + " needs a value"); });
+  while (cursor.next()) {
+    const std::string arg = cursor.flag();
+    const bool has_inline = cursor.has_inline();
+    auto take = [&] { return cursor.value(); };
     if (arg == "-h" || arg == "--help") {
       std::cout << usage();
       std::exit(0);
@@ -167,7 +156,7 @@ Args parse_args(int argc, char** argv) {
     } else if (arg == "--save-iterates" && !has_inline) {
       a.save_iterates = true;
     } else {
-      usage_error("unknown argument '" + std::string(argv[i]) + "'");
+      usage_error("unknown argument '" + cursor.raw() + "'");
     }
   }
   if (a.config.empty()) usage_error("--config FILE.yaml is required");
