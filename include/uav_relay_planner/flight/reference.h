@@ -76,8 +76,12 @@ class FlightReference {
   // The segment holding t and the local parameter u in [0, 1].
   int locate(double t_s, double* u) const;
 
-  // The vertical profile of the climb at time t in [0, climb_s_]: height, vertical speed, accel.
-  void climb_at(double t_s, double* z, double* vz, double* az) const;
+  // The vertical profile of the climb at time t (clamped to [0, climb_s_]).
+  struct Vertical {
+    double z_m, vz_mps, az_mps2;
+  };
+  Vertical climb_at(double t_s) const;
+  bool climbing(double t_s) const { return climb_s_ > 0.0 && t_s < climb_s_; }
 
   std::vector<Vec2> control_;
   double slot_s_ = 1.0;

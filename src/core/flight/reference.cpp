@@ -52,7 +52,7 @@ FlightReference::FlightReference(const Scenario& s, const Plan& plan)
   }
 }
 
-void FlightReference::climb_at(double t_s, double* z, double* vz, double* az) const {
+FlightReference::Vertical FlightReference::climb_at(double t_s) const {
   const double a = climb_accel_mps2_, v = climb_speed_mps_, ramp = v / a;
   const double sign = altitude_m_ >= climb_from_m_ ? 1.0 : -1.0;
   const double t = std::clamp(t_s, 0.0, climb_s_);
@@ -65,9 +65,7 @@ void FlightReference::climb_at(double t_s, double* z, double* vz, double* az) co
     const double left = climb_s_ - t;
     h = std::abs(altitude_m_ - climb_from_m_) - 0.5 * a * left * left, speed = a * left, accel = -a;
   }
-  *z = climb_from_m_ + sign * h;
-  *vz = sign * speed;
-  *az = t_s < 0.0 || t_s > climb_s_ ? 0.0 : sign * accel;
+  return Vertical{climb_from_m_ + sign * h, sign * speed, t_s < 0.0 || t_s > climb_s_ ? 0.0 : sign * accel};
 }
 
 int FlightReference::locate(double t_s, double* u) const {
@@ -80,11 +78,7 @@ int FlightReference::locate(double t_s, double* u) const {
 
 Vec3 FlightReference::position(double t_s) const {
   if (control_.size() < 3) return Vec3::Zero();
-  if (climb_s_ > 0.0 && t_s < climb_s_) {
-    double z = 0.0, vz = 0.0, az = 0.0;
-    climb_at(t_s, &z, &vz, &az);
-    return lift(control_[0] + 0.5 * (control_[1] - control_[0]), z);  // above the first knot
-  }
+  if (climbing(t_s)) return lift(0.5 * (control_[0] + control_[1]), climb_at(t_s).z_m);  // above the first knot
   t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
@@ -95,11 +89,7 @@ Vec3 FlightReference::position(double t_s) const {
 
 Vec3 FlightReference::velocity(double t_s) const {
   if (control_.size() < 3) return Vec3::Zero();
-  if (climb_s_ > 0.0 && t_s < climb_s_) {
-    double z = 0.0, vz = 0.0, az = 0.0;
-    climb_at(t_s, &z, &vz, &az);
-    return Vec3(0.0, 0.0, vz);
-  }
+  if (climbing(t_s)) return Vec3(0.0, 0.0, climb_at(t_s).vz_mps);
   t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
@@ -110,11 +100,7 @@ Vec3 FlightReference::velocity(double t_s) const {
 
 Vec3 FlightReference::accel(double t_s) const {
   if (control_.size() < 3 || t_s < 0.0 || t_s > duration_s()) return Vec3::Zero();
-  if (climb_s_ > 0.0 && t_s < climb_s_) {
-    double z = 0.0, vz = 0.0, az = 0.0;
-    climb_at(t_s, &z, &vz, &az);
-    return Vec3(0.0, 0.0, az);
-  }
+  if (climbing(t_s)) return Vec3(0.0, 0.0, climb_at(t_s).az_mps2);
   t_s -= climb_s_;
   double u = 0.0;
   const int j = locate(t_s, &u);
