@@ -33,6 +33,9 @@ float64 max_tracking_error_m       # worst since the mission start [m]
 # Realized: the plan's powers sent from the actual positions, each slot's rates averaged over its
 # window of the flight clock, and both causality chains on those rates (the relay forwards at
 # most what it actually holds), since the mission start [bits/Hz]:
+float64 realized_rate_relay            # the current slot's powers at the actual position now [bits/s/Hz]
+float64 realized_rate_bob
+float64 realized_rate_eve              # the strongest eve's (nominal positions)
 float64 realized_secrecy_bits_per_hz
 float64 planned_secrecy_bits_per_hz    # the plan's own over the same (partly) flown windows
 float64 realized_ratio                 # realized / planned (1 while planned is 0)

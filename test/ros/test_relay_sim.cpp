@@ -303,6 +303,11 @@ TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
     EXPECT_NEAR(s.tracking_error_m, off, 1e-6) << "t = " << s.t_s;
     EXPECT_LE(s.tracking_error_m, 0.5) << "t = " << s.t_s << ": still air, on the reference from the start";
     EXPECT_LE(std::hypot(s.velocity_mps.x, s.velocity_mps.y), 15.0 + 1e-9);
+    // On the reference, the rates from the actual position are the slot's powers at the curve.
+    const double d2_bob = std::pow(s.position.x - res.plan.bob.x, 2) + std::pow(s.position.y - res.plan.bob.y, 2) +
+                          std::pow(s.position.z - res.plan.bob.z, 2);
+    EXPECT_NEAR(s.realized_rate_bob, std::log2(1.0 + s.relay_power_w * std::pow(10.0, res.plan.ref_snr_db / 10.0) / d2_bob),
+                1e-9) << "t = " << s.t_s;
   }
   const urp::RelayState& last = got.back();
   EXPECT_GE(last.realized_ratio, 0.995) << "realized " << last.realized_secrecy_bits_per_hz << " of planned "

@@ -24,6 +24,7 @@
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/RelayState.h"
 #include "uav_relay_planner/flight/vehicle_sim.h"
+#include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/ros/conversions.h"
 
 namespace uav_relay_planner {
@@ -108,6 +109,15 @@ class VehicleFlight {
     s.rate_bob = at(plan_->rate_bob);
     s.rate_eve = at(plan_->rate_eve);
     s.secrecy_rate_bps_hz = s.rate_bob - s.rate_eve;
+    // The same powers from where the vehicle actually is.
+    const double g0 = scenario_.ref_snr();
+    auto rate_at = [&](const Vec3& node, double power_w) {
+      return link_rate(power_w, g0, (v.position_m - node).squaredNorm());
+    };
+    s.realized_rate_relay = rate_at(scenario_.alice, s.source_power_w);
+    s.realized_rate_bob = rate_at(scenario_.bob, s.relay_power_w);
+    s.realized_rate_eve = 0.0;
+    for (const Vec3& eve : scenario_.eves) s.realized_rate_eve = std::max(s.realized_rate_eve, rate_at(eve, s.relay_power_w));
     s.position = to_point(v.position_m);
     s.reference_position = to_point(reference_.position(t_s_));
     s.velocity_mps.x = v.velocity_mps.x();
