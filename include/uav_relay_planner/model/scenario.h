@@ -50,6 +50,9 @@ struct Scenario {
   std::optional<FlightArea> flight_area;  // rectangle the UAV must stay in; empty = anywhere
   std::optional<double> max_accel_mps2;  // bound on |q[n+1] - 2 q[n] + q[n-1]| / slot_s^2 over the
                                          // flown path [m/s^2]; empty = none (families/accel.cpp)
+  std::optional<double> max_energy_j;    // battery budget for the propulsion energy of the flown path
+                                         // [J]; empty = none (families/energy.cpp)
+  std::optional<double> energy_reserve_j;  // part of max_energy_j kept unused [J]; empty = 0
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
   std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
   VehicleProfile vehicle;                // start / end velocity, yaw and climb limits, setpoint rate
@@ -75,6 +78,8 @@ struct Scenario {
   // The velocity the UAV has at a fixed start [m/s]: the carried one of a mission under way, else
   // the profile's (at rest by default).
   Vec2 start_velocity_mps() const { return initial_state ? initial_state->velocity_mps : vehicle.start_velocity_mps; }
+  // The energy the flown path may use: max_energy_j - energy_reserve_j [J]; +inf without a budget.
+  double usable_energy_j() const;
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };
 

@@ -23,6 +23,9 @@ enum class TermKind {
   kJointRate,   // a * log2(1 + b * v2 / (c + (v0 - d)^2 + (v1 - e)^2))  rate in position and power
   kDiskRate,    // a * log2(1 + b * v2 / (c + S(|(v0 - d, v1 - e)|)))  the same to the nearest point of
                 // a disk of radius r: S = smoothed max(0, rho - r)^2 (disk_gap_sq)
+  kInvSq,       // a / v0^2                              (v0 > 0; convex for a > 0: the energy slack)
+  kDistCube,    // a * |(v0 - b, v1 - c)|^3              a move from a fixed point, cubed (convex, C2)
+  kDiffCube,    // a * |(v0 - v1, v2 - v3)|^3            a move between two points, cubed (convex, C2)
 };
 
 // S(rho) = max(0, rho - r)^2 made C2 in the band r < rho < r + w: with t = rho - r,
@@ -47,6 +50,9 @@ Term sq_dist(int vx, int vy, double a, double px, double py);
 Term sq_diff(int x0, int x1, int y0, int y1, double a);
 Term joint_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py);
 Term disk_rate(int vx, int vy, int vp, double a, double b, double c, double px, double py, double r, double w);
+Term inv_sq(int v, double a);
+Term dist_cube(int vx, int vy, double a, double px, double py);
+Term diff_cube(int x0, int x1, int y0, int y1, double a);
 
 // lower <= sum(terms) <= upper; constants belong in the bounds.
 struct Row {

@@ -16,13 +16,14 @@ const ConstraintFamily& causality_eve_family();
 const ConstraintFamily& no_fly_family();
 const ConstraintFamily& flight_area_family();
 const ConstraintFamily& accel_family();
+const ConstraintFamily& energy_family();
 
 const std::vector<const ConstraintFamily*>& families() {
   static const std::vector<const ConstraintFamily*> list = {
       &mobility_family(),      &start_family(),          &end_family(),
       &source_budget_family(), &relay_budget_family(),   &nonnegativity_family(),
       &causality_bob_family(), &causality_eve_family(), &no_fly_family(),
-      &flight_area_family(),   &accel_family(),
+      &flight_area_family(),   &accel_family(),          &energy_family(),
   };
   return list;
 }

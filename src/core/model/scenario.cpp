@@ -59,6 +59,11 @@ bool Scenario::has_eve_uncertainty() const {
 }
 
 double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
+
+double Scenario::usable_energy_j() const {
+  if (!max_energy_j) return std::numeric_limits<double>::infinity();
+  return *max_energy_j - energy_reserve_j.value_or(0.0);
+}
 namespace {
 // Mission budget left per second of the horizon after `spent_j` in the slots flown.
 // A flown part that used the budget up (to the evaluator's tolerance) leaves a floor, which keeps

@@ -4,14 +4,18 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/search/plan_search.h"
 #include "uav_relay_planner/starts/initial_path.h"
 #include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/starts/least_energy.h"
 
 namespace uav_relay_planner {
 namespace {
@@ -81,6 +85,35 @@ std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const Pl
   return results;
 }
 
+// Under a battery budget (max_energy_j): no stage can bring a start's energy down to the budget
+// (the trajectory step's energy rows hold a start above it infeasible), so starts above it are left
+// out, and the least-energy start (starts/least_energy.h) is added when the first start was one of
+// them. Its place in the list is the first start's. No budget: the starts are returned as they are.
+std::vector<Plan> within_energy_budget(const Scenario& scenario, std::vector<Plan> starts, std::string& why_none) {
+  if (!scenario.max_energy_j) return starts;
+  const int energy = family_index("energy");
+  auto within = [&](const Plan& plan) { return evaluate(scenario, plan).violations[energy] <= 0.0; };
+  const bool first_over = !starts.empty() && !within(starts.front());
+  std::vector<Plan> kept;
+  if (first_over) {
+    // Only where the position families hold: mobility, endpoints, zones, area, accel, energy.
+    if (std::optional<Plan> least = least_energy_plan(scenario)) {
+      const Evaluation e = evaluate(scenario, *least);
+      bool clear = true;
+      for (const char* family : {"mobility", "start", "end", "no_fly", "flight_area", "accel", "energy"})
+        clear = clear && e.violations.at(family) <= 0.0;
+      if (clear) kept.push_back(std::move(*least));
+    }
+  }
+  for (Plan& plan : starts)
+    if (within(plan)) kept.push_back(std::move(plan));
+  if (kept.empty() && !starts.empty())
+    why_none = "max_energy_j: no starting plan flies within the usable " + format_number(scenario.usable_energy_j()) +
+               " J (the least-energy start breaks a limit or the budget; no plan uses less than " +
+               format_number(least_mission_energy(scenario).energy_j) + " J)";
+  return kept;
+}
+
 }  // namespace
 
 SolveResult improve_plan(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
@@ -96,10 +129,12 @@ SolveResult plan_from_starts(const Scenario& scenario, const PlannerOptions& opt
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
   const StopCondition stop = [&clock] { return clock.should_stop(); };
-  const std::vector<Plan> starts = scenario.has_airspace_limits()
-                                       ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start,
-                                                                   nullptr, stop)
-                                       : multi_start_plans(scenario, wanted);
+  const std::vector<Plan> starts = within_energy_budget(
+      scenario,
+      scenario.has_airspace_limits()
+          ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start, nullptr, stop)
+          : multi_start_plans(scenario, wanted),
+      no_start);
   if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
   if (starts.size() == 1) return improve_plan(scenario, clock.remaining(options), improve, starts.front(), progress);
   const std::vector<SolveResult> results =

@@ -16,17 +16,34 @@ const double kInvLn2 = 1.0 / std::log(2.0);
 // Index of the lower-triangle pair (i >= j) of a local Hessian.
 int pair_index(int i, int j) { return i * (i + 1) / 2 + j; }
 
+// a |d|^3 for d = (dx, dy): gradient 3 a |d| d, Hessian 3 a (|d| I + d d^T / |d|), which tends to
+// 0 at d = 0 (so the term is C2 there too). Returns the value; g[2] and h[3] = (xx, xy, yy).
+double norm_cube(double a, double dx, double dy, double* g, double* h) {
+  const double r = std::sqrt(dx * dx + dy * dy);
+  if (g) { g[0] = 3 * a * r * dx; g[1] = 3 * a * r * dy; }
+  if (h) {
+    const double k = r > 0.0 ? 3 * a / r : 0.0;
+    h[0] = 3 * a * r + k * dx * dx;
+    h[1] = k * dx * dy;
+    h[2] = 3 * a * r + k * dy * dy;
+  }
+  return a * r * r * r;
+}
+
 }  // namespace
 
 int Term::arity() const {
   switch (kind) {
     case TermKind::kLinear:
     case TermKind::kSlackRate:
-    case TermKind::kPowerRate: return 1;
-    case TermKind::kSqDist: return 2;
+    case TermKind::kPowerRate:
+    case TermKind::kInvSq: return 1;
+    case TermKind::kSqDist:
+    case TermKind::kDistCube: return 2;
     case TermKind::kJointRate:
     case TermKind::kDiskRate: return 3;
-    case TermKind::kSqDiff: return 4;
+    case TermKind::kSqDiff:
+    case TermKind::kDiffCube: return 4;
   }
   return 0;
 }
@@ -110,6 +127,31 @@ double Term::eval(const double* x, double* grad, double* hess) const {
       }
       return s * std::log(u / den);
     }
+    case TermKind::kInvSq: {
+      const double v = x[0];
+      if (grad) grad[0] = -2 * a / (v * v * v);
+      if (hess) hess[0] = 6 * a / (v * v * v * v);
+      return a / (v * v);
+    }
+    case TermKind::kDistCube: {
+      double g[2], h[3];
+      const double value = norm_cube(a, x[0] - b, x[1] - c, grad ? g : nullptr, hess ? h : nullptr);
+      if (grad) { grad[0] = g[0]; grad[1] = g[1]; }
+      if (hess) { hess[0] = h[0]; hess[1] = hess[2] = h[1]; hess[3] = h[2]; }
+      return value;
+    }
+    case TermKind::kDiffCube: {
+      // d = (x0 - x1, x2 - x3): variable i enters axis i / 2 with sign +1 (even i) or -1 (odd i).
+      double g[2], h[3];
+      const double value = norm_cube(a, x[0] - x[1], x[2] - x[3], grad ? g : nullptr, hess ? h : nullptr);
+      if (grad) { grad[0] = g[0]; grad[1] = -g[0]; grad[2] = g[1]; grad[3] = -g[1]; }
+      if (hess) {
+        const double hd[2][2] = {{h[0], h[1]}, {h[1], h[2]}};
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) hess[i * 4 + j] = ((i % 2) == (j % 2) ? 1.0 : -1.0) * hd[i / 2][j / 2];
+      }
+      return value;
+    }
   }
   return 0.0;
 }
@@ -156,6 +198,14 @@ Term joint_rate(int vx, int vy, int vp, double a, double b, double c, double px,
   Term t; t.kind = TermKind::kJointRate; t.var = {vx, vy, vp, -1};
   t.a = a; t.b = b; t.c = c; t.d = px; t.e = py;
   return t;
+}
+
+Term inv_sq(int v, double a) { Term t; t.kind = TermKind::kInvSq; t.var[0] = v; t.a = a; return t; }
+Term dist_cube(int vx, int vy, double a, double px, double py) {
+  Term t; t.kind = TermKind::kDistCube; t.var = {vx, vy, -1, -1}; t.a = a; t.b = px; t.c = py; return t;
+}
+Term diff_cube(int x0, int x1, int y0, int y1, double a) {
+  Term t; t.kind = TermKind::kDiffCube; t.var = {x0, x1, y0, y1}; t.a = a; return t;
 }
 
 int Problem::add_variables(const std::string& name, int count, double lower, double upper, double start) {
