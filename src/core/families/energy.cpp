@@ -13,6 +13,7 @@
 // the budget stays feasible and the SCP stays monotone.
 #include "uav_relay_planner/families/family.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -32,6 +33,15 @@ using families_detail::positive_part;
 double induced_slack(double speed_mps, double v0_mps) {
   const double x = speed_mps * speed_mps / (2.0 * v0_mps * v0_mps);
   return 1.0 / std::sqrt(std::sqrt(1.0 + x * x) + x);
+}
+
+// The most energy any plan the mobility rows allow can use, with a 1 % margin over the grid's
+// maximum: M slot_s max_{0 <= V <= Vmax} P(V). A budget above it makes the rows redundant.
+double most_energy_j(const Scenario& s) {
+  constexpr int kSteps = 2000;
+  double most = 0.0;
+  for (int i = 0; i <= kSteps; ++i) most = std::max(most, s.vehicle.propulsion.power_w(s.max_speed_mps * i / kSteps));
+  return 1.01 * most * s.moves() * s.slot_s;
 }
 
 class Energy final : public ConstraintFamily {
@@ -55,6 +65,8 @@ class Energy final : public ConstraintFamily {
   void add_rows(const RowContext& c) const override {
     const Scenario& sc = c.scenario;
     if (!c.positions || !sc.max_energy_j || sc.vehicle.propulsion.kind != PropulsionKind::kRotaryWing) return;
+    // A budget no plan can exceed: no rows, so the plan is the unconstrained one, bit for bit.
+    if (sc.usable_energy_j() >= most_energy_j(sc)) return;
     const RotaryWingParams& rw = sc.vehicle.propulsion.rotary_wing;
     const double dt = sc.slot_s, usable = sc.usable_energy_j();
     const double p0 = rw.blade_profile_power_w(), pi = rw.induced_power_w();
