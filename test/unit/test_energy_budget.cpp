@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/derivative_check.h"
 #include "uav_relay_planner/campaign/metamorphic.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/io/scenario_io.h"
@@ -43,52 +44,7 @@ double energy_of(const urp::Scenario& s, const urp::Plan& p) {
   return e;
 }
 
-// Gradient, Jacobian and Lagrangian Hessian of `problem` against central differences at x.
-void check_derivatives(const urp::nlp::Problem& problem, const std::vector<double>& x, double h = 1e-6) {
-  const urp::nlp::CompiledProblem c(problem);
-  const int n = problem.num_variables(), m = problem.num_rows();
-  std::vector<double> grad(n), jac(c.jacobian_nonzeros()), gp(m), gm(m);
-  c.objective_gradient(x.data(), grad.data());
-  c.jacobian(x.data(), jac.data());
-  std::vector<double> dense_jac(static_cast<size_t>(m) * n, 0.0);
-  for (int k = 0; k < c.jacobian_nonzeros(); ++k) dense_jac[size_t(c.jacobian_rows()[k]) * n + c.jacobian_cols()[k]] += jac[k];
-  std::vector<double> lambda(m);
-  for (int r = 0; r < m; ++r) lambda[r] = 0.3 + 0.1 * (r % 7);
-  const double sigma = 0.7;
-  auto lagrangian_gradient = [&](const std::vector<double>& at) {
-    std::vector<double> lg(n), jv(c.jacobian_nonzeros());
-    c.objective_gradient(at.data(), lg.data());
-    for (double& v : lg) v *= sigma;
-    c.jacobian(at.data(), jv.data());
-    for (int k = 0; k < c.jacobian_nonzeros(); ++k) lg[c.jacobian_cols()[k]] += lambda[c.jacobian_rows()[k]] * jv[k];
-    return lg;
-  };
-  std::vector<double> hess(c.hessian_nonzeros());
-  c.hessian(x.data(), sigma, lambda.data(), hess.data());
-  std::vector<double> dense_hess(static_cast<size_t>(n) * n, 0.0);
-  for (int k = 0; k < c.hessian_nonzeros(); ++k) {
-    dense_hess[size_t(c.hessian_rows()[k]) * n + c.hessian_cols()[k]] += hess[k];
-    if (c.hessian_rows()[k] != c.hessian_cols()[k]) dense_hess[size_t(c.hessian_cols()[k]) * n + c.hessian_rows()[k]] += hess[k];
-  }
-  for (int i = 0; i < n; ++i) {
-    std::vector<double> xp = x, xm = x;
-    xp[i] += h;
-    xm[i] -= h;
-    const double fd = (c.objective(xp.data()) - c.objective(xm.data())) / (2 * h);
-    ASSERT_NEAR(grad[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << "objective gradient, variable " << i;
-    c.constraints(xp.data(), gp.data());
-    c.constraints(xm.data(), gm.data());
-    for (int r = 0; r < m; ++r) {
-      const double fdj = (gp[r] - gm[r]) / (2 * h);
-      ASSERT_NEAR(dense_jac[size_t(r) * n + i], fdj, 1e-5 * std::max(1.0, std::abs(fdj))) << "Jacobian row " << r << " variable " << i;
-    }
-    const std::vector<double> lp = lagrangian_gradient(xp), lm = lagrangian_gradient(xm);
-    for (int j = 0; j < n; ++j) {
-      const double fdh = (lp[j] - lm[j]) / (2 * h);
-      ASSERT_NEAR(dense_hess[size_t(j) * n + i], fdh, 1e-4 * std::max(1.0, std::abs(fdh))) << "Hessian (" << j << ", " << i << ")";
-    }
-  }
-}
+using uav_relay_planner_test::check_derivatives;
 
 // The first row of the named constraint block.
 int block_row(const urp::nlp::Problem& p, const std::string& name) {

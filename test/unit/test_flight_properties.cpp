@@ -46,8 +46,12 @@ TEST(FlightProperties, TheReferenceKeepsThePlansLimitsOnSeededScenarios) {
     EXPECT_LE(rep.worst_speed_mps, s.max_speed_mps * (1.0 + 2e-6)) << where;
     EXPECT_LE(rep.worst_yaw_rate_radps, s.vehicle.max_yaw_rate_radps + 1e-9) << where;
     EXPECT_LE(rep.max_deviation_m, a * (1.0 + 2e-6) * s.slot_s * s.slot_s / 8.0 + 1e-9) << where;
-    if (s.start) EXPECT_EQ(rep.start_speed_mps, 0.0) << where << ": a fixed start is left at rest";
-    if (s.end) EXPECT_LE(samples.back().velocity_mps.norm(), 1e-9) << where << ": a fixed end is reached at rest";
+    if (s.start) {
+      EXPECT_EQ(rep.start_speed_mps, 0.0) << where << ": a fixed start is left at rest";
+    }
+    if (s.end) {
+      EXPECT_LE(samples.back().velocity_mps.norm(), 1e-9) << where << ": a fixed end is reached at rest";
+    }
     for (const auto& x : samples) {
       ASSERT_LE(x.velocity_mps.norm(), s.max_speed_mps * (1.0 + 2e-6)) << where << " at " << x.t_s;
       ASSERT_LE(x.accel_mps2.norm(), a * (1.0 + 2e-6)) << where << " at " << x.t_s;
