@@ -20,6 +20,7 @@
 
 #include "cli_args.h"
 #include "uav_relay_planner/flight/vehicle_sim.h"
+#include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/model/format.h"
@@ -129,60 +130,41 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
-std::string num(double v) { return std::isfinite(v) ? urp::format_number(v, 17) : std::string("null"); }
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string flight_json(const Args& a, const urp::Scenario& s, const urp::FlightOptions& o, const urp::FlightResult& r) {
   const double dt = s.slot_s;
   std::string j = "{\n";
   auto field = [&](const std::string& key, const std::string& value, bool last = false) {
     j += "  \"" + key + "\": " + value + (last ? "\n" : ",\n");
   };
-  field("config", json_string(a.config));
-  field("plan", json_string((fs::path(a.plan) / "plan.csv").string()));
+  field("config", urp::json_string(a.config));
+  field("plan", urp::json_string((fs::path(a.plan) / "plan.csv").string()));
   field("slots", std::to_string(s.slots()));
-  field("slot_s", num(dt));
-  field("planned_secrecy_bits_per_hz", num(r.planned_secrecy_bits_per_hz));
-  field("realized_secrecy_bits_per_hz", num(r.realized_secrecy_bits_per_hz));
-  field("realized_ratio", num(r.realized_ratio));
-  field("realized_received_bits_per_hz", num(r.realized.received_total * dt));
-  field("realized_delivered_bits_per_hz", num(r.realized.delivered_total * dt));
-  field("realized_bob_shortfall_bits_per_hz", num(r.realized.shortfall_total * dt));
-  field("max_tracking_error_m", num(r.max_tracking_error_m));
-  field("mean_tracking_error_m", num(r.mean_tracking_error_m));
-  field("worst_commanded_accel_mps2", num(r.worst_commanded_accel_mps2));
-  field("worst_demanded_accel_mps2", num(r.worst_demanded_accel_mps2));
-  field("saturated_fraction", num(r.saturated_fraction));
-  field("accel_limit_mps2", num(r.accel_limit_mps2));
-  field("energy_used_j", num(r.energy_used_j));
-  field("planned_energy_j", num(r.planned_energy_j));
-  field("max_speed_mps", num(s.max_speed_mps));
-  field("wind_mps", "[" + num(o.wind.mean_mps.x()) + ", " + num(o.wind.mean_mps.y()) + "]");
-  field("gust_mps", num(o.wind.gust_mps));
-  field("gust_tau_s", num(o.wind.gust_tau_s));
-  field("noise_m", num(o.wind.position_noise_m));
+  field("slot_s", urp::json_number(dt));
+  field("planned_secrecy_bits_per_hz", urp::json_number(r.planned_secrecy_bits_per_hz));
+  field("realized_secrecy_bits_per_hz", urp::json_number(r.realized_secrecy_bits_per_hz));
+  field("realized_ratio", urp::json_number(r.realized_ratio));
+  field("realized_received_bits_per_hz", urp::json_number(r.realized.received_total * dt));
+  field("realized_delivered_bits_per_hz", urp::json_number(r.realized.delivered_total * dt));
+  field("realized_bob_shortfall_bits_per_hz", urp::json_number(r.realized.shortfall_total * dt));
+  field("max_tracking_error_m", urp::json_number(r.max_tracking_error_m));
+  field("mean_tracking_error_m", urp::json_number(r.mean_tracking_error_m));
+  field("worst_commanded_accel_mps2", urp::json_number(r.worst_commanded_accel_mps2));
+  field("worst_demanded_accel_mps2", urp::json_number(r.worst_demanded_accel_mps2));
+  field("saturated_fraction", urp::json_number(r.saturated_fraction));
+  field("accel_limit_mps2", urp::json_number(r.accel_limit_mps2));
+  field("energy_used_j", urp::json_number(r.energy_used_j));
+  field("planned_energy_j", urp::json_number(r.planned_energy_j));
+  field("max_speed_mps", urp::json_number(s.max_speed_mps));
+  field("wind_mps", "[" + urp::json_number(o.wind.mean_mps.x()) + ", " + urp::json_number(o.wind.mean_mps.y()) + "]");
+  field("gust_mps", urp::json_number(o.wind.gust_mps));
+  field("gust_tau_s", urp::json_number(o.wind.gust_tau_s));
+  field("noise_m", urp::json_number(o.wind.position_noise_m));
   field("seed", std::to_string(o.wind.seed));
-  field("bandwidth_radps", num(o.tracking.bandwidth_radps));
-  field("damping", num(o.tracking.damping));
-  field("drag_per_s", num(o.tracking.drag_per_s));
-  field("step_s", num(r.step_s));
-  field("duration_s", num(r.samples.empty() ? 0.0 : r.samples.back().t_s));
+  field("bandwidth_radps", urp::json_number(o.tracking.bandwidth_radps));
+  field("damping", urp::json_number(o.tracking.damping));
+  field("drag_per_s", urp::json_number(o.tracking.drag_per_s));
+  field("step_s", urp::json_number(r.step_s));
+  field("duration_s", urp::json_number(r.samples.empty() ? 0.0 : r.samples.back().t_s));
   field("samples", std::to_string(r.samples.size()), true);
   return j + "}\n";
 }

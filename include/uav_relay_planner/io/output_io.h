@@ -17,6 +17,11 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// JSON values as the output files write them: a number at full precision (%.17g), null when not
+// finite; a string quoted with ", \ and control characters escaped.
+std::string json_number(double v);
+std::string json_string(const std::string& s);
+
 // plan.csv: one row per slot,
 //   n,t_s,x_m,y_m,z_m,source_power_w,relay_power_w,rate_relay,rate_bob,rate_eve,propulsion_power_w
 // n counts from 1 (the paper's slot index); t_s is the slot's midpoint (n - 0.5) * slot_s;

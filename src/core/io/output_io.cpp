@@ -22,16 +22,10 @@
 #include "uav_relay_planner/model/format.h"
 
 namespace uav_relay_planner {
-namespace {
 
-namespace fs = std::filesystem;
+std::string json_number(double v) { return std::isfinite(v) ? format_number(v, 17) : "null"; }
 
-// Full precision; non-finite values as nan/inf/-inf (CSV) or null (JSON).
-std::string csv_num(double v) { return format_number(v, 17); }
-
-std::string json_num(double v) { return std::isfinite(v) ? csv_num(v) : "null"; }
-
-std::string json_str(const std::string& s) {
+std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
@@ -52,6 +46,13 @@ std::string json_str(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Full precision; non-finite values as nan/inf/-inf (CSV) or null (JSON).
+std::string csv_num(double v) { return format_number(v, 17); }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -128,49 +129,49 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   auto add = [&](const std::string& k, const std::string& val) { kv.emplace_back(k, val); };
   auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
 
-  add("mode", json_str(mode_name));
-  add("status", json_str(to_string(result.status)));
-  add("message", json_str(result.message));
+  add("mode", json_string(mode_name));
+  add("status", json_string(to_string(result.status)));
+  add("message", json_string(result.message));
   add("success", boolean(result.success()));
   add("feasible", boolean(e.feasible));
-  add("avg_secrecy_rate_bps_hz", json_num(e.avg_secrecy_rate_bps_hz));
-  add("secrecy_rate_bits_per_hz", json_num(e.secrecy_rate_bits_per_hz));
-  add("secrecy_bits", scenario.bandwidth_hz ? json_num(e.secrecy_bits) : "null");
-  add("bandwidth_hz", scenario.bandwidth_hz ? json_num(*scenario.bandwidth_hz) : "null");
+  add("avg_secrecy_rate_bps_hz", json_number(e.avg_secrecy_rate_bps_hz));
+  add("secrecy_rate_bits_per_hz", json_number(e.secrecy_rate_bits_per_hz));
+  add("secrecy_bits", scenario.bandwidth_hz ? json_number(e.secrecy_bits) : "null");
+  add("bandwidth_hz", scenario.bandwidth_hz ? json_number(*scenario.bandwidth_hz) : "null");
   // Propulsion (model/propulsion.h) over the flown path; null where undefined (propulsion_note).
   const PropulsionModel& propulsion = scenario.vehicle.propulsion;
-  add("propulsion", json_str(propulsion_name(propulsion.kind)));
-  add("propulsion_energy_j", json_num(e.propulsion_energy_j));
-  add("mean_propulsion_power_w", json_num(e.mean_propulsion_power_w));
-  add("peak_propulsion_power_w", json_num(e.peak_propulsion_power_w));
-  add("hover_power_w", json_num(propulsion.hover_power_w()));
-  add("secrecy_bits_per_hz_per_joule", json_num(e.secrecy_bits_per_hz_per_joule));
+  add("propulsion", json_string(propulsion_name(propulsion.kind)));
+  add("propulsion_energy_j", json_number(e.propulsion_energy_j));
+  add("mean_propulsion_power_w", json_number(e.mean_propulsion_power_w));
+  add("peak_propulsion_power_w", json_number(e.peak_propulsion_power_w));
+  add("hover_power_w", json_number(propulsion.hover_power_w()));
+  add("secrecy_bits_per_hz_per_joule", json_number(e.secrecy_bits_per_hz_per_joule));
   add("secrecy_bits_per_joule",
-      scenario.bandwidth_hz ? json_num(e.secrecy_bits_per_hz_per_joule * *scenario.bandwidth_hz) : "null");
-  add("propulsion_note", json_str(e.propulsion_note));
+      scenario.bandwidth_hz ? json_number(e.secrecy_bits_per_hz_per_joule * *scenario.bandwidth_hz) : "null");
+  add("propulsion_note", json_string(e.propulsion_note));
   if (scenario.has_eve_uncertainty()) {  // each eve's rate at its disk's worst case, per slot
-    add("avg_guaranteed_secrecy_rate_bps_hz", json_num(e.avg_guaranteed_secrecy_rate_bps_hz));
-    add("guaranteed_secrecy_rate_bits_per_hz", json_num(e.guaranteed_secrecy_rate_bits_per_hz));
+    add("avg_guaranteed_secrecy_rate_bps_hz", json_number(e.avg_guaranteed_secrecy_rate_bps_hz));
+    add("guaranteed_secrecy_rate_bits_per_hz", json_number(e.guaranteed_secrecy_rate_bits_per_hz));
     std::string radii = "[";
-    for (size_t k = 0; k < scenario.eves.size(); ++k) radii += (k ? ", " : "") + json_num(scenario.eve_radius_m(k));
+    for (size_t k = 0; k < scenario.eves.size(); ++k) radii += (k ? ", " : "") + json_number(scenario.eve_radius_m(k));
     add("eve_uncertainty_m", radii + "]");
   }
-  add("max_violation", json_num(e.max_violation));
+  add("max_violation", json_number(e.max_violation));
   // The family with the largest violation; "none" when nothing is violated at all.
-  add("worst_constraint", json_str(v.max() > 0.0 ? v.worst() : "none"));
+  add("worst_constraint", json_string(v.max() > 0.0 ? v.worst() : "none"));
   // One entry per constraint family (families/registry.h), then each family's physical measure.
   std::ostringstream viol;
   const auto& list = families();
-  for (size_t i = 0; i < list.size(); ++i) viol << (i ? ", \"" : "{\"") << list[i]->name() << "\": " << json_num(v[i]);
+  for (size_t i = 0; i < list.size(); ++i) viol << (i ? ", \"" : "{\"") << list[i]->name() << "\": " << json_number(v[i]);
   viol << "}";
   add("violations", viol.str());
   for (size_t i = 0; i < list.size(); ++i)
-    if (list[i]->measure_name()) add(list[i]->measure_name(), json_num(i < e.measures.size() ? e.measures[i] : 0.0));
+    if (list[i]->measure_name()) add(list[i]->measure_name(), json_number(i < e.measures.size() ? e.measures[i] : 0.0));
   add("no_fly_zones", std::to_string(scenario.no_fly_zones.size()));
-  add("feasibility_tolerance", json_num(kFeasibilityTolerance));
+  add("feasibility_tolerance", json_number(kFeasibilityTolerance));
   add("iterations", std::to_string(result.iterations));
   add("ipopt_iterations", std::to_string(result.ipopt_iterations));
-  add("solve_time_s", json_num(result.solve_time_s));
+  add("solve_time_s", json_number(result.solve_time_s));
   add("history_rows", std::to_string(result.history.size()));
   if (result.history.empty()) {
     add("initial_avg_secrecy_rate_bps_hz", "null");
@@ -178,13 +179,13 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
     add("initial_feasible", "null");
   } else {
     const IterateRecord& first = result.history.front();
-    add("initial_avg_secrecy_rate_bps_hz", json_num(first.avg_secrecy_rate_bps_hz));
-    add("initial_secrecy_rate_bits_per_hz", json_num(first.secrecy_rate_bits_per_hz));
+    add("initial_avg_secrecy_rate_bps_hz", json_number(first.avg_secrecy_rate_bps_hz));
+    add("initial_secrecy_rate_bits_per_hz", json_number(first.secrecy_rate_bits_per_hz));
     add("initial_feasible", boolean(first.feasible));
   }
   add("N", std::to_string(scenario.slots()));
-  add("slot_s", json_num(scenario.slot_s));
-  add("horizon_s", json_num(scenario.horizon_s));
+  add("slot_s", json_number(scenario.slot_s));
+  add("horizon_s", json_number(scenario.horizon_s));
   add("eves", std::to_string(scenario.eves.size()));
   add("free_start", boolean(!scenario.start.has_value()));
   add("free_end", boolean(!scenario.end.has_value()));
@@ -192,22 +193,22 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
     const FlightReference reference(scenario, result.plan);
     const ReferenceReport r = report_reference(scenario, result.plan, reference, sample_reference(scenario, reference),
                                                e.avg_secrecy_rate_bps_hz);
-    add("reference_duration_s", json_num(r.duration_s));
+    add("reference_duration_s", json_number(r.duration_s));
     add("reference_samples", std::to_string(r.samples));
-    add("setpoint_rate_hz", json_num(scenario.vehicle.setpoint_rate_hz));
-    add("reference_worst_speed_mps", json_num(r.worst_speed_mps));
-    add("reference_worst_accel_mps2", json_num(r.worst_accel_mps2));
-    add("reference_worst_yaw_rate_radps", json_num(r.worst_yaw_rate_radps));
-    add("reference_start_speed_mps", json_num(r.start_speed_mps));
-    add("reference_max_deviation_m", json_num(r.max_deviation_m));
-    add("reference_avg_secrecy_rate_bps_hz", json_num(r.avg_secrecy_rate_bps_hz));
-    add("reference_secrecy_ratio", json_num(r.secrecy_ratio));
+    add("setpoint_rate_hz", json_number(scenario.vehicle.setpoint_rate_hz));
+    add("reference_worst_speed_mps", json_number(r.worst_speed_mps));
+    add("reference_worst_accel_mps2", json_number(r.worst_accel_mps2));
+    add("reference_worst_yaw_rate_radps", json_number(r.worst_yaw_rate_radps));
+    add("reference_start_speed_mps", json_number(r.start_speed_mps));
+    add("reference_max_deviation_m", json_number(r.max_deviation_m));
+    add("reference_avg_secrecy_rate_bps_hz", json_number(r.avg_secrecy_rate_bps_hz));
+    add("reference_secrecy_ratio", json_number(r.secrecy_ratio));
   }
   kv.insert(kv.end(), extra.begin(), extra.end());
 
   std::string out = "{\n";
   for (std::size_t i = 0; i < kv.size(); ++i) {
-    out += "  " + json_str(kv[i].first) + ": " + kv[i].second + (i + 1 < kv.size() ? ",\n" : "\n");
+    out += "  " + json_string(kv[i].first) + ": " + kv[i].second + (i + 1 < kv.size() ? ",\n" : "\n");
   }
   return out + "}\n";
 }
