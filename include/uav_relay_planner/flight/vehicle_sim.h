@@ -107,6 +107,10 @@ class VehicleSim {
   std::mt19937 noise_rng_;
 };
 
+// The vehicle profile's propulsion power at the vehicle's airspeed |velocity - wind| [W]: the
+// model is level flight in still air, so a headwind costs more than the ground speed says.
+double propulsion_power_w(const Scenario& scenario, const VehicleState& state);
+
 // What the relay's links realize when the plan's powers are sent from the actual positions.
 struct RealizedInformation {
   // Per slot n, each link's rate averaged over slot n's window [bits/s/Hz].

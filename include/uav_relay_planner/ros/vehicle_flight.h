@@ -78,12 +78,7 @@ class VehicleFlight {
     plan_ = plan;
   }
 
-  // The propulsion power at the vehicle's airspeed (the model is for level flight in still air:
-  // a headwind costs more than the ground speed says).
-  double power_now_w() const {
-    const VehicleState& v = sim_->state();
-    return scenario_.vehicle.propulsion.power_w((v.velocity_mps.head<2>() - v.wind_mps).norm());
-  }
+  double power_now_w() const { return propulsion_power_w(scenario_, sim_->state()); }
 
   void fill(RelayState& s) {
     const VehicleState& v = sim_->state();

@@ -264,6 +264,10 @@ RealizedInformation RealizedLinks::result() const {
 // fly
 // ---------------------------------------------------------------------------------------------
 
+double propulsion_power_w(const Scenario& scenario, const VehicleState& state) {
+  return scenario.vehicle.propulsion.power_w((state.velocity_mps.head<2>() - state.wind_mps).norm());
+}
+
 FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions& options) {
   validate(options.tracking);
   validate(options.wind);
@@ -298,18 +302,14 @@ FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions
   };
   result.samples.reserve(steps + 1);
   record(sim.state());
-  // Propulsion power at the airspeed (the model is level flight in still air; a headwind costs more).
-  auto power_w = [&](const VehicleState& s) {
-    return scenario.vehicle.propulsion.power_w((s.velocity_mps.head<2>() - s.wind_mps).norm());
-  };
-  double power0_w = power_w(sim.state());
+  double power0_w = propulsion_power_w(scenario, sim.state());
   int saturated = 0;
   for (int i = 0; i < steps; ++i) {
     const double t0 = i * h;
     const Vec3 p0 = sim.state().position_m;
     const VehicleState& s = sim.step(h, t0);
     links.add(t0, p0, (i + 1) * h, s.position_m);
-    const double power1_w = power_w(s);
+    const double power1_w = propulsion_power_w(scenario, s);
     result.energy_used_j += 0.5 * (power0_w + power1_w) * h;  // trapezoid
     power0_w = power1_w;
     record(s);

@@ -99,12 +99,13 @@ std::optional<Plan> polyline_plan(const Scenario& scenario, const std::vector<Ve
 
 std::vector<Plan> multi_start_plans(const Scenario& scenario, int count) {
   std::vector<Plan> plans{initial_plan(scenario)};
-  // A resumed horizon: the straight line ignores the velocity carried in; the braking start flies it.
-  // A fresh start at rest (the vehicle profile) under an acceleration limit: the line, ramped.
-  if (scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
-    if (std::optional<Plan> braking = braking_start_plan(scenario)) plans[0] = std::move(*braking);
-  if (!scenario.initial_state && scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0)
-    if (std::optional<Plan> ramped = ramped_line_plan(scenario)) plans[0] = std::move(*ramped);
+  // The constant-speed line breaks an acceleration limit at its first move: a resumed horizon
+  // carries a velocity in (the braking start flies it), a fresh one leaves the start at the vehicle
+  // profile's velocity, at rest by default (the line, ramped).
+  if (scenario.max_accel_mps2 && evaluate(scenario, plans[0]).violations.at("accel") > 0.0) {
+    std::optional<Plan> start = scenario.initial_state ? braking_start_plan(scenario) : ramped_line_plan(scenario);
+    if (start) plans[0] = std::move(*start);
+  }
   const Vec2 alice(scenario.alice.x(), scenario.alice.y()), bob(scenario.bob.x(), scenario.bob.y());
   // A start that breaks the acceleration limit (a polyline's corners) is left out: no stage
   // repairs it. The straight line (constant velocity) and a hover always respect it.
