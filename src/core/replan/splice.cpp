@@ -28,13 +28,19 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
   const Evaluation ev = evaluate(mission, plan);  // checks the shape
   if (kept < 1 || kept > plan.slots() - 2)
     throw InputError("kept: must be in [1, N - 2] (got " + std::to_string(kept) + " of N = " + std::to_string(plan.slots()) + ")");
+  // A mission that is itself a resumed segment (resume.h) carries its own start state on.
   InitialState st;
-  st.elapsed_s = kept * mission.slot_s;
+  if (mission.initial_state) {
+    st = *mission.initial_state;
+    st.flown_velocity_mps.reset();
+  }
+  st.elapsed_s += kept * mission.slot_s;
   const Vec2 last = plan.position(kept - 1);
   const std::optional<Vec2> before = kept >= 2 ? std::optional<Vec2>(plan.position(kept - 2)) : mission.start;
   if (before) st.velocity_mps = (last - *before) / mission.slot_s;
   double delivered = 0.0;
-  st.eve_information_bits_per_hz.assign(mission.eves.size(), 0.0);
+  const double received_before = st.relay_received_bits_per_hz;
+  st.eve_information_bits_per_hz.resize(mission.eves.size(), 0.0);
   for (int n = 0; n < kept; ++n) {
     st.relay_received_bits_per_hz += ev.rate_relay[n];
     delivered += ev.rate_bob[n];
@@ -43,7 +49,8 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
     st.source_energy_j += plan.source_power_w[n] * mission.slot_s;
     st.relay_energy_j += plan.relay_power_w[n] * mission.slot_s;
   }
-  st.relay_buffer_bits_per_hz = std::max(0.0, st.relay_received_bits_per_hz - delivered);
+  const double received_kept = st.relay_received_bits_per_hz - received_before;
+  st.relay_buffer_bits_per_hz = std::max(0.0, st.relay_buffer_bits_per_hz + received_kept - delivered);
   return st;
 }
 

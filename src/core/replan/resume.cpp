@@ -1,0 +1,150 @@
+// A mission segment from the vehicle's actual state (resume.h).
+#include "uav_relay_planner/replan/resume.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/replan/splice.h"
+
+namespace uav_relay_planner {
+
+namespace {
+constexpr int kPlannedSamplesPerSlot = 20;  // trapezoid steps per slot along the reference
+}  // namespace
+
+InformationSoFar information_so_far(const RealizedInformation& realized) {
+  InformationSoFar so_far;
+  so_far.received = realized.received_total;
+  so_far.delivered = realized.delivered_total;
+  for (const std::vector<double>& learnt : realized.learnt_eve) {
+    double sum = 0.0;
+    for (double x : learnt) sum += x;
+    so_far.eve.push_back(sum);
+  }
+  return so_far;
+}
+
+InformationSoFar planned_information_at(const Scenario& mission, const Plan& plan, const FlightReference& reference,
+                                        double t_s) {
+  // A vehicle exactly on the reference, integrated as RealizedLinks integrates a real one, so a
+  // vehicle on its reference differs from it by nothing but the integration.
+  RealizedLinks links(mission, plan, reference);
+  const double h = mission.slot_s / kPlannedSamplesPerSlot;
+  for (double t = 0.0; t < t_s - 1e-12; t += h) {
+    const double t1 = std::min(t + h, t_s);
+    links.add(t, reference.position(t), t1, reference.position(t1));
+  }
+  return information_so_far(links.result());
+}
+
+int slots_over_at(const Scenario& mission, const FlightReference& reference, double splice_s, const std::string& field) {
+  if (!std::isfinite(splice_s)) throw InputError(field + ": must be a finite number of seconds (got " + format_number(splice_s) + ")");
+  const int slots = mission.slots();
+  const double first_s = reference.slot_window_start_s(0);
+  const double kept = std::ceil((splice_s - first_s) / mission.slot_s - 1e-9);
+  if (kept < 1.0 || kept > slots - 3) {
+    throw InputError(field + ": a segment must start after at least one slot and leave at least two, i.e. lie in [" +
+                     format_number(first_s) + ", " + format_number(reference.slot_window_start_s(slots - 3)) +
+                     "] s on the flight clock for N = " + std::to_string(slots) + " slots of " +
+                     format_number(mission.slot_s) + " s (got " + format_number(splice_s) + ")");
+  }
+  return static_cast<int>(kept);
+}
+
+double segment_start_s(const FlightReference& reference, int kept) { return reference.slot_window_start_s(kept); }
+
+InitialState carried_state(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix) {
+  InitialState st = state_after(mission, plan, kept);
+  st.elapsed_s += mission.slot_s;  // the fix's move: slot kept's window, nothing sent
+  st.velocity_mps = fix.velocity_mps;
+  st.flown_velocity_mps.reset();
+  if (fix.realized && fix.planned) {
+    const InformationSoFar& r = *fix.realized;
+    const InformationSoFar& p = *fix.planned;
+    if (r.eve.size() != mission.eves.size() || p.eve.size() != mission.eves.size())
+      throw InputError("fix: realized and planned information need one entry per eve (" +
+                       std::to_string(mission.eves.size()) + ")");
+    const double received = std::max(0.0, st.relay_received_bits_per_hz + (r.received - p.received));
+    const double delivered_shift = r.delivered - p.delivered;
+    st.relay_buffer_bits_per_hz =
+        std::clamp(st.relay_buffer_bits_per_hz + (r.received - p.received) - delivered_shift, 0.0, received);
+    st.relay_received_bits_per_hz = received;
+    for (size_t k = 0; k < mission.eves.size(); ++k)
+      st.eve_information_bits_per_hz[k] =
+          std::clamp(st.eve_information_bits_per_hz[k] + (r.eve[k] - p.eve[k]), 0.0, received);
+  }
+  return st;
+}
+
+VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightReference& reference, int kept,
+                       double t_now_s, const Vec2& position_now_m, const InformationSoFar& realized_now) {
+  const double at_s = segment_start_s(reference, kept);
+  VehicleFix fix;
+  fix.position_m = position_now_m + (reference.position(at_s) - reference.position(t_now_s)).head<2>();
+  fix.velocity_mps = reference.velocity(at_s).head<2>();
+  if (fix.velocity_mps.norm() > mission.max_speed_mps) fix.velocity_mps *= mission.max_speed_mps / fix.velocity_mps.norm();
+  fix.realized = realized_now;
+  fix.planned = planned_information_at(mission, plan, reference, t_now_s);
+  return fix;
+}
+
+Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix) {
+  if (!fix.position_m.allFinite() || !fix.velocity_mps.allFinite())
+    throw InputError("fix: the vehicle's position and velocity must be finite");
+  Scenario segment = mission;
+  segment.initial_state = carried_state(mission, plan, kept, fix);
+  segment.horizon_s = (mission.slots() - kept - 1) * mission.slot_s;
+  segment.start = fix.start_m(mission.slot_s);
+  segment.vehicle.start_altitude_m.reset();  // at altitude: the climb, if any, is over
+  try {
+    validate(segment);
+  } catch (const InputError& e) {
+    throw InputError(std::string("the vehicle's state at the splice: ") + e.what());
+  }
+  return segment;
+}
+
+namespace {
+
+// Ranked by the guaranteed rate, as replan() ranks.
+bool better(const SolveResult& a, const SolveResult& b) {
+  return a.success() && (!b.success() || a.evaluation.guaranteed_secrecy_rate_bits_per_hz >
+                                             b.evaluation.guaranteed_secrecy_rate_bits_per_hz);
+}
+
+}  // namespace
+
+ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, int kept, const VehicleFix& fix,
+                                 const PlannerOptions& options, PlanMode mode, const ProgressCallback& progress) {
+  validate(mission);
+  if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
+    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
+  const auto began = std::chrono::steady_clock::now();
+  ResumeResult out;
+  out.segment = segment_scenario(mission, old_plan, kept, fix);
+  out.kept_slots = kept + 1;
+  const Plan old_rest = slice(old_plan, kept + 1, out.segment.slots());
+
+  out.plan = plan_relay_from(out.segment, options, mode, old_rest, progress);
+  out.chosen = "warm";
+  PlannerOptions fresh_options = options;
+  const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
+  if (mode != PlanMode::kBest && out.plan.status != SolveStatus::kCancelled && time_left) {
+    if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
+    SolveResult fresh = plan_relay(out.segment, fresh_options, mode, progress);
+    if (better(fresh, out.plan) || !out.plan.success()) {
+      out.plan = std::move(fresh);
+      out.chosen = "fresh";
+    }
+  }
+  out.plan.message = "segment from the vehicle at slot " + std::to_string(kept + 2) + " (" + out.chosen +
+                     "): " + out.plan.message;
+  out.plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return out;
+}
+
+}  // namespace uav_relay_planner
