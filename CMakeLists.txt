@@ -183,7 +183,7 @@ if(CATKIN_ENABLE_TESTING)
   # Their XML lands in test_results/ as well, and scripts/test counts it. Every <test> has a
   # time-limit, so nothing hangs.
   find_package(rostest REQUIRED)
-  foreach(_t planner_service planner_action relay_sim service_torture replan setpoints)
+  foreach(_t planner_service planner_action relay_sim service_torture replan setpoints closed_loop)
     add_rostest_gtest(${_t}_test test/ros/${_t}.test test/ros/test_${_t}.cpp)
     target_link_libraries(${_t}_test uav_relay_planner_ros GTest::gtest)
     target_compile_definitions(${_t}_test PRIVATE

@@ -18,6 +18,18 @@ std_msgs/Header header             # frame_id: the world frame (REP-103 ENU: x e
 time planned_at                    # when the solve began
 float64 valid_from_s               # mission time from which this plan is to be flown [s]: a replan
                                    # of a running mission (same stamp) takes over from there; 0 = all of it
+time continues                     # a segment (a closed-loop replan from the vehicle's actual state,
+                                   # replan/resume.h): the stamp of the plan it takes over from, at
+                                   # this plan's own stamp; zero = none
+# Where the horizon starts in a mission under way (model/initial_state.h): a segment, or a plan
+# from ENDPOINT_CURRENT under an acceleration limit. false = from rest with empty buffers.
+bool has_initial_state
+float64 initial_elapsed_s          # mission time flown before this plan's stamp [s]
+float64 initial_relay_received     # information so far, in the core's unit (sums of per-slot
+float64 initial_relay_buffer       # rates, bits/s/Hz; times slot_s for bits/Hz): received by the
+float64[] initial_eve_information  # relay, held by it for Bob, and heard by each eve
+float64 initial_source_energy_j    # transmit energy spent so far [J]
+float64 initial_relay_energy_j
 string mode                        # the mode that planned it (PlanRequest's MODE_*); modes: best | ao | trajectory | power | static | ferry | joint
 
 # The scenario.

@@ -40,6 +40,12 @@ float64 realized_secrecy_bits_per_hz
 float64 planned_secrecy_bits_per_hz    # the plan's own over the same (partly) flown windows
 float64 realized_ratio                 # realized / planned (1 while planned is 0)
 float64 bob_shortfall_bits_per_hz      # Bob's realized rate the relay's buffer could not fill
+# The same chains since the running plan's stamp, in the core's unit (sums of per-slot rates;
+# times slot_s for bits/Hz), for a replan from the vehicle's actual state (planner ~replan
+# from_vehicle, the closed loop): received by the relay, forwarded to Bob, heard by each eve.
+float64 plan_realized_received
+float64 plan_realized_delivered
+float64[] plan_realized_eve_information
 # Propulsion (vehicle mode): the vehicle profile's power model (model/propulsion.h) at the
 # vehicle's airspeed |velocity - wind|, integrated over the flight so far.
 float64 propulsion_power_w         # now [W]

@@ -263,6 +263,17 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
     m.flight_area_max = to_point(s.flight_area->max_m.x(), s.flight_area->max_m.y(), 0.0);
   }
 
+  m.has_initial_state = s.initial_state.has_value();
+  if (s.initial_state) {
+    const InitialState& st = *s.initial_state;
+    m.initial_elapsed_s = st.elapsed_s;
+    m.initial_relay_received = st.relay_received_bits_per_hz;
+    m.initial_relay_buffer = st.relay_buffer_bits_per_hz;
+    m.initial_eve_information = st.eve_information_bits_per_hz;
+    m.initial_source_energy_j = st.source_energy_j;
+    m.initial_relay_energy_j = st.relay_energy_j;
+  }
+
   const VehicleProfile& v = s.vehicle;
   // The velocity it really starts with (a plan from ENDPOINT_CURRENT: the UAV's, in initial_state),
   // so the message alone rebuilds the plan's accel rows and reference.
@@ -423,6 +434,23 @@ Scenario scenario_from_msg(const RelayPlan& m) {
   } catch (const InputError& e) {
     const std::string what = e.what();  // "vehicle.<field>: ...": the message has no vehicle block
     throw InputError("plan." + (what.rfind("vehicle.", 0) == 0 ? what.substr(8) : what));
+  }
+  s.initial_state.reset();
+  if (m.has_initial_state) {
+    InitialState st;
+    st.elapsed_s = m.initial_elapsed_s;
+    st.velocity_mps = v.start_velocity_mps;
+    st.relay_received_bits_per_hz = m.initial_relay_received;
+    st.relay_buffer_bits_per_hz = m.initial_relay_buffer;
+    st.eve_information_bits_per_hz = m.initial_eve_information;
+    st.source_energy_j = m.initial_source_energy_j;
+    st.relay_energy_j = m.initial_relay_energy_j;
+    s.initial_state = st;
+    try {
+      validate_initial_state(s);
+    } catch (const InputError& e) {
+      throw InputError(std::string("plan.") + e.what());  // "plan.initial_state.<field>: ..."
+    }
   }
   return s;
 }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "uav_relay_planner/model/format.h"
+#include "uav_relay_planner/replan/resume.h"
 #include "uav_relay_planner/replan/splice.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/replay.h"
@@ -37,6 +38,18 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
     }
   }
   pnh.param<std::string>("odom_topic", s.odom_topic, s.odom_topic);
+  pnh.param("closed_loop_tracking_error_m", s.closed_loop_error_m, s.closed_loop_error_m);
+  pnh.param("closed_loop_shortfall_bits_per_hz", s.closed_loop_shortfall_bits_per_hz, s.closed_loop_shortfall_bits_per_hz);
+  pnh.param("closed_loop_holdoff_s", s.closed_loop_holdoff_s, s.closed_loop_holdoff_s);
+  pnh.param("closed_loop_lead_time_s", s.closed_loop_lead_time_s, s.closed_loop_lead_time_s);
+  require("closed_loop_lead_time_s", s.closed_loop_lead_time_s,
+          std::isfinite(s.closed_loop_lead_time_s) && s.closed_loop_lead_time_s >= 0.0, ">= 0");
+  require("closed_loop_tracking_error_m", s.closed_loop_error_m,
+          std::isfinite(s.closed_loop_error_m) && s.closed_loop_error_m >= 0.0, ">= 0 (0 = off)");
+  require("closed_loop_shortfall_bits_per_hz", s.closed_loop_shortfall_bits_per_hz,
+          std::isfinite(s.closed_loop_shortfall_bits_per_hz) && s.closed_loop_shortfall_bits_per_hz >= 0.0, ">= 0 (0 = off)");
+  require("closed_loop_holdoff_s", s.closed_loop_holdoff_s,
+          std::isfinite(s.closed_loop_holdoff_s) && s.closed_loop_holdoff_s >= 0.0, ">= 0");
   return s;
 }
 
@@ -111,8 +124,40 @@ void Replanner::set_running(const RelayPlan& plan) {
 }
 
 void Replanner::on_state(const RelayState& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  state_ = msg;
+  std::string reason;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    state_ = msg;
+    reason = closed_loop_reason(msg);
+  }
+  if (reason.empty()) return;
+  try {
+    ROS_INFO_STREAM("closed loop: " << reason << ": replanning from the vehicle");
+    replan_from_vehicle(msg, "closed loop");
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("closed loop: internal error: " << e.what());
+  }
+}
+
+std::string Replanner::closed_loop_reason(const RelayState& st) {
+  // mutex_ is held. Only the vehicle of the running plan, while it flies it.
+  if (!running_ || st.mode != "vehicle" || st.plan_stamp != running_->header.stamp || st.finished) return "";
+  if (st.plan_stamp != loop_plan_stamp_) {  // a new plan: its own shortfall base and holdoff
+    loop_plan_stamp_ = st.plan_stamp;
+    loop_shortfall_base_ = st.bob_shortfall_bits_per_hz;
+    loop_holdoff_until_s_ = st.t_s + settings_.closed_loop_holdoff_s;
+  }
+  if (st.t_s < loop_holdoff_until_s_) return "";
+  std::string why;
+  const double shortfall = st.bob_shortfall_bits_per_hz - loop_shortfall_base_;
+  if (settings_.closed_loop_error_m > 0.0 && st.tracking_error_m > settings_.closed_loop_error_m)
+    why = "tracking error " + format_number(st.tracking_error_m, 4) + " m > ~closed_loop_tracking_error_m " +
+          format_number(settings_.closed_loop_error_m);
+  else if (settings_.closed_loop_shortfall_bits_per_hz > 0.0 && shortfall > settings_.closed_loop_shortfall_bits_per_hz)
+    why = "Bob's shortfall grew " + format_number(shortfall, 4) + " bits/Hz > ~closed_loop_shortfall_bits_per_hz " +
+          format_number(settings_.closed_loop_shortfall_bits_per_hz);
+  if (!why.empty()) loop_holdoff_until_s_ = st.t_s + settings_.closed_loop_holdoff_s;  // once per holdoff
+  return why;
 }
 
 void Replanner::on_odom(const nav_msgs::Odometry& msg) {
@@ -167,6 +212,18 @@ std::optional<Vec2> Replanner::current_velocity_mps(double max_speed_mps) const 
 
 bool Replanner::on_replan(Replan::Request& req, Replan::Response& res) {
   try {
+    if (req.from_vehicle) {
+      if (!req.eves.empty() || !req.eve_uncertainty_radius_m.empty())
+        throw InputError("replan.eves: must be empty with from_vehicle (a segment keeps the running plan's eves)");
+      std::optional<RelayState> state;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        state = state_;
+      }
+      if (!state) throw InputError("replan.from_vehicle: no relay_state heard yet (relay_sim's ~state, remapped to ~relay_state)");
+      res = replan_from_vehicle(*state, "service");
+      return true;
+    }
     std::optional<EveSet> eves;
     if (!req.eves.empty() || !req.eve_uncertainty_radius_m.empty())
       eves = eves_from_msg(req.eves, req.eve_uncertainty_radius_m, "replan");
@@ -266,6 +323,79 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
     res.success = false;
     res.message = e.what();
     ROS_WARN_STREAM("replan (" << via << "): rejected: " << res.message);
+  }
+  return res;
+}
+
+Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char* via) {
+  std::lock_guard<std::mutex> one_at_a_time(replan_mutex_);
+  Replan::Response res;
+  std::optional<RelayPlan> running;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running = running_;
+  }
+  try {
+    if (!running) throw InputError("no running mission: plan one first (~plan_relay)");
+    if (st.mode != "vehicle")
+      throw InputError("relay_state.mode: a replan from the vehicle needs the vehicle's state (relay_sim ~mode vehicle; got '" +
+                       st.mode + "')");
+    if (st.plan_stamp != running->header.stamp)
+      throw InputError("relay_state.plan_stamp: the vehicle flies another plan than the running one (a segment waiting "
+                       "for its start, or a new mission); try again when it flies the running plan");
+    const NodeDefaults defaults = defaults_();
+    const Scenario mission = scenario_from_msg(*running);
+    const Plan old = plan_from_msg(*running);
+    const FlightReference reference(mission, old);
+    const PlanMode mode = parse_plan_mode(settings_.mode.empty() ? running->mode : settings_.mode);
+    const double scale = st.time_scale > 0.0 ? st.time_scale : settings_.time_scale;
+    auto flight_time_now = [&] { return st.t_s + (ros::Time::now() - st.header.stamp).toSec() * scale; };
+    const double now_s = flight_time_now();
+    const int kept = slots_over_at(mission, reference, now_s + settings_.closed_loop_lead_time_s,
+                                   "splice (flight time " + format_number(now_s, 6) + " s + ~closed_loop_lead_time_s)");
+    InformationSoFar realized;
+    realized.received = st.plan_realized_received;
+    realized.delivered = st.plan_realized_delivered;
+    realized.eve = st.plan_realized_eve_information;
+    if (realized.eve.size() != mission.eves.size())
+      throw InputError("relay_state.plan_realized_eve_information: must have one entry per eve of the running plan (" +
+                       std::to_string(mission.eves.size()) + ", got " + std::to_string(realized.eve.size()) + ")");
+    const VehicleFix fix = predict_fix(mission, old, reference, kept, st.t_s, Vec2(st.position.x, st.position.y),
+                                       Vec2(st.velocity_mps.x, st.velocity_mps.y), realized);
+    std::unique_lock<std::timed_mutex> turn(solver_);
+    const ResumeResult r = resume_from_vehicle(mission, old, kept, fix, defaults.options, mode);
+    turn.unlock();
+    const double start_s = segment_start_s(reference, kept);
+    const Evaluation old_eval = evaluate(mission, old);
+    res.old_plan_avg_secrecy_rate_bps_hz = old_eval.avg_secrecy_rate_bps_hz;
+    res.old_plan_avg_guaranteed_secrecy_rate_bps_hz = old_eval.avg_guaranteed_secrecy_rate_bps_hz;
+    res.old_plan_feasible = old_eval.feasible;
+    res.resumed_at_slot = r.kept_slots + 1;
+    res.splice_time_s = start_s;
+    res.plan = to_plan_msg(r.segment, r.plan, mode, running->header.frame_id,
+                           running->header.stamp + ros::Duration(start_s / scale));
+    res.plan.continues = running->header.stamp;
+    res.message = to_string(r.plan.status) + ": " + r.plan.message;
+    const double done_s = flight_time_now();
+    if (!r.plan.success()) {
+      res.success = false;
+    } else if (done_s > start_s) {
+      res.success = false;
+      res.message = "the replan from the vehicle ended at flight time " + format_number(done_s, 6) +
+                    " s, after the segment's start at " + format_number(start_s, 6) + " s; raise ~closed_loop_lead_time_s (" +
+                    format_number(settings_.closed_loop_lead_time_s) + ")";
+    } else {
+      res.success = true;
+      publish_(res.plan);
+    }
+    ROS_INFO("replan from the vehicle (%s): off its reference by %.1f m, segment from slot %d at flight time %.2f s "
+             "(now %.2f s), %.6f bps/Hz over the segment (%s), %s",
+             via, st.tracking_error_m, res.resumed_at_slot, start_s, now_s, r.plan.evaluation.avg_secrecy_rate_bps_hz,
+             r.chosen.c_str(), res.success ? "published" : res.message.c_str());
+  } catch (const InputError& e) {
+    res.success = false;
+    res.message = e.what();
+    ROS_WARN_STREAM("replan from the vehicle (" << via << "): rejected: " << res.message);
   }
   return res;
 }

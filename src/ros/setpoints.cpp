@@ -9,7 +9,12 @@ namespace ros_bridge {
 
 void SetpointSource::offer(Sampled plan) {
   if (!plan) return;
-  const bool replan = running_ && plan->plan.valid_from_s > 0.0 && plan->plan.header.stamp == running_->plan.header.stamp;
+  // A replan (same stamp, valid from its splice) or a segment continuing the running plan (at
+  // its own stamp, replan/resume.h) waits for its time; any other plan runs at once.
+  const RelayPlan& p = plan->plan;
+  const bool replan =
+      running_ && ((p.valid_from_s > 0.0 && p.header.stamp == running_->plan.header.stamp) ||
+                   (!p.continues.isZero() && p.continues == running_->plan.header.stamp));
   if (replan) {
     pending_ = std::move(plan);  // a newer replan replaces a pending one
   } else {

@@ -107,8 +107,8 @@ TEST(Resume, AVehicleThrownOffItsPlanGetsASegmentFromWhereItIs) {
   EXPECT_LE(seg_ref.worst_accel_mps2(), *s.max_accel_mps2 * (1.0 + 1e-6));
 }
 
-// The persistence predictor: with no tracking error the fix is the reference itself and the
-// information is the plan's; a steady offset carries to the splice unchanged.
+// The predictor: with no tracking error the fix is the reference itself and the information is
+// the plan's; a steady offset carries to the splice unchanged, a growing one grows on.
 TEST(Resume, ThePredictedFixKeepsTheTrackingOffset) {
   PlannerOptions options;
   const Scenario s = quadrotor(options);
@@ -118,10 +118,15 @@ TEST(Resume, ThePredictedFixKeepsTheTrackingOffset) {
   const int kept = slots_over_at(s, ref, 50.0);
   const InformationSoFar planned_now = planned_information_at(s, old.plan, ref, 47.0);
   const Vec2 offset(3.0, -4.0);
-  const VehicleFix fix = predict_fix(s, old.plan, ref, kept, 47.0, ref.position(47.0).head<2>() + offset, planned_now);
+  const VehicleFix fix = predict_fix(s, old.plan, ref, kept, 47.0, ref.position(47.0).head<2>() + offset,
+                                     ref.velocity(47.0).head<2>(), planned_now);
   const double at_s = segment_start_s(ref, kept);
   EXPECT_LT((fix.position_m - ref.position(at_s).head<2>() - offset).norm(), 1e-9);
   EXPECT_LT((fix.velocity_mps - ref.velocity(at_s).head<2>()).norm(), 1e-9);
+  const Vec2 lag(-1.0, 0.5);  // falling behind at 1.1 m/s
+  const VehicleFix drifting = predict_fix(s, old.plan, ref, kept, 47.0, ref.position(47.0).head<2>() + offset,
+                                          ref.velocity(47.0).head<2>() + lag, planned_now);
+  EXPECT_LT((drifting.position_m - ref.position(at_s).head<2>() - offset - lag * (at_s - 47.0)).norm(), 1e-9);
   const InitialState carried = carried_state(s, old.plan, kept, fix);
   const InitialState planned = state_after(s, old.plan, kept);
   EXPECT_NEAR(carried.relay_received_bits_per_hz, planned.relay_received_bits_per_hz, 1e-9)
@@ -139,7 +144,7 @@ TEST(Resume, ReplanningASegmentCountsItsCarriedState) {
   const FlightReference ref(s, old.plan);
   const int kept = slots_over_at(s, ref, 30.0);
   const VehicleFix fix = predict_fix(s, old.plan, ref, kept, 30.0, ref.position(30.0).head<2>(),
-                                     planned_information_at(s, old.plan, ref, 30.0));
+                                     ref.velocity(30.0).head<2>(), planned_information_at(s, old.plan, ref, 30.0));
   const ResumeResult r = resume_from_vehicle(s, old.plan, kept, fix, options, PlanMode::kAlternating);
   ASSERT_TRUE(r.plan.success()) << r.plan.message;
   const InitialState& base = *r.segment.initial_state;

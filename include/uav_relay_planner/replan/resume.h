@@ -77,11 +77,14 @@ double segment_start_s(const FlightReference& reference, int kept);
 InitialState carried_state(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix);
 
 // The fix at the segment's start (flight-clock time segment_start_s(reference, kept)) from the
-// vehicle's state now (t_now_s <= that start): the tracking offset persists (p = p_now +
-// reference(start) - reference(now)), the velocity is the reference's there (the tracker follows
-// it; clipped to max_speed_mps), and the realized / planned information are the ones now.
+// vehicle's state now (t_now_s <= that start): the tracking error e = p - p_ref and its rate
+// e' = v - v_ref extrapolated to first order over the lead (p = p_ref(start) + e + e' lead,
+// v = v_ref(start) + e', clipped to max_speed_mps): a vehicle falling behind in a turn keeps
+// falling behind for a while, one pushed aside keeps its offset. Short leads predict best. The
+// realized information is the one now; the planned one is taken at the same instant.
 VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightReference& reference, int kept,
-                       double t_now_s, const Vec2& position_now_m, const InformationSoFar& realized_now);
+                       double t_now_s, const Vec2& position_now_m, const Vec2& velocity_now_mps,
+                       const InformationSoFar& realized_now);
 
 // The segment as a scenario: start = fix.start_m(slot_s), horizon (N - kept - 1) slots, the carried
 // state, no climb; every other field the mission's. Throws InputError when the fix is off the map

@@ -36,6 +36,18 @@ struct ReplanSettings {
   std::string odom_topic;            // ~odom_topic: nav_msgs/Odometry of the UAV; "" = the velocity
                                      // at the splice is the replayed plan's last kept move
   double odom_timeout_s = 1.0;       // ~odom_timeout_s: older odometry is not used [ROS s]
+  // The closed loop (relay_state of the vehicle, replan/resume.h): the rest of the mission planned
+  // from the vehicle's actual state when it drifts off its plan or its relay falls short.
+  double closed_loop_error_m = 25.0;  // ~closed_loop_tracking_error_m: relay_state.tracking_error_m
+                                      // above this replans from the vehicle; 0 = never
+  double closed_loop_shortfall_bits_per_hz = 5.0;  // ~closed_loop_shortfall_bits_per_hz: Bob's
+                                      // shortfall grown by more than this since the running plan
+                                      // began replans from the vehicle; 0 = never
+  double closed_loop_lead_time_s = 3.0;  // ~closed_loop_lead_time_s: mission seconds from the
+                                      // vehicle's state to the segment's start (short: the state
+                                      // there is predicted; the solve must end before it)
+  double closed_loop_holdoff_s = 20.0;  // ~closed_loop_holdoff_s: mission seconds a new plan (or a
+                                      // refused closed-loop replan) runs before the next trigger
 };
 
 // Reads the settings above from `pnh`; throws InputError naming the parameter.
@@ -88,6 +100,10 @@ class Replanner {
   // The odometry velocity if a recent one came (and ~odom_topic is set), clamped to max_speed_mps.
   std::optional<Vec2> measured_velocity_mps(double max_speed_mps) const;
   Replan::Response replan(std::optional<EveSet> eves, const char* via);
+  // A segment from the vehicle's actual state in `state` (resume.h), published when it is in time.
+  Replan::Response replan_from_vehicle(const RelayState& state, const char* via);
+  // The closed loop's trigger on a relay state: why to replan from the vehicle, or "".
+  std::string closed_loop_reason(const RelayState& state);
 
   const ReplanSettings settings_;
   Defaults defaults_;
@@ -99,6 +115,11 @@ class Replanner {
   std::optional<RelayState> state_;
   std::optional<EveSet> estimate_;
   std::optional<nav_msgs::Odometry> odom_;
+  // The closed loop's memory: the plan the trigger last saw, its shortfall then, and no trigger
+  // before holdoff_until_s of that plan's clock.
+  ros::Time loop_plan_stamp_;
+  double loop_shortfall_base_ = 0.0;
+  double loop_holdoff_until_s_ = 0.0;
   ros::ServiceServer service_;
   ros::Subscriber eves_sub_, state_sub_, odom_sub_;
 };

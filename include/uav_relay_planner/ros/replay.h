@@ -150,7 +150,9 @@ inline double heading_at(const RelayPlan& p, double t) {
 // Replays plans on one mission clock: mission time t = (now - anchor) * time_scale, the anchor
 // being the plan's header.stamp (its mission start). A plan with valid_from_s > 0 waits until its
 // mission time reaches valid_from_s and then replaces the running one (a replan's splice); any
-// other plan replaces it at once. A clock that jumps backwards (e.g. a restarted bag or simulator
+// other plan replaces it at once, except a segment (continues = the running plan's stamp: a
+// closed-loop replan, replan/resume.h), which waits for its own stamp and then takes over with
+// the mission's totals carried on. A clock that jumps backwards (e.g. a restarted bag or simulator
 // under use_sim_time) resets the replay to mission time 0 at the new time, as tf clears its buffer.
 class Replay {
  public:
@@ -160,7 +162,8 @@ class Replay {
   std::string offer(const RelayPlan::ConstPtr& plan, const ros::Time& now) {
     const std::string problem = plan ? replay_problem(*plan) : "no plan";
     if (!problem.empty()) return problem;
-    if (!current_ || plan->valid_from_s <= 0.0 || mission_time(*plan, plan->header.stamp, now) >= plan->valid_from_s) {
+    const bool waits = current_ && (plan->valid_from_s > 0.0 || continues_current(*plan));
+    if (!waits || mission_time(*plan, plan->header.stamp, now) >= plan->valid_from_s) {
       start(plan, now);
     } else {
       pending_ = plan;
@@ -190,11 +193,14 @@ class Replay {
       pending_.reset();
       const double t_prev = last_t_;
       const bool same_mission = next->header.stamp == current_->header.stamp;
+      const bool segment = continues_current(*next);
       start(next, now);
       if (same_mission) {
         anchor_ = current_->header.stamp;
         last_t_ = t_prev;  // keep the totals: the mission goes on
         restore_totals();
+      } else if (segment) {
+        restore_totals();  // the mission goes on, on the segment's clock from its t = 0
       }
       ev.switched = true;
     }
@@ -252,6 +258,9 @@ class Replay {
   const RelayPlan::ConstPtr& pending() const { return pending_; }
 
  private:
+  bool continues_current(const RelayPlan& plan) const {
+    return current_ && !plan.continues.isZero() && plan.continues == current_->header.stamp;
+  }
   double mission_time(const RelayPlan&, const ros::Time& anchor, const ros::Time& now) const {
     return (now - anchor).toSec() * time_scale_;
   }

@@ -8,7 +8,11 @@
 // the realized information is recomputed for the new plan from the whole flown track, so the
 // kept slots count as flown. A plan of another mission (another stamp) is a new flight: the
 // vehicle is put on its reference at t, with that plan's limits and a fresh wind (as the replay
-// restarts), and the track restarts.
+// restarts), and the track restarts. A segment (plan.continues = the running plan's stamp: a
+// closed-loop replan from the vehicle's actual state, replan/resume.h) continues the flight on
+// its own clock: the vehicle flies on from where it is onto the segment's reference, which starts
+// there, and the mission's totals (realized and planned secrecy, shortfall, energy, worst error)
+// carry on; the realized chains of the segment start from its carried state.
 // RelayState's clock (t_s, mission_time, finished) and schedule (slot, powers, rates) are the flight
 // clock's: slot n's schedule in its window [slot_window_start_s(n), + slot_s).
 #pragma once
@@ -56,21 +60,34 @@ class VehicleFlight {
  private:
   void switch_to(const RelayPlan::ConstPtr& plan, double t_s) {
     const bool same_mission = plan_ && plan->header.stamp == plan_->header.stamp;
+    const bool segment = plan_ && !same_mission && !plan->continues.isZero() && plan->continues == plan_->header.stamp;
+    if (segment) {  // the totals so far become the mission's base
+      Totals so_far = totals();
+      base_ = so_far;
+    } else if (!same_mission) {
+      base_ = Totals();
+    }
     scenario_ = scenario_from_msg(*plan);
     plan_core_ = plan_from_msg(*plan);
     reference_ = reference_from_msg(*plan);
     samples_ = sample_reference(scenario_, reference_);
     if (same_mission) {
       sim_->set_reference(reference_, 0.0);  // the vehicle and the wind fly on
+    } else if (segment) {  // the vehicle and the wind fly on, on the segment's clock
+      const VehicleState v = sim_->state();
+      sim_->set_reference(reference_, 0.0);
+      sim_->reset(t_s, v.position_m, v.velocity_mps);
     } else {  // a new flight: the vehicle on the new reference, its own limits and wind
       sim_ = std::make_unique<VehicleSim>(scenario_, reference_, tracking_, wind_);
       sim_->reset_on_reference(t_s);
     }
     if (!same_mission) {
       track_.assign(1, {t_s, sim_->state().position_m});
+      t_s_ = t_s;
+    }
+    if (!same_mission && !segment) {
       max_error_m_ = 0.0;
       energy_j_ = 0.0;
-      t_s_ = t_s;
     }
     links_ = std::make_unique<RealizedLinks>(scenario_, plan_core_, reference_);
     for (std::size_t i = 1; i < track_.size(); ++i)
@@ -129,17 +146,37 @@ class VehicleFlight {
       s.heading_rad = samples_[k].yaw_rad;
     }
     const RealizedInformation r = links_->result();
-    s.realized_secrecy_bits_per_hz = r.secrecy_bits_per_hz;
-    s.bob_shortfall_bits_per_hz = r.shortfall_total * scenario_.slot_s;
+    const Totals mission = totals();
+    s.realized_secrecy_bits_per_hz = mission.realized_secrecy;
+    s.bob_shortfall_bits_per_hz = mission.shortfall;
+    s.planned_secrecy_bits_per_hz = mission.planned_secrecy;
+    s.realized_ratio = mission.planned_secrecy != 0.0 ? mission.realized_secrecy / mission.planned_secrecy : 1.0;
+    s.plan_realized_received = r.received_total;
+    s.plan_realized_delivered = r.delivered_total;
+    s.plan_realized_eve_information.clear();
+    for (const std::vector<double>& learnt : r.learnt_eve) {
+      double sum = 0.0;
+      for (double x : learnt) sum += x;
+      s.plan_realized_eve_information.push_back(sum);
+    }
+  }
+
+  // Since the mission start [bits/Hz]: the segments before the running plan (base_) and its own.
+  struct Totals {
+    double realized_secrecy = 0.0, planned_secrecy = 0.0, shortfall = 0.0;
+  };
+  Totals totals() const {
+    const RealizedInformation r = links_->result();
+    Totals t = base_;
+    t.realized_secrecy += r.secrecy_bits_per_hz;
+    t.shortfall += r.shortfall_total * scenario_.slot_s;
     // The plan's secrecy over the same windows, each counted for the share of it flown.
-    double planned = 0.0;
     const std::size_t rated = std::min(plan_->rate_bob.size(), plan_->rate_eve.size());
     for (std::size_t k = 0; k < rated; ++k) {
       const double share = std::clamp((t_s_ - reference_.slot_window_start_s(static_cast<int>(k))) / scenario_.slot_s, 0.0, 1.0);
-      planned += share * (plan_->rate_bob[k] - plan_->rate_eve[k]) * scenario_.slot_s;
+      t.planned_secrecy += share * (plan_->rate_bob[k] - plan_->rate_eve[k]) * scenario_.slot_s;
     }
-    s.planned_secrecy_bits_per_hz = planned;
-    s.realized_ratio = planned != 0.0 ? s.realized_secrecy_bits_per_hz / planned : 1.0;
+    return t;
   }
 
   const TrackingParams tracking_;
@@ -155,6 +192,7 @@ class VehicleFlight {
   double t_s_ = 0.0;
   double max_error_m_ = 0.0;
   double energy_j_ = 0.0;  // propulsion energy since the mission start [J]
+  Totals base_;            // the mission's totals before the running plan (segments)
 };
 
 }  // namespace ros_bridge

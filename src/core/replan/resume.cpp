@@ -80,11 +80,15 @@ InitialState carried_state(const Scenario& mission, const Plan& plan, int kept, 
 }
 
 VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightReference& reference, int kept,
-                       double t_now_s, const Vec2& position_now_m, const InformationSoFar& realized_now) {
+                       double t_now_s, const Vec2& position_now_m, const Vec2& velocity_now_mps,
+                       const InformationSoFar& realized_now) {
   const double at_s = segment_start_s(reference, kept);
+  const double lead_s = std::max(0.0, at_s - t_now_s);
+  const Vec2 error_m = position_now_m - reference.position(t_now_s).head<2>();
+  const Vec2 error_rate_mps = velocity_now_mps - reference.velocity(t_now_s).head<2>();
   VehicleFix fix;
-  fix.position_m = position_now_m + (reference.position(at_s) - reference.position(t_now_s)).head<2>();
-  fix.velocity_mps = reference.velocity(at_s).head<2>();
+  fix.position_m = reference.position(at_s).head<2>() + error_m + error_rate_mps * lead_s;
+  fix.velocity_mps = reference.velocity(at_s).head<2>() + error_rate_mps;
   if (fix.velocity_mps.norm() > mission.max_speed_mps) fix.velocity_mps *= mission.max_speed_mps / fix.velocity_mps.norm();
   fix.realized = realized_now;
   fix.planned = planned_information_at(mission, plan, reference, t_now_s);
