@@ -19,7 +19,7 @@ time planned_at                    # when the solve began
 float64 valid_from_s               # mission time from which this plan is to be flown [s]: a replan
                                    # of a running mission (same stamp) takes over from there; 0 = all of it
 time continues                     # a segment (a closed-loop replan from the vehicle's actual state,
-                                   # replan/resume.h): the stamp of the plan it takes over from, at
+                                   # flight/resume.h): the stamp of the plan it takes over from, at
                                    # this plan's own stamp; zero = none
 # Where the horizon starts in a mission under way (model/initial_state.h): a segment, or a plan
 # from ENDPOINT_CURRENT under an acceleration limit. false = from rest with empty buffers.

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "uav_relay_planner/model/format.h"
-#include "uav_relay_planner/replan/resume.h"
+#include "uav_relay_planner/flight/resume.h"
 #include "uav_relay_planner/replan/splice.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/replay.h"
@@ -379,6 +379,8 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     const double done_s = flight_time_now();
     if (!r.plan.success()) {
       res.success = false;
+    } else if (!r.worth_switching()) {
+      res.success = false;  // the message says: keeping the old plan promises more
     } else if (done_s > start_s) {
       res.success = false;
       res.message = "the replan from the vehicle ended at flight time " + format_number(done_s, 6) +

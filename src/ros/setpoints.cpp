@@ -10,7 +10,7 @@ namespace ros_bridge {
 void SetpointSource::offer(Sampled plan) {
   if (!plan) return;
   // A replan (same stamp, valid from its splice) or a segment continuing the running plan (at
-  // its own stamp, replan/resume.h) waits for its time; any other plan runs at once.
+  // its own stamp, flight/resume.h) waits for its time; any other plan runs at once.
   const RelayPlan& p = plan->plan;
   const bool replan =
       running_ && ((p.valid_from_s > 0.0 && p.header.stamp == running_->plan.header.stamp) ||

@@ -2,7 +2,7 @@
 // the plan's (flight/vehicle_sim.h).
 //
 //   relay_fly --config SCENARIO.yaml --plan DIR [--wind-mps VX,VY] [--gust-mps G] [--seed S]
-//             [--noise-m SIGMA] [--set key=value ...] [--out DIR]
+//             [--noise-m SIGMA] [--set key=value ...] [--out DIR] [--closed-loop-* ...]
 //
 // Exit codes: 0 = flown, 2 = bad input or usage (one line naming the flag), 3 = unexpected error
 // (e.g. the outputs could not be written).
@@ -14,11 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 #include "cli_args.h"
+#include "uav_relay_planner/flight/closed_loop.h"
 #include "uav_relay_planner/flight/vehicle_sim.h"
 #include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
@@ -35,7 +37,9 @@ namespace {
 
 std::string usage() {
   return "usage: relay_fly --config SCENARIO.yaml --plan DIR [--wind-mps VX,VY] [--gust-mps G] [--seed S]\n"
-         "                 [--noise-m SIGMA] [--set key=value ...] [--out DIR]\n"
+         "                 [--noise-m SIGMA] [--set key=value ...] [--out DIR] [--upset-at-s T --upset-m DX,DY]\n"
+         "                 [--closed-loop-error-m E] [--closed-loop-shortfall B] [--closed-loop-lead-s L]\n"
+         "                 [--closed-loop-holdoff-s H] [--closed-loop-mode MODE]\n"
          "\n"
          "Flies DIR/plan.csv (written by relay_plan --out DIR for the same scenario) with a simulated\n"
          "vehicle that tracks the plan's flight reference in wind, and reports the secrecy its actual\n"
@@ -49,6 +53,17 @@ std::string usage() {
          "  --noise-m SIGMA   std of the noise on the measured position [m], >= 0 (default 0)\n"
          "  --set KEY=VAL     override a scenario key, as relay_plan --set; repeatable\n"
          "  --out DIR         write DIR/flown.csv and DIR/flight.json (DIR is created)\n"
+         "  --upset-at-s T    displace the vehicle at mission time T [s] (a gust front, an avoidance\n"
+         "  --upset-m DX,DY   manoeuvre) by (DX, DY) m, its velocity kept; both or neither\n"
+         "  --closed-loop-error-m E   close the loop (planner_node's rules, flight/closed_loop.h): a\n"
+         "                    vehicle farther than E m from its reference gets the rest of the mission\n"
+         "                    planned from its actual state; > 0 (default: open loop)\n"
+         "  --closed-loop-shortfall B  also when Bob's shortfall since the running plan passes B bits/Hz\n"
+         "                    (> 0; default 0 = not)\n"
+         "  --closed-loop-lead-s L     trigger to the segment's start [s], >= 0 (default 1)\n"
+         "  --closed-loop-holdoff-s H  mission seconds between triggers, >= 0 (default 20)\n"
+         "  --closed-loop-mode MODE    the segments' planner: ao (default), trajectory, power, joint, best;\n"
+         "                    its options are the config's\n"
          "  -h, --help        this help\n"
          "\n"
          "Exit status: 0 flown, 2 bad input, 3 other error.\n";
@@ -75,10 +90,15 @@ struct Args {
   std::string out;
   std::vector<std::string> overrides;
   urp::WindParams wind;
+  double upset_at_s = -1.0;           // --upset-at-s: none by default
+  urp::Vec2 upset_m = urp::Vec2::Zero();
+  bool closed_loop = false;           // any --closed-loop-* flag given with a positive trigger
+  urp::ClosedLoopOptions loop;
 };
 
 Args parse_args(int argc, char** argv) {
   Args a;
+  bool shortfall_set = false;
   uav_relay_planner::cli::FlagCursor cursor(argc, argv, [](const std::string& flag) { flag_error(flag, "needs a value"); });
   while (cursor.next()) {
     const std::string arg = cursor.flag();
@@ -119,6 +139,35 @@ Args parse_args(int argc, char** argv) {
       if (text.empty() || *end != '\0' || errno == ERANGE || v < 0 || v > 4294967295LL)
         flag_error(arg, "must be an integer in [0, 4294967295] (got '" + text + "')");
       a.wind.seed = static_cast<std::uint32_t>(v);
+    } else if (arg == "--upset-at-s") {
+      a.upset_at_s = parse_number(arg, take());
+      if (a.upset_at_s < 0.0) flag_error(arg, "must be >= 0 (got " + urp::format_number(a.upset_at_s) + ")");
+    } else if (arg == "--upset-m") {
+      const std::string text = take();
+      const auto comma = text.find(',');
+      if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+        flag_error(arg, "must be DX,DY: two numbers separated by a comma (got '" + text + "')");
+      a.upset_m = urp::Vec2(parse_number(arg, text.substr(0, comma)), parse_number(arg, text.substr(comma + 1)));
+    } else if (arg == "--closed-loop-error-m" || arg == "--closed-loop-shortfall") {
+      const double v = parse_number(arg, take());
+      if (v <= 0.0) flag_error(arg, "must be > 0 (got " + urp::format_number(v) + ")");
+      (arg == "--closed-loop-error-m" ? a.loop.tracking_error_m : a.loop.shortfall_bits_per_hz) = v;
+      if (arg == "--closed-loop-error-m") a.closed_loop = true;
+      if (arg == "--closed-loop-shortfall") shortfall_set = true;
+    } else if (arg == "--closed-loop-lead-s" || arg == "--closed-loop-holdoff-s") {
+      const double v = parse_number(arg, take());
+      if (v < 0.0) flag_error(arg, "must be >= 0 (got " + urp::format_number(v) + ")");
+      (arg == "--closed-loop-lead-s" ? a.loop.lead_time_s : a.loop.holdoff_s) = v;
+    } else if (arg == "--closed-loop-mode") {
+      const std::string text = take();
+      try {
+        a.loop.mode = urp::parse_plan_mode(text);
+        urp::ClosedLoopOptions check;
+        check.mode = a.loop.mode;
+        urp::validate(check);
+      } catch (const urp::InputError& e) {
+        flag_error(arg, e.what());
+      }
     } else if (arg.rfind("-", 0) == 0) {
       flag_error(arg, "unknown flag (see relay_fly --help)");
     } else {
@@ -127,10 +176,33 @@ Args parse_args(int argc, char** argv) {
   }
   if (a.config.empty()) flag_error("--config", "is required");
   if (a.plan.empty()) flag_error("--plan", "is required");
+  // The loop triggers on what was given: the error, the shortfall, or both.
+  if ((a.upset_at_s >= 0.0) != (a.upset_m != urp::Vec2::Zero()))
+    flag_error(a.upset_at_s >= 0.0 ? "--upset-m" : "--upset-at-s", "an upset needs both --upset-at-s and a non-zero --upset-m");
+  if (!shortfall_set) a.loop.shortfall_bits_per_hz = 0.0;
+  if (shortfall_set && !a.closed_loop) {
+    a.loop.tracking_error_m = 0.0;
+    a.closed_loop = true;
+  }
   return a;
 }
 
-std::string flight_json(const Args& a, const urp::Scenario& s, const urp::FlightOptions& o, const urp::FlightResult& r) {
+std::string events_json(const std::vector<urp::ClosedLoopEvent>& events) {
+  std::string j = "[";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const urp::ClosedLoopEvent& e = events[i];
+    j += std::string(i ? ",\n    " : "\n    ") + "{\"t_s\": " + urp::json_number(e.t_s) +
+         ", \"reason\": " + urp::json_string(e.reason) + ", \"published\": " + (e.published ? "true" : "false") +
+         ", \"segment_start_s\": " + urp::json_number(e.segment_start_s) + ", \"first_slot\": " +
+         std::to_string(e.first_slot) + ", \"segment_secrecy_bits_per_hz\": " +
+         urp::json_number(e.segment_secrecy_bits_per_hz) + ", \"keep_secrecy_bits_per_hz\": " +
+         urp::json_number(e.keep_secrecy_bits_per_hz) + ", \"message\": " + urp::json_string(e.message) + "}";
+  }
+  return j + (events.empty() ? "]" : "\n  ]");
+}
+
+std::string flight_json(const Args& a, const urp::Scenario& s, const urp::FlightOptions& o, const urp::FlightResult& r,
+                        const urp::ClosedLoopFlight* loop) {
   const double dt = s.slot_s;
   std::string j = "{\n";
   auto field = [&](const std::string& key, const std::string& value, bool last = false) {
@@ -159,13 +231,25 @@ std::string flight_json(const Args& a, const urp::Scenario& s, const urp::Flight
   field("gust_mps", urp::json_number(o.wind.gust_mps));
   field("gust_tau_s", urp::json_number(o.wind.gust_tau_s));
   field("noise_m", urp::json_number(o.wind.position_noise_m));
+  field("upset_at_s", o.upset_at_s >= 0.0 ? urp::json_number(o.upset_at_s) : "null");
+  field("upset_m", "[" + urp::json_number(o.upset_m.x()) + ", " + urp::json_number(o.upset_m.y()) + "]");
   field("seed", std::to_string(o.wind.seed));
   field("bandwidth_radps", urp::json_number(o.tracking.bandwidth_radps));
   field("damping", urp::json_number(o.tracking.damping));
   field("drag_per_s", urp::json_number(o.tracking.drag_per_s));
   field("step_s", urp::json_number(r.step_s));
   field("duration_s", urp::json_number(r.samples.empty() ? 0.0 : r.samples.back().t_s));
-  field("samples", std::to_string(r.samples.size()), true);
+  field("samples", std::to_string(r.samples.size()));
+  field("closed_loop", loop ? "true" : "false", loop == nullptr);
+  if (loop) {
+    field("closed_loop_tracking_error_m", urp::json_number(a.loop.tracking_error_m));
+    field("closed_loop_shortfall_bits_per_hz", urp::json_number(a.loop.shortfall_bits_per_hz));
+    field("closed_loop_lead_s", urp::json_number(a.loop.lead_time_s));
+    field("closed_loop_holdoff_s", urp::json_number(a.loop.holdoff_s));
+    field("closed_loop_mode", urp::json_string(urp::to_string(a.loop.mode)));
+    field("segments_flown", std::to_string(loop->segments_flown));
+    field("replans", events_json(loop->events), true);
+  }
   return j + "}\n";
 }
 
@@ -225,9 +309,19 @@ int run(int argc, char** argv) {
 
   urp::FlightOptions options;
   options.wind = args.wind;
+  options.upset_at_s = args.upset_at_s;
+  options.upset_m = args.upset_m;
   urp::FlightResult result;
+  std::optional<urp::ClosedLoopFlight> loop;
   try {
-    result = urp::fly(scenario, plan, options);
+    if (args.closed_loop) {
+      urp::ClosedLoopOptions lo = args.loop;
+      lo.planner = planner_options;
+      loop = urp::fly_closed_loop(scenario, plan, options, lo);
+      result = loop->flight;
+    } else {
+      result = urp::fly(scenario, plan, options);
+    }
   } catch (const urp::InputError& e) {
     flag_error("--plan", e.what());
   }
@@ -236,7 +330,7 @@ int run(int argc, char** argv) {
     fs::create_directories(args.out, ec);
     if (ec) flag_error("--out", "cannot create '" + args.out + "': " + ec.message());
     write_atomically(fs::path(args.out) / "flown.csv", urp::format_flown_csv(result.samples));
-    write_atomically(fs::path(args.out) / "flight.json", flight_json(args, scenario, options, result));
+    write_atomically(fs::path(args.out) / "flight.json", flight_json(args, scenario, options, result, loop ? &*loop : nullptr));
   }
 
   char line[512];
@@ -250,6 +344,12 @@ int run(int argc, char** argv) {
                 result.planned_energy_j, options.wind.mean_mps.x(),
                 options.wind.mean_mps.y(), options.wind.gust_mps, static_cast<unsigned>(options.wind.seed));
   std::cout << line << "\n";
+  if (loop) {
+    int published = 0;
+    for (const auto& e : loop->events) published += e.published ? 1 : 0;
+    std::cout << "closed loop: " << loop->events.size() << " trigger(s), " << published << " segment(s) planned, "
+              << loop->segments_flown << " flown\n";
+  }
   return 0;
 }
 

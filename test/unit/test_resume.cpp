@@ -11,7 +11,7 @@
 #include "uav_relay_planner/flight/vehicle_sim.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/replan/resume.h"
+#include "uav_relay_planner/flight/resume.h"
 #include "uav_relay_planner/replan/splice.h"
 
 namespace uav_relay_planner {

@@ -176,7 +176,15 @@ struct FlightOptions {
   TrackingParams tracking;
   WindParams wind;
   Vec2 start_offset_m = Vec2::Zero();  // start this far off the reference's first point (0 = perfect start)
+  // An upset: at mission time upset_at_s the vehicle is displaced by upset_m (a gust front, an
+  // avoidance manoeuvre), its velocity kept; negative = none.
+  double upset_at_s = -1.0;
+  Vec2 upset_m = Vec2::Zero();
 };
+
+// The upset of `options` if it falls in the step [t0_s, t0_s + h_s): displaces the simulated
+// vehicle at the step's end. fly() and fly_closed_loop() call it after each step.
+void apply_upset(const FlightOptions& options, double t0_s, double h_s, VehicleSim& sim);
 
 struct FlightResult {
   double planned_secrecy_bits_per_hz = 0.0;   // evaluator: sum_n (R_b - max_k R_e,k) * slot_s

@@ -36,7 +36,7 @@ struct ReplanSettings {
   std::string odom_topic;            // ~odom_topic: nav_msgs/Odometry of the UAV; "" = the velocity
                                      // at the splice is the replayed plan's last kept move
   double odom_timeout_s = 1.0;       // ~odom_timeout_s: older odometry is not used [ROS s]
-  // The closed loop (relay_state of the vehicle, replan/resume.h): the rest of the mission planned
+  // The closed loop (relay_state of the vehicle, flight/resume.h): the rest of the mission planned
   // from the vehicle's actual state when it drifts off its plan or its relay falls short.
   double closed_loop_error_m = 25.0;  // ~closed_loop_tracking_error_m: relay_state.tracking_error_m
                                       // above this replans from the vehicle; 0 = never

@@ -151,7 +151,7 @@ inline double heading_at(const RelayPlan& p, double t) {
 // being the plan's header.stamp (its mission start). A plan with valid_from_s > 0 waits until its
 // mission time reaches valid_from_s and then replaces the running one (a replan's splice); any
 // other plan replaces it at once, except a segment (continues = the running plan's stamp: a
-// closed-loop replan, replan/resume.h), which waits for its own stamp and then takes over with
+// closed-loop replan, flight/resume.h), which waits for its own stamp and then takes over with
 // the mission's totals carried on. A clock that jumps backwards (e.g. a restarted bag or simulator
 // under use_sim_time) resets the replay to mission time 0 at the new time, as tf clears its buffer.
 class Replay {

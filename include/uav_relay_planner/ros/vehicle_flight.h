@@ -9,7 +9,7 @@
 // kept slots count as flown. A plan of another mission (another stamp) is a new flight: the
 // vehicle is put on its reference at t, with that plan's limits and a fresh wind (as the replay
 // restarts), and the track restarts. A segment (plan.continues = the running plan's stamp: a
-// closed-loop replan from the vehicle's actual state, replan/resume.h) continues the flight on
+// closed-loop replan from the vehicle's actual state, flight/resume.h) continues the flight on
 // its own clock: the vehicle flies on from where it is onto the segment's reference, which starts
 // there, and the mission's totals (realized and planned secrecy, shortfall, energy, worst error)
 // carry on; the realized chains of the segment start from its carried state.

@@ -268,10 +268,17 @@ double propulsion_power_w(const Scenario& scenario, const VehicleState& state) {
   return scenario.vehicle.propulsion.power_w((state.velocity_mps.head<2>() - state.wind_mps).norm());
 }
 
+void apply_upset(const FlightOptions& options, double t0_s, double h_s, VehicleSim& sim) {
+  if (!(options.upset_at_s >= t0_s && options.upset_at_s < t0_s + h_s)) return;
+  const VehicleState v = sim.state();
+  sim.reset(v.t_s, v.position_m + Vec3(options.upset_m.x(), options.upset_m.y(), 0.0), v.velocity_mps);
+}
+
 FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions& options) {
   validate(options.tracking);
   validate(options.wind);
   if (!options.start_offset_m.allFinite()) throw InputError("start_offset_m: must be finite");
+  if (!std::isfinite(options.upset_at_s) || !options.upset_m.allFinite()) throw InputError("upset: must be finite");
   const Evaluation planned = evaluate(scenario, plan);  // InputError on a plan of another shape
   const FlightReference reference(scenario, plan);
 
@@ -307,7 +314,9 @@ FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions
   for (int i = 0; i < steps; ++i) {
     const double t0 = i * h;
     const Vec3 p0 = sim.state().position_m;
-    const VehicleState& s = sim.step(h, t0);
+    sim.step(h, t0);
+    apply_upset(options, t0, h, sim);
+    const VehicleState& s = sim.state();
     links.add(t0, p0, (i + 1) * h, s.position_m);
     const double power1_w = propulsion_power_w(scenario, s);
     result.energy_used_j += 0.5 * (power0_w + power1_w) * h;  // trapezoid

@@ -1,5 +1,5 @@
 // A mission segment from the vehicle's actual state (resume.h).
-#include "uav_relay_planner/replan/resume.h"
+#include "uav_relay_planner/flight/resume.h"
 
 #include <algorithm>
 #include <chrono>
@@ -134,19 +134,40 @@ ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, 
 
   out.plan = plan_relay_from(out.segment, options, mode, old_rest, progress);
   out.chosen = "warm";
+  std::string warm_note;
   PlannerOptions fresh_options = options;
   const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
   if (mode != PlanMode::kBest && out.plan.status != SolveStatus::kCancelled && time_left) {
     if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
     SolveResult fresh = plan_relay(out.segment, fresh_options, mode, progress);
+    warm_note = "; warm from the old slots: " + to_string(out.plan.status) +
+                (out.plan.success() ? ", " + format_number(out.plan.evaluation.secrecy_rate_bits_per_hz * mission.slot_s, 6) + " bits/Hz" : "");
     if (better(fresh, out.plan) || !out.plan.success()) {
       out.plan = std::move(fresh);
       out.chosen = "fresh";
     }
   }
   out.plan.message = "segment from the vehicle at slot " + std::to_string(kept + 2) + " (" + out.chosen +
-                     "): " + out.plan.message;
+                     "): " + out.plan.message + (out.chosen == "fresh" ? warm_note : "");
+  const FlightReference reference(mission, old_plan);
+  // The vehicle catches up with the old plan as fast as the plan's speed leaves room for: each
+  // slot the offset shrinks by (max_speed - the plan's speed) * slot_s.
+  Vec2 offset_m = fix.position_m - reference.position(segment_start_s(reference, kept)).head<2>();
+  Plan kept_offset = old_rest;
+  for (int n = 0; n < kept_offset.slots(); ++n) {
+    const Vec2 from = n == 0 ? *out.segment.start : old_rest.position(n - 1) ;
+    const double room_m = std::max(0.0, mission.step_m() - (old_rest.position(n) - from).norm());
+    const double left_m = offset_m.norm();
+    offset_m *= left_m > room_m ? (left_m - room_m) / left_m : 0.0;
+    kept_offset.x_m[n] += offset_m.x();
+    kept_offset.y_m[n] += offset_m.y();
+  }
+  out.keep_secrecy_bits_per_hz = evaluate(out.segment, kept_offset).guaranteed_secrecy_rate_bits_per_hz * mission.slot_s;
+  out.segment_secrecy_bits_per_hz = out.plan.evaluation.guaranteed_secrecy_rate_bits_per_hz * mission.slot_s;
+  if (out.plan.success() && !out.worth_switching())
+    out.plan.message += "; keeping the old plan promises " + format_number(out.keep_secrecy_bits_per_hz, 6) +
+                        " bits/Hz >= the segment's " + format_number(out.segment_secrecy_bits_per_hz, 6);
   out.plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return out;
 }

@@ -96,10 +96,20 @@ struct ResumeResult {
   SolveResult plan;        // the segment's plan (slots kept+1 .. N-1 of the mission)
   int kept_slots = 0;      // mission slots flown (or given up) before the segment's first slot: kept + 1
   std::string chosen;      // "warm" (from the old plan's remaining slots) or "fresh"
+  // Keeping the old plan instead: its slots kept+1 .. N-1 flown with the vehicle's offset at the
+  // fix (fix - the old reference there), which shrinks each slot by the room the plan's speed
+  // leaves under max_speed_mps (a vehicle catching up), rated on the segment's nodes [bits/Hz,
+  // guaranteed]. A local solve from an off-plan
+  // state can land below it, and the segment's first move sends nothing, so a segment is worth
+  // flying only when it promises more.
+  double keep_secrecy_bits_per_hz = 0.0;
+  double segment_secrecy_bits_per_hz = 0.0;  // the segment's guaranteed secrecy [bits/Hz]
+  bool worth_switching() const { return plan.success() && segment_secrecy_bits_per_hz > keep_secrecy_bits_per_hz; }
 };
 
 // Plans the segment: `mode` warm-started from the old plan's slots kept+1 .. N-1 and fresh
-// (plan_relay), the feasible one with the higher guaranteed secrecy rate returned. Modes that
+// (plan_relay), the feasible one with the higher guaranteed secrecy rate returned, and rates
+// keeping the old plan (keep_secrecy_bits_per_hz). Modes that
 // ignore the start (static, ferry) are refused, as in replan().
 ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, int kept, const VehicleFix& fix,
                                  const PlannerOptions& options, PlanMode mode, const ProgressCallback& progress = {});
