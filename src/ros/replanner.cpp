@@ -37,6 +37,16 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
       throw InputError(pnh.resolveName("replan_mode") + ": " + e.what());
     }
   }
+  pnh.param<std::string>("closed_loop_mode", s.closed_loop_mode, s.closed_loop_mode);
+  if (!s.closed_loop_mode.empty()) {
+    try {
+      const PlanMode m = parse_plan_mode(s.closed_loop_mode);
+      if (m == PlanMode::kStatic || m == PlanMode::kFerry)
+        throw InputError(to_string(m) + " ignores the start, so it cannot plan a segment");
+    } catch (const InputError& e) {
+      throw InputError(pnh.resolveName("closed_loop_mode") + ": " + e.what());
+    }
+  }
   pnh.param<std::string>("odom_topic", s.odom_topic, s.odom_topic);
   pnh.param("closed_loop_tracking_error_m", s.closed_loop_error_m, s.closed_loop_error_m);
   pnh.param("closed_loop_shortfall_bits_per_hz", s.closed_loop_shortfall_bits_per_hz, s.closed_loop_shortfall_bits_per_hz);
@@ -347,7 +357,8 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     const Scenario mission = scenario_from_msg(*running);
     const Plan old = plan_from_msg(*running);
     const FlightReference reference(mission, old);
-    const PlanMode mode = parse_plan_mode(settings_.mode.empty() ? running->mode : settings_.mode);
+    const std::string& as_replan = settings_.mode.empty() ? running->mode : settings_.mode;
+    const PlanMode mode = parse_plan_mode(settings_.closed_loop_mode.empty() ? as_replan : settings_.closed_loop_mode);
     const double scale = st.time_scale > 0.0 ? st.time_scale : settings_.time_scale;
     auto flight_time_now = [&] { return st.t_s + (ros::Time::now() - st.header.stamp).toSec() * scale; };
     const double now_s = flight_time_now();

@@ -2,10 +2,12 @@
 // the simulated vehicle without ROS.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "uav_relay_planner/flight/closed_loop.h"
+#include "uav_relay_planner/flight/resume.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/planner.h"
 
@@ -86,7 +88,8 @@ TEST(ClosedLoopFlight, AfterAnUpsetTheSegmentRealizesMoreThanTheOpenLoop) {
 // A strong steady wind (9 m/s from the north, gusts 2 m/s) makes the vehicle lag in turns by
 // 10-40 m, and it catches up when the plan slows. Whether a segment from the lagging vehicle beats
 // keeping the plan is close; claims: every trigger is decided by the planner's rating of the two
-// (a segment is flown exactly when it promises more), and with none flown the flight is fly()'s.
+// (a segment is flown exactly when it promises kMinSegmentGain more), and with none flown the
+// flight is fly()'s.
 TEST(ClosedLoopFlight, ALagIsDecidedByThePlannersRating) {
   PlannerOptions options;
   const Scenario s = quadrotor(options);
@@ -106,7 +109,8 @@ TEST(ClosedLoopFlight, ALagIsDecidedByThePlannersRating) {
   ASSERT_GT(open.max_tracking_error_m, loop.tracking_error_m) << "the wind should push the vehicle off its plan";
   EXPECT_FALSE(closed.events.empty());
   for (const ClosedLoopEvent& e : closed.events) {
-    const bool better = e.segment_secrecy_bits_per_hz > e.keep_secrecy_bits_per_hz;
+    const bool better = e.segment_secrecy_bits_per_hz >
+                        e.keep_secrecy_bits_per_hz + kMinSegmentGain * std::abs(e.keep_secrecy_bits_per_hz);
     EXPECT_EQ(e.published, better) << "t " << e.t_s << ": " << e.message;
   }
   std::printf("[ closed loop ] lag: open realizes %.3f bits/Hz (%.4f), closed %.3f (%.4f), %d segment(s)\n",

@@ -17,6 +17,7 @@
 // so it ends when the mission would. ROS-free.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,20 +92,30 @@ VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightRe
 // (not finite, in a no-fly zone, cannot reach the end in time).
 Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix);
 
+// Least relative gain over keeping the old plan for which a segment is flown: its first window
+// sends nothing and its start is a prediction, so a segment promising about as much is not worth
+// the switch (in a 9 m/s wind the lagging quadrotor's segments promised 0.1-0.2 % more and
+// realized 0.7 % less than keeping: scripts/closed_loop_table).
+constexpr double kMinSegmentGain = 0.01;
+
 struct ResumeResult {
   Scenario segment;        // the scenario it was planned and evaluated on
   SolveResult plan;        // the segment's plan (slots kept+1 .. N-1 of the mission)
   int kept_slots = 0;      // mission slots flown (or given up) before the segment's first slot: kept + 1
   std::string chosen;      // "warm" (from the old plan's remaining slots) or "fresh"
-  // Keeping the old plan instead: its slots kept+1 .. N-1 flown with the vehicle's offset at the
-  // fix (fix - the old reference there), which shrinks each slot by the room the plan's speed
-  // leaves under max_speed_mps (a vehicle catching up), rated on the segment's nodes [bits/Hz,
-  // guaranteed]. A local solve from an off-plan
-  // state can land below it, and the segment's first move sends nothing, so a segment is worth
-  // flying only when it promises more.
+  // Keeping the old plan instead: its slots kept .. N-1 (slot kept, which the segment's first
+  // move spends silent, included) flown with the vehicle's offset at the fix (fix - the old
+  // reference there), which shrinks each slot by the room the plan's speed leaves under
+  // max_speed_mps (a vehicle catching up); guaranteed secrecy on the mission's nodes [bits/Hz].
+  // A local solve from an off-plan state can land below it, so a segment is flown only when it
+  // promises more (worth_switching).
   double keep_secrecy_bits_per_hz = 0.0;
   double segment_secrecy_bits_per_hz = 0.0;  // the segment's guaranteed secrecy [bits/Hz]
-  bool worth_switching() const { return plan.success() && segment_secrecy_bits_per_hz > keep_secrecy_bits_per_hz; }
+  // A feasible segment promising kMinSegmentGain more than keeping the old plan.
+  bool worth_switching() const {
+    return plan.success() &&
+           segment_secrecy_bits_per_hz > keep_secrecy_bits_per_hz + kMinSegmentGain * std::abs(keep_secrecy_bits_per_hz);
+  }
 };
 
 // Plans the segment: `mode` warm-started from the old plan's slots kept+1 .. N-1 and fresh

@@ -46,6 +46,8 @@ struct ReplanSettings {
   double closed_loop_lead_time_s = 3.0;  // ~closed_loop_lead_time_s: mission seconds from the
                                       // vehicle's state to the segment's start (short: the state
                                       // there is predicted; the solve must end before it)
+  std::string closed_loop_mode = "ao";  // ~closed_loop_mode: the segments' planner ("" = as a
+                                      // replan: ~replan_mode, else the running plan's); ao is quick
   double closed_loop_holdoff_s = 20.0;  // ~closed_loop_holdoff_s: mission seconds a new plan (or a
                                       // refused closed-loop replan) runs before the next trigger
 };

@@ -113,6 +113,31 @@ Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, c
 
 namespace {
 
+// Keeping the old plan (ResumeResult): its slots kept .. N-1, the one the segment's first move
+// spends silent included, flown at the vehicle's offset, which shrinks each slot by the room the
+// plan's speed leaves under max_speed_mps; guaranteed secrecy [bits/Hz].
+double keep_secrecy_bits_per_hz(const Scenario& mission, const Plan& old_plan, int kept, const VehicleFix& fix) {
+  const FlightReference reference(mission, old_plan);
+  Vec2 offset_m = fix.position_m - reference.position(segment_start_s(reference, kept)).head<2>();
+  Plan flown = old_plan;
+  for (int n = kept; n < flown.slots(); ++n) {
+    const double move_m = (old_plan.position(n) - old_plan.position(n - 1)).norm();
+    const double room_m = std::max(0.0, mission.step_m() - move_m);
+    const double left_m = offset_m.norm();
+    offset_m *= left_m > room_m ? (left_m - room_m) / left_m : 0.0;
+    flown.x_m[n] += offset_m.x();
+    flown.y_m[n] += offset_m.y();
+  }
+  const Evaluation ev = evaluate(mission, flown);
+  double sum = 0.0;
+  for (int n = kept; n < flown.slots(); ++n) {
+    double eve = 0.0;
+    for (const std::vector<double>& e : ev.rate_eve_guaranteed_each) eve = std::max(eve, e[n]);
+    sum += ev.rate_bob[n] - eve;
+  }
+  return sum * mission.slot_s;
+}
+
 // Ranked by the guaranteed rate, as replan() ranks.
 bool better(const SolveResult& a, const SolveResult& b) {
   return a.success() && (!b.success() || a.evaluation.guaranteed_secrecy_rate_bits_per_hz >
@@ -150,20 +175,7 @@ ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, 
   }
   out.plan.message = "segment from the vehicle at slot " + std::to_string(kept + 2) + " (" + out.chosen +
                      "): " + out.plan.message + (out.chosen == "fresh" ? warm_note : "");
-  const FlightReference reference(mission, old_plan);
-  // The vehicle catches up with the old plan as fast as the plan's speed leaves room for: each
-  // slot the offset shrinks by (max_speed - the plan's speed) * slot_s.
-  Vec2 offset_m = fix.position_m - reference.position(segment_start_s(reference, kept)).head<2>();
-  Plan kept_offset = old_rest;
-  for (int n = 0; n < kept_offset.slots(); ++n) {
-    const Vec2 from = n == 0 ? *out.segment.start : old_rest.position(n - 1) ;
-    const double room_m = std::max(0.0, mission.step_m() - (old_rest.position(n) - from).norm());
-    const double left_m = offset_m.norm();
-    offset_m *= left_m > room_m ? (left_m - room_m) / left_m : 0.0;
-    kept_offset.x_m[n] += offset_m.x();
-    kept_offset.y_m[n] += offset_m.y();
-  }
-  out.keep_secrecy_bits_per_hz = evaluate(out.segment, kept_offset).guaranteed_secrecy_rate_bits_per_hz * mission.slot_s;
+  out.keep_secrecy_bits_per_hz = keep_secrecy_bits_per_hz(mission, old_plan, kept, fix);
   out.segment_secrecy_bits_per_hz = out.plan.evaluation.guaranteed_secrecy_rate_bits_per_hz * mission.slot_s;
   if (out.plan.success() && !out.worth_switching())
     out.plan.message += "; keeping the old plan promises " + format_number(out.keep_secrecy_bits_per_hz, 6) +
