@@ -3,14 +3,9 @@
 // Evaluation::propulsion_energy_j) is at most max_energy_j - energy_reserve_j. Off unless
 // max_energy_j is set. Rotary wing only: a fixed-wing budget is refused (validate()).
 //
-// Rows (trajectory SCP and joint NLP), Zeng, Xu, Zhang 2019, Sec. III: with V_k = |d_k| / slot_s,
-//   P(V) = P0 + 3 P0 V^2 / U_tip^2 + Pi y + c V^3,  c = d0 rho s A / 2,
-// where the induced factor y_k >= 0 is a slack with y_k^-2 <= y_k^2 + V_k^2 / v0^2 (equality is the
-// exact model; a larger y only costs more). The blade-profile and parasite terms are convex in the
-// positions, Pi y_k is linear, and the slack row's right side (convex in y and d) is replaced by its
-// first-order lower bound at the current plan: 2 y_l y - y_l^2 + (2 d_l.d - |d_l|^2) / (v0 slot_s)^2.
-// That is a convex restriction, exact at the current plan (y = y_l there), so a current plan within
-// the budget stays feasible and the SCP stays monotone.
+// Rows (trajectory SCP and joint NLP): the convex energy bound of problems/energy_block.h (Zeng,
+// Xu, Zhang 2019, Sec. III slack rows), exact at the current plan, so a current plan within the
+// budget stays feasible and the SCP stays monotone.
 #include "uav_relay_planner/families/family.h"
 
 #include <algorithm>
@@ -20,20 +15,14 @@
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/input_error.h"
 #include "uav_relay_planner/model/propulsion.h"
+#include "uav_relay_planner/problems/energy_block.h"
 #include "uav_relay_planner/starts/least_energy.h"
 #include "common.h"
 
 namespace uav_relay_planner {
 namespace {
 
-using families_detail::FlownPoints;
 using families_detail::positive_part;
-
-// y(V) = sqrt(sqrt(1 + x^2) - x), x = V^2 / (2 v0^2), written without cancellation.
-double induced_slack(double speed_mps, double v0_mps) {
-  const double x = speed_mps * speed_mps / (2.0 * v0_mps * v0_mps);
-  return 1.0 / std::sqrt(std::sqrt(1.0 + x * x) + x);
-}
 
 // The most energy any plan the mobility rows allow can use, with a 1 % margin over the grid's
 // maximum: M slot_s max_{0 <= V <= Vmax} P(V). A budget above it makes the rows redundant.
@@ -67,71 +56,12 @@ class Energy final : public ConstraintFamily {
     if (!c.positions || !sc.max_energy_j || sc.vehicle.propulsion.kind != PropulsionKind::kRotaryWing) return;
     // A budget no plan can exceed: no rows, so the plan is the unconstrained one, bit for bit.
     if (sc.usable_energy_j() >= most_energy_j(sc)) return;
-    const RotaryWingParams& rw = sc.vehicle.propulsion.rotary_wing;
-    const double dt = sc.slot_s, usable = sc.usable_energy_j();
-    const double p0 = rw.blade_profile_power_w(), pi = rw.induced_power_w();
-    const double v0 = rw.hover_induced_velocity_mps(), tip = rw.tip_speed_mps();
-    const double parasite = 0.5 * rw.fuselage_drag_ratio * rw.air_density_kg_m3 * rw.rotor_solidity * rw.rotor_disc_area_m2;
-    const FlownPoints path(sc, c.current);
-    const std::vector<int>& points = path.points;
-    const int moves = static_cast<int>(points.size()) - 1;
-    if (moves <= 0) return;
-    const double k = kMetresPerUnit / dt;  // speed of a move of 1 km [m/s]
     // Every row is divided by the usable energy, so the energy row reads <= 1.
-    const double a_square = 3.0 * p0 * dt * k * k / (tip * tip * usable);
-    const double a_cube = parasite * dt * k * k * k / usable;
-    const double a_slack = pi * dt / usable;
-    // A floor well below the slack at any speed the mobility rows allow keeps y^-2 finite.
-    const double floor = 0.5 * induced_slack(2.0 * sc.max_speed_mps, v0);
-    const int y = c.problem.add_variables("energy.induced", moves, floor, nlp::kInf, 1.0);
-    auto x_of = [&](int p) { return c.positions->x(p); };
-    auto y_of = [&](int p) { return c.positions->y(p); };
-
-    c.problem.begin_constraints("energy.induced");
-    nlp::Row budget;
-    double constant = moves * p0 * dt / usable;
-    for (int j = 0; j < moves; ++j) {
-      const int from = points[j], to = points[j + 1];
-      const Vec2 d_km = (path.where(to) - path.where(from)) / kMetresPerUnit;
-      const double speed = k * d_km.norm();
-      const double yl = std::max(floor, induced_slack(speed, v0));
-      c.problem.set_variable(y + j, floor, nlp::kInf, yl);
-
-      // The move's convex terms, on the free end(s) of the move.
-      if (path.fixed(from)) {
-        const Vec2 f = path.where(from) / kMetresPerUnit;
-        budget.terms.push_back(nlp::sq_dist(x_of(to), y_of(to), a_square, f.x(), f.y()));
-        budget.terms.push_back(nlp::dist_cube(x_of(to), y_of(to), a_cube, f.x(), f.y()));
-      } else if (path.fixed(to)) {
-        const Vec2 t = path.where(to) / kMetresPerUnit;
-        budget.terms.push_back(nlp::sq_dist(x_of(from), y_of(from), a_square, t.x(), t.y()));
-        budget.terms.push_back(nlp::dist_cube(x_of(from), y_of(from), a_cube, t.x(), t.y()));
-      } else {
-        budget.terms.push_back(nlp::sq_diff(x_of(to), x_of(from), y_of(to), y_of(from), a_square));
-        budget.terms.push_back(nlp::diff_cube(x_of(to), x_of(from), y_of(to), y_of(from), a_cube));
-      }
-      budget.terms.push_back(nlp::linear(y + j, a_slack));
-
-      // s (y^-2 - 2 yl y - 2 k^2 d_l.d / v0^2) <= s (-yl^2 - k^2 |d_l|^2 / v0^2), s = yl^2 (rows ~ 1).
-      const double s = yl * yl;
-      const double w = 2.0 * k * k / (v0 * v0);  // per km^2 of d_l.d
-      nlp::Row slack;
-      slack.terms.push_back(nlp::inv_sq(y + j, s));
-      slack.terms.push_back(nlp::linear(y + j, -2.0 * s * yl));
-      double upper = -s * (yl * yl + k * k * d_km.squaredNorm() / (v0 * v0));
-      for (int axis = 0; axis < 2; ++axis) {
-        const double coef = -s * w * d_km[axis];  // times (to - from)[axis]
-        if (path.fixed(to)) upper -= coef * path.where(to)[axis] / kMetresPerUnit;
-        else slack.terms.push_back(nlp::linear(axis == 0 ? x_of(to) : y_of(to), coef));
-        if (path.fixed(from)) upper += coef * path.where(from)[axis] / kMetresPerUnit;
-        else slack.terms.push_back(nlp::linear(axis == 0 ? x_of(from) : y_of(from), -coef));
-      }
-      slack.upper = upper;
-      c.problem.add_row(std::move(slack));
-    }
+    EnergyBound bound = add_energy_bound(c.problem, sc, c.current, *c.positions, sc.usable_energy_j(), "energy.induced");
+    if (bound.moves <= 0) return;
     c.problem.begin_constraints("energy.budget");
-    budget.upper = 1.0 - constant;
-    c.problem.add_row(std::move(budget));
+    bound.terms.upper = 1.0 - bound.constant;
+    c.problem.add_row(std::move(bound.terms));
   }
 
   std::vector<ScenarioKey> keys() const override {
