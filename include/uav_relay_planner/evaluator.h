@@ -64,6 +64,9 @@ struct Evaluation {
   // Secret bits per Hz per joule: avg_secrecy_rate_bps_hz * horizon_s / propulsion_energy_j (times
   // the bandwidth, secrecy bits per joule). NaN when the energy is NaN or 0.
   double secrecy_bits_per_hz_per_joule = 0.0;
+  // The same with the guaranteed rate (avg_guaranteed_secrecy_rate_bps_hz): what objective
+  // secrecy_energy_efficiency maximises; equal to the above when every eve radius is 0.
+  double guaranteed_secrecy_bits_per_hz_per_joule = 0.0;
   std::string propulsion_note;             // empty when the energy is defined; else why not
 };
 

@@ -132,9 +132,12 @@ Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   ev.mean_propulsion_power_w = energy.mean_power_w;
   ev.peak_propulsion_power_w = energy.peak_power_w;
   ev.propulsion_note = std::move(energy.note);
-  ev.secrecy_bits_per_hz_per_joule = ev.propulsion_energy_j > 0.0
-                                         ? ev.avg_secrecy_rate_bps_hz * scenario.horizon_s / ev.propulsion_energy_j
-                                         : std::numeric_limits<double>::quiet_NaN();
+  auto per_joule = [&](double avg_rate_bps_hz) {
+    return ev.propulsion_energy_j > 0.0 ? avg_rate_bps_hz * scenario.horizon_s / ev.propulsion_energy_j
+                                        : std::numeric_limits<double>::quiet_NaN();
+  };
+  ev.secrecy_bits_per_hz_per_joule = per_joule(ev.avg_secrecy_rate_bps_hz);
+  ev.guaranteed_secrecy_bits_per_hz_per_joule = per_joule(ev.avg_guaranteed_secrecy_rate_bps_hz);
   return ev;
 }
 

@@ -16,6 +16,7 @@
 //                                    vertical cylinders / convex prisms, at most kMaxNoFlyZones
 //   flight_area: {min_x, max_x, min_y, max_y} or null   rectangle the UAV stays in [m]
 //   clearance_m                      margin kept from every zone [m]
+//   objective: secrecy_rate | secrecy_energy_efficiency   what the plan maximises (model/objective.h)
 //   each constraint family's own keys, declared by the family (ConstraintFamily::keys(); e.g.
 //   max_accel_mps2: number or null in families/accel.cpp)
 //   initial_path: {planner, time_budget_s, max_iterations, seed, simplify_time_s}  (OMPL)

@@ -9,6 +9,7 @@
 #include "uav_relay_planner/model/initial_state.h"
 #include "uav_relay_planner/model/input_error.h"
 #include "uav_relay_planner/model/no_fly_zone.h"
+#include "uav_relay_planner/model/objective.h"
 #include "uav_relay_planner/model/vehicle_profile.h"
 
 namespace uav_relay_planner {
@@ -53,6 +54,7 @@ struct Scenario {
   std::optional<double> max_energy_j;    // battery budget for the propulsion energy of the flown path
                                          // [J]; empty = none (families/energy.cpp)
   std::optional<double> energy_reserve_j;  // part of max_energy_j kept unused [J]; empty = 0
+  Objective objective = Objective::kSecrecyRate;  // what the plan maximises (model/objective.h)
   double clearance_m = 0.0;              // margin kept from every no-fly zone [m]
   std::optional<InitialState> initial_state;  // mission under way (replanning); empty = a fresh start
   VehicleProfile vehicle;                // start / end velocity, yaw and climb limits, setpoint rate

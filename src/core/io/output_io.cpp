@@ -130,6 +130,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
 
   add("mode", json_string(mode_name));
+  add("objective", json_string(objective_name(scenario.objective)));
   add("status", json_string(to_string(result.status)));
   add("message", json_string(result.message));
   add("success", boolean(result.success()));
@@ -152,6 +153,7 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
   if (scenario.has_eve_uncertainty()) {  // each eve's rate at its disk's worst case, per slot
     add("avg_guaranteed_secrecy_rate_bps_hz", json_number(e.avg_guaranteed_secrecy_rate_bps_hz));
     add("guaranteed_secrecy_rate_bits_per_hz", json_number(e.guaranteed_secrecy_rate_bits_per_hz));
+    add("guaranteed_secrecy_bits_per_hz_per_joule", json_number(e.guaranteed_secrecy_bits_per_hz_per_joule));
     std::string radii = "[";
     for (size_t k = 0; k < scenario.eves.size(); ++k) radii += (k ? ", " : "") + json_number(scenario.eve_radius_m(k));
     add("eve_uncertainty_m", radii + "]");

@@ -362,6 +362,11 @@ void read_document(const YAML::Node& root, Scenario& s, PlannerOptions& o) {
       };
     }
   }
+  h["objective"] = [&](const YAML::Node& n) {
+    // A name, quoted or not (like vehicle.yaw_policy).
+    if (!n.IsScalar()) fail("objective", "must be secrecy_rate or secrecy_energy_efficiency (got " + describe(n) + ")");
+    s.objective = parse_objective(n.Scalar());
+  };
   h["vehicle"] = [&](const YAML::Node& n) { read_vehicle(n, s.vehicle); };
   h["solver"] = [&](const YAML::Node& n) { read_solver(n, o); };
   h["initial_path"] = [&](const YAML::Node& n) { read_initial_path(n, o.initial_path); };

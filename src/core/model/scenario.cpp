@@ -186,6 +186,10 @@ void validate_scene(const Scenario& s) {
   validate_airspace(s);
   validate_family_keys(s);
   validate(s.vehicle);
+  if (s.objective == Objective::kSecrecyEnergyEfficiency && s.vehicle.propulsion.kind != PropulsionKind::kRotaryWing)
+    fail("objective", "secrecy_energy_efficiency is supported for vehicle.propulsion rotary_wing only (got " +
+                          std::string(propulsion_name(s.vehicle.propulsion.kind)) +
+                          "; the fixed wing's c2 / V term needs its own convex bound)");
   // The reference is sampled over the whole flight: keep reference.csv and ~trajectory bounded.
   const double reference_samples = (s.horizon_s + 3.0 * s.slot_s) * s.vehicle.setpoint_rate_hz;
   if (!(reference_samples <= kMaxReferenceSamples))
