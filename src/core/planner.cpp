@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/modes/energy_efficiency.h"
 #include "uav_relay_planner/modes/mode_table.h"
 #include "uav_relay_planner/modes/multi_start.h"
 #include "uav_relay_planner/search/run_clock.h"
@@ -66,11 +67,14 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
                      "power, joint or best");
   validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
   validate(options);
+  validate_objective_mode(scenario.objective, mode);
   const RunClock clock(options);
   const ModeInfo& info = mode_info(mode);
   const bool robust = scenario.has_eve_uncertainty() && !info.ignores_endpoints;  // not static / ferry
   SolveResult result = robust ? plan_robust(scenario, options, info, progress, clock)
                               : plan_mode(scenario, options, info, progress, clock);
+  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !clock.should_stop())
+    result = plan_energy_efficient(scenario_for_mode(scenario, mode), clock.remaining(options), mode, result, progress);
   result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
   return result;
 }
@@ -80,10 +84,14 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
   validate(scenario);
   validate(options);
   const ModeInfo& info = mode_info(mode);
-  if (info.plan_from) return info.plan_from(scenario, options, progress, &initial);
-  if (!info.takes_initial_plan())
+  if (!info.plan_from && !info.takes_initial_plan())
     throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
-  return improve_plan(scenario, options, info.improve, initial, progress);
+  const RunClock clock(options);
+  SolveResult result = info.plan_from ? info.plan_from(scenario, options, progress, &initial)
+                                      : improve_plan(scenario, options, info.improve, initial, progress);
+  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !clock.should_stop())
+    result = plan_energy_efficient(scenario, clock.remaining(options), mode, result, progress);
+  return result;
 }
 
 }  // namespace uav_relay_planner

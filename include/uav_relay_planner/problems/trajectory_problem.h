@@ -16,9 +16,13 @@
 
 namespace uav_relay_planner {
 
+// With energy_price > 0 the objective also holds - (energy_price / N) times the convex upper bound
+// of the propulsion energy (problems/energy_block.h, exact at the current plan): the trajectory
+// step of Dinkelbach's parametric problem, secrecy sum - energy_price * E [J] (rotary wing only;
+// InputError otherwise).
 class TrajectoryProblem {
  public:
-  TrajectoryProblem(const Scenario& scenario, const Plan& current);
+  TrajectoryProblem(const Scenario& scenario, const Plan& current, double energy_price = 0.0);
   const nlp::Problem& problem() const { return problem_; }
   // Current plan with the positions replaced by those in x.
   Plan to_plan(const std::vector<double>& x) const;
@@ -28,6 +32,7 @@ class TrajectoryProblem {
   void add_reception_rates();
   std::vector<int> add_receiver_rates(const std::string& name, const Vec3& receiver, const std::vector<int>& slack);
   void add_objective();
+  void add_energy_price(double price);
   void add_causality();
 
   Scenario scenario_;               // copies: the problem outlives nothing it was built from

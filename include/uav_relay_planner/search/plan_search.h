@@ -29,6 +29,13 @@ class PlanSearch {
 
   // Restricts the power stage to the given slots (before start()).
   void set_power_mask(PowerMask mask) { power_mask_ = std::move(mask); }
+  // Prices the propulsion energy: every step then maximises, and accepts by, the value
+  // guaranteed secrecy sum - price * propulsion_energy_j [bits/Hz summed over slots, per J] instead
+  // of the rate alone (Dinkelbach's parametric problem, modes/energy_efficiency.h). The power step
+  // is unchanged (the energy does not depend on the powers); the trajectory SCP gets the convex
+  // energy bound of problems/energy_block.h (rotary wing). 0 = the secrecy rate (the default).
+  // Before start().
+  void set_energy_price(double price) { energy_price_ = price; }
   // Records the starting plan as history row 0.
   void start(const Plan& initial);
   StepOutcome step(Stage stage, int outer, int inner);
@@ -36,6 +43,11 @@ class PlanSearch {
   StepOutcome run_stage(Stage stage, int outer, int max_steps);
   bool current_feasible() const { return evaluation_.feasible; }
   double current_rate() const { return evaluation_.guaranteed_secrecy_rate_bits_per_hz; }
+  // What the steps maximise: the rate, less the priced energy (set_energy_price).
+  double current_value() const { return value(evaluation_); }
+  // Gains are relative to this: |current_rate()| (at least 1e-9), also with a price (the value
+  // itself is near 0 at a Dinkelbach step's start).
+  double gain_scale() const;
   bool out_of_time() const;       // time limit reached or cancelled
   bool cancelled() const;         // the progress callback or options.stop_requested asked to stop
   SolveResult finish(SolveStatus status, const std::string& message);
@@ -46,6 +58,7 @@ class PlanSearch {
  private:
   void record(const std::string& stage, int outer, int inner, int ipopt_iterations);
   bool accept(const Plan& candidate, Evaluation& candidate_eval) const;
+  double value(const Evaluation& e) const;
   bool restore_feasibility(int outer);
   void make_joint_candidate_feasible(Plan& candidate) const;
   nlp::IpoptOptions ipopt_options() const;
@@ -67,6 +80,7 @@ class PlanSearch {
                           std::numeric_limits<double>::infinity()};
   std::string last_failure_;  // what the last failed subproblem reported
   int failed_subproblems_ = 0;
+  double energy_price_ = 0.0;
 };
 
 }  // namespace uav_relay_planner

@@ -27,15 +27,14 @@ SolveResult run_power_only(PlanSearch& search, const PlannerOptions& options) {
 SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
   StepOutcome outcome = StepOutcome::kStalled;
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
-    const double before = search.current_rate();
+    const double before = search.current_value(), scale = search.gain_scale();
     const bool was_feasible = search.current_feasible();
     outcome = search.run_stage(Stage::kPower, outer, options.inner_iterations_per_outer);
     if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
     outcome = search.run_stage(Stage::kTrajectory, outer, options.inner_iterations_per_outer);
     if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
-    const double gain = search.current_rate() - before;
-    if (was_feasible && search.current_feasible() &&
-        gain <= options.relative_tolerance * std::max(std::abs(before), 1e-9)) {
+    const double gain = search.current_value() - before;
+    if (was_feasible && search.current_feasible() && gain <= options.relative_tolerance * scale) {
       return search.finish(StepOutcome::kStalled, false);
     }
     if (outer == options.max_outer_iterations) return search.finish(StepOutcome::kStalled, true);

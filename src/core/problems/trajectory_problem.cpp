@@ -8,6 +8,8 @@
 #include "uav_relay_planner/problems/causality_block.h"
 #include "uav_relay_planner/families/registry.h"
 #include "uav_relay_planner/problems/blocks.h"
+#include "uav_relay_planner/problems/energy_block.h"
+#include "uav_relay_planner/model/propulsion.h"
 
 namespace uav_relay_planner {
 
@@ -33,7 +35,7 @@ double snr_km2(double power_w, double ref_snr) { return power_w * ref_snr / (kMe
 
 }  // namespace
 
-TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& current)
+TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& current, double energy_price)
     : scenario_(scenario), current_(current), slots_(current.slots()) {
   positions_ = PositionSet::add(problem_, scenario_, current_);
   add_family_rows(RowContext{Subproblem::kTrajectory, scenario_, current_, problem_, &positions_});
@@ -43,7 +45,22 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
   for (size_t k = 0; k < scenario.eves.size(); ++k)
     eve_rate_.push_back(add_receiver_rates("eve" + std::to_string(k), scenario.eves[k], eve_slack_[k]));
   add_objective();
+  if (energy_price > 0.0) add_energy_price(energy_price);
   add_causality();
+}
+
+// - (price / N) E^ub: the energy bound of energy_block.h (exact at the current plan, above the true
+// energy wherever its slack rows hold), so the subproblem's optimum is a true gain of
+// rate - price E. Its constant (the blade-profile hover term) is dropped like the rates'.
+void TrajectoryProblem::add_energy_price(double price) {
+  if (scenario_.vehicle.propulsion.kind != PropulsionKind::kRotaryWing)
+    throw InputError("objective: secrecy_energy_efficiency needs vehicle.propulsion rotary_wing (got " +
+                     std::string(propulsion_name(scenario_.vehicle.propulsion.kind)) + ")");
+  const EnergyBound bound = add_energy_bound(problem_, scenario_, current_, positions_, 1.0, "objective.energy");
+  for (nlp::Term term : bound.terms.terms) {
+    term.a *= -price / slots_;
+    problem_.add_objective(term);
+  }
 }
 
 // slack[n] <= tangent of the squared horizontal distance at q_l (paper (lb2_a)/(lb2_b),

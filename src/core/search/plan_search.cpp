@@ -130,8 +130,15 @@ bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const
     return false;
   }
   if (!candidate_eval.feasible) return false;
-  return !evaluation_.feasible || candidate_eval.guaranteed_secrecy_rate_bits_per_hz >= evaluation_.guaranteed_secrecy_rate_bits_per_hz;
+  return !evaluation_.feasible || value(candidate_eval) >= value(evaluation_);
 }
+
+double PlanSearch::value(const Evaluation& e) const {
+  if (energy_price_ == 0.0) return e.guaranteed_secrecy_rate_bits_per_hz;
+  return e.guaranteed_secrecy_rate_bits_per_hz - energy_price_ * e.propulsion_energy_j;
+}
+
+double PlanSearch::gain_scale() const { return std::max(std::abs(current_rate()), 1e-9); }
 
 // Ipopt's own tolerance leaves the joint solution's causality violated by ~1e-6 relative:
 // scaling the relay power down by the least factor that restores it loses almost no rate.
@@ -164,7 +171,8 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
       case Stage::kPower:
         return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
       case Stage::kTrajectory:
-        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm_[1]);
+        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm_[1],
+                                                   energy_price_);
       case Stage::kJoint: break;
     }
     // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash, the settings
@@ -215,15 +223,14 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     return StepOutcome::kStalled;
   }
   const bool was_feasible = evaluation_.feasible;
-  const double before = evaluation_.guaranteed_secrecy_rate_bits_per_hz;
+  const double before = value(evaluation_), scale = gain_scale();
   plan_ = std::move(c.plan);
   evaluation_ = std::move(candidate_eval);
   record(stage_name(stage), outer, inner, c.nlp.iterations);
   if (cancelled()) return StepOutcome::kStopped;
-  const double gain = evaluation_.guaranteed_secrecy_rate_bits_per_hz - before;
-  last_gain_[stage_index(stage)] = was_feasible ? gain / std::max(std::abs(before), 1e-9) : kInf;
-  if (!was_feasible || gain > options_.relative_tolerance * std::max(std::abs(before), 1e-9))
-    return StepOutcome::kImproved;
+  const double gain = value(evaluation_) - before;
+  last_gain_[stage_index(stage)] = was_feasible ? gain / scale : kInf;
+  if (!was_feasible || gain > options_.relative_tolerance * scale) return StepOutcome::kImproved;
   return StepOutcome::kStalled;
 }
 
