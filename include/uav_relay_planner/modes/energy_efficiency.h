@@ -6,7 +6,7 @@
 // step k maximises F_k(x) = S(x) - q_k E(x) by the mode's search (AO for ao, joint and best; one
 // stage for trajectory and power) with the energy priced (PlanSearch::set_energy_price): the power
 // step is unchanged (E does not depend on the powers) and the trajectory SCP's objective gets
-// -q_k times the convex upper bound of E that the battery budget uses (problems/energy_block.h),
+// -q_k times the convex upper bound of E that the battery budget uses (families/energy_bound.h),
 // exact at the current plan. Every bound is global and exact at the current plan, so each accepted
 // SCP/DC step raises the true F_k, and F_k(x_k) = 0; the search keeps a candidate only if the
 // evaluator finds it feasible and F_k not lower. Hence F_k(x_{k+1}) >= 0, i.e. q(x_{k+1}) >= q_k:

@@ -17,7 +17,7 @@
 namespace uav_relay_planner {
 
 // With energy_price > 0 the objective also holds - (energy_price / N) times the convex upper bound
-// of the propulsion energy (problems/energy_block.h, exact at the current plan): the trajectory
+// of the propulsion energy (families/energy_bound.h, exact at the current plan): the trajectory
 // step of Dinkelbach's parametric problem, secrecy sum - energy_price * E [J] (rotary wing only;
 // InputError otherwise).
 class TrajectoryProblem {

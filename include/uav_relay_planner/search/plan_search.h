@@ -33,7 +33,7 @@ class PlanSearch {
   // guaranteed secrecy sum - price * propulsion_energy_j [bits/Hz summed over slots, per J] instead
   // of the rate alone (Dinkelbach's parametric problem, modes/energy_efficiency.h). The power step
   // is unchanged (the energy does not depend on the powers); the trajectory SCP gets the convex
-  // energy bound of problems/energy_block.h (rotary wing). 0 = the secrecy rate (the default).
+  // energy bound of families/energy_bound.h (rotary wing). 0 = the secrecy rate (the default).
   // Before start().
   void set_energy_price(double price) { energy_price_ = price; }
   // Records the starting plan as history row 0.

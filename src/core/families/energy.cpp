@@ -3,7 +3,7 @@
 // Evaluation::propulsion_energy_j) is at most max_energy_j - energy_reserve_j. Off unless
 // max_energy_j is set. Rotary wing only: a fixed-wing budget is refused (validate()).
 //
-// Rows (trajectory SCP and joint NLP): the convex energy bound of problems/energy_block.h (Zeng,
+// Rows (trajectory SCP and joint NLP): the convex energy bound of families/energy_bound.h (Zeng,
 // Xu, Zhang 2019, Sec. III slack rows), exact at the current plan, so a current plan within the
 // budget stays feasible and the SCP stays monotone.
 #include "uav_relay_planner/families/family.h"
@@ -15,7 +15,7 @@
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/input_error.h"
 #include "uav_relay_planner/model/propulsion.h"
-#include "uav_relay_planner/problems/energy_block.h"
+#include "uav_relay_planner/families/energy_bound.h"
 #include "uav_relay_planner/starts/least_energy.h"
 #include "common.h"
 

@@ -8,7 +8,7 @@
 #include "uav_relay_planner/problems/causality_block.h"
 #include "uav_relay_planner/families/registry.h"
 #include "uav_relay_planner/problems/blocks.h"
-#include "uav_relay_planner/problems/energy_block.h"
+#include "uav_relay_planner/families/energy_bound.h"
 #include "uav_relay_planner/model/propulsion.h"
 
 namespace uav_relay_planner {
@@ -49,7 +49,7 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
   add_causality();
 }
 
-// - (price / N) E^ub: the energy bound of energy_block.h (exact at the current plan, above the true
+// - (price / N) E^ub: the energy bound of energy_bound.h (exact at the current plan, above the true
 // energy wherever its slack rows hold), so the subproblem's optimum is a true gain of
 // rate - price E. Its constant (the blade-profile hover term) is dropped like the rates'.
 void TrajectoryProblem::add_energy_price(double price) {

@@ -1,10 +1,10 @@
-#include "uav_relay_planner/problems/energy_block.h"
+#include "uav_relay_planner/families/energy_bound.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "uav_relay_planner/model/propulsion.h"
-#include "../families/common.h"
+#include "common.h"
 
 namespace uav_relay_planner {
 
