@@ -34,6 +34,10 @@ struct IterateRecord {
   double elapsed_s = 0.0;  // since the solve started
 };
 
+// The row of an iterate judged by `e` (its guaranteed rate: the one every search maximises).
+IterateRecord iterate_record(int outer, int inner, const std::string& stage, const Evaluation& e,
+                             int ipopt_iterations, double elapsed_s);
+
 // Called after every iterate; return false to cancel the solve.
 using ProgressCallback = std::function<bool(const IterateRecord&)>;
 

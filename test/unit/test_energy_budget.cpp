@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../support/derivative_check.h"
+#include "../support/scenarios.h"
 #include "uav_relay_planner/campaign/metamorphic.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/io/scenario_io.h"
@@ -25,12 +26,7 @@ namespace urp = uav_relay_planner;
 
 namespace {
 
-urp::Scenario config_file(const std::string& name, std::vector<std::string> overrides = {}) {
-  urp::Scenario s;
-  urp::PlannerOptions o;
-  urp::load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/" + name, s, o, overrides);
-  return s;
-}
+using uav_relay_planner_test::config_scenario;
 
 // Recomputed here from the plan's positions, not through the family: sum of P(d / dt) dt over
 // start, q[0..N-1], end.
@@ -99,7 +95,7 @@ TEST(EnergyBudgetTerms, TrajectoryAndJointSubproblemsWithTheBudgetMatchFiniteDif
 TEST(EnergyBudgetRows, AreExactAtTheCurrentPlanAndOnlyThereWithABudget) {
   // The rows at the current plan, with the slacks at their start: the energy row reads E / usable
   // (the exact energy), every slack row holds with equality, nothing is violated.
-  urp::Scenario s = config_file("quadrotor.yaml", {"horizon_s=120", "slot_s=2", "max_accel_mps2=null"});
+  urp::Scenario s = config_scenario("quadrotor.yaml", {"horizon_s=120", "slot_s=2", "max_accel_mps2=null"});
   const urp::Plan plan = urp::initial_plan(s);
   const double energy = energy_of(s, plan);
   s.max_energy_j = energy * 1.2;
@@ -127,7 +123,7 @@ TEST(EnergyBudgetRows, AreExactAtTheCurrentPlanAndOnlyThereWithABudget) {
 }
 
 TEST(EnergyBudgetInput, ABudgetBelowTheLeastEnergyIsAnInputErrorNamingIt) {
-  const urp::Scenario q = config_file("quadrotor.yaml");
+  const urp::Scenario q = config_scenario("quadrotor.yaml");
   const urp::LeastEnergy least = urp::least_mission_energy(q);
   // 1600 m in 241 moves of 0.5 s: 13.28 m/s, above the least-power speed 10.2 m/s.
   EXPECT_NEAR(least.speed_mps, 1600.0 / (241 * 0.5), 1e-9);
@@ -138,7 +134,7 @@ TEST(EnergyBudgetInput, ABudgetBelowTheLeastEnergyIsAnInputErrorNamingIt) {
   free_accel.max_accel_mps2.reset();
   EXPECT_NEAR(energy_of(free_accel, urp::initial_plan(free_accel)), least.energy_j, 1e-6 * least.energy_j);
   try {
-    config_file("quadrotor.yaml", {"max_energy_j=12000"});
+    config_scenario("quadrotor.yaml", {"max_energy_j=12000"});
     FAIL() << "no InputError";
   } catch (const urp::InputError& e) {
     const std::string what = e.what();
@@ -146,14 +142,14 @@ TEST(EnergyBudgetInput, ABudgetBelowTheLeastEnergyIsAnInputErrorNamingIt) {
     EXPECT_NE(what.find("12000 J is below the least energy"), std::string::npos) << what;
     EXPECT_NE(what.find(urp::format_number(least.energy_j) + " J"), std::string::npos) << what;
   }
-  EXPECT_THROW(config_file("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=6000"}), urp::InputError);
-  EXPECT_THROW(config_file("quadrotor.yaml", {"energy_reserve_j=100"}), urp::InputError);
-  EXPECT_THROW(config_file("quadrotor.yaml", {"max_energy_j=-1"}), urp::InputError);
-  EXPECT_THROW(config_file("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=20000"}), urp::InputError);
-  EXPECT_THROW(config_file("quadrotor.yaml", {"max_energy_j=20000", "vehicle.propulsion=fixed_wing"}), urp::InputError);
-  EXPECT_NO_THROW(config_file("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=1000"}));
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=6000"}), urp::InputError);
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"energy_reserve_j=100"}), urp::InputError);
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=-1"}), urp::InputError);
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=20000"}), urp::InputError);
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=20000", "vehicle.propulsion=fixed_wing"}), urp::InputError);
+  EXPECT_NO_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=20000", "energy_reserve_j=1000"}));
   // Below the least-power speed (a long horizon) the floor is M dt P(V*): looping beats hovering.
-  const urp::Scenario slow = config_file("quadrotor.yaml", {"horizon_s=300", "max_accel_mps2=null"});
+  const urp::Scenario slow = config_scenario("quadrotor.yaml", {"horizon_s=300", "max_accel_mps2=null"});
   const urp::LeastEnergy floor = urp::least_mission_energy(slow);
   EXPECT_NEAR(floor.speed_mps, slow.vehicle.propulsion.min_power_speed_mps(), 1e-9);
   std::optional<urp::Plan> detour = urp::least_energy_plan(slow);
@@ -163,7 +159,7 @@ TEST(EnergyBudgetInput, ABudgetBelowTheLeastEnergyIsAnInputErrorNamingIt) {
 }
 
 TEST(EnergyBudget, OnTheQuadrotorABudgetBetweenTheLeastAndTheUnconstrainedEnergyIsMet) {
-  urp::Scenario s = config_file("quadrotor.yaml");
+  urp::Scenario s = config_scenario("quadrotor.yaml");
   const urp::PlannerOptions options;
   const urp::SolveResult free_run = urp::plan_relay(s, options, urp::PlanMode::kBest);
   ASSERT_TRUE(free_run.success());
@@ -172,7 +168,7 @@ TEST(EnergyBudget, OnTheQuadrotorABudgetBetweenTheLeastAndTheUnconstrainedEnergy
   // 80 % of it is below the least energy here (15.8 kJ of 16.6 kJ: a 15 m/s quadrotor draws
   // 126-168 W at any speed it may fly), so the budget is midway between the ramped line's energy
   // (the least-energy start under the 4 m/s^2 limit) and the unconstrained plan's.
-  EXPECT_THROW(config_file("quadrotor.yaml", {"max_energy_j=" + std::to_string(0.8 * unconstrained)}), urp::InputError);
+  EXPECT_THROW(config_scenario("quadrotor.yaml", {"max_energy_j=" + std::to_string(0.8 * unconstrained)}), urp::InputError);
   const double line = energy_of(s, *urp::ramped_line_plan(s));
   s.max_energy_j = 0.5 * (line + unconstrained);
   const urp::SolveResult budgeted = urp::plan_relay(s, options, urp::PlanMode::kBest);
@@ -195,7 +191,7 @@ TEST(EnergyBudget, OnTheQuadrotorABudgetBetweenTheLeastAndTheUnconstrainedEnergy
 TEST(EnergyBudget, OnThePaperSceneEightyPercentOfTheUnconstrainedEnergyIsMet) {
   // The paper's 50 m/s relay: its best plan flies 97 of 201 moves at 50 m/s (about 1.3 kW), so
   // 80 % is far above the floor (paper scene with 1 s slots to stay fast).
-  urp::Scenario s = config_file("paper.yaml", {"slot_s=1"});
+  urp::Scenario s = config_scenario("paper.yaml", {"slot_s=1"});
   const urp::PlannerOptions options;
   const urp::SolveResult free_run = urp::plan_relay(s, options, urp::PlanMode::kBest);
   ASSERT_TRUE(free_run.success());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../support/derivative_check.h"
+#include "../support/scenarios.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/scenario_io.h"
@@ -26,16 +27,11 @@ namespace urp = uav_relay_planner;
 
 namespace {
 
-urp::Scenario config_file(const std::string& name, std::vector<std::string> overrides = {}) {
-  urp::Scenario s;
-  urp::PlannerOptions o;
-  urp::load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/" + name, s, o, overrides);
-  return s;
-}
+using uav_relay_planner_test::config_scenario;
 
 std::string input_error(const std::vector<std::string>& overrides) {
   try {
-    config_file("quadrotor.yaml", overrides);
+    config_scenario("quadrotor.yaml", overrides);
   } catch (const urp::InputError& e) {
     return e.what();
   }
@@ -44,7 +40,7 @@ std::string input_error(const std::vector<std::string>& overrides) {
 
 // The quadrotor scene (config/quadrotor.yaml) on 50 slots of 2.4 s, no acceleration limit (fast).
 urp::Scenario small_quadrotor() {
-  return config_file("quadrotor.yaml", {"slot_s=2.4", "max_accel_mps2=null"});
+  return config_scenario("quadrotor.yaml", {"slot_s=2.4", "max_accel_mps2=null"});
 }
 
 double bits_per_joule(const urp::Evaluation& e) { return e.guaranteed_secrecy_bits_per_hz_per_joule; }
@@ -85,10 +81,10 @@ urp::Scenario quadrotor_scenario(unsigned seed) {
 }  // namespace
 
 TEST(EnergyEfficiencyInput, TheObjectiveKeyParsesAndBadValuesAreInputErrorsNamingIt) {
-  EXPECT_EQ(config_file("quadrotor.yaml").objective, urp::Objective::kSecrecyRate);
-  EXPECT_EQ(config_file("quadrotor.yaml", {"objective=secrecy_energy_efficiency"}).objective,
+  EXPECT_EQ(config_scenario("quadrotor.yaml").objective, urp::Objective::kSecrecyRate);
+  EXPECT_EQ(config_scenario("quadrotor.yaml", {"objective=secrecy_energy_efficiency"}).objective,
             urp::Objective::kSecrecyEnergyEfficiency);
-  EXPECT_EQ(config_file("quadrotor.yaml", {"objective=secrecy_rate"}).objective, urp::Objective::kSecrecyRate);
+  EXPECT_EQ(config_scenario("quadrotor.yaml", {"objective=secrecy_rate"}).objective, urp::Objective::kSecrecyRate);
   for (const std::vector<std::string>& bad : {std::vector<std::string>{"objective=bits_per_joule"}, {"objective=3"},
                                               {"objective=[secrecy_rate]"}, {"objective=null"}}) {
     const std::string what = input_error(bad);

@@ -29,21 +29,6 @@ DinkelbachStep step_row(const Plan& plan, const Evaluation& e, double price, dou
   return row;
 }
 
-// A history row for one accepted Dinkelbach step, numbered after the last outer iteration.
-void append_history(SolveResult& r, const std::string& stage, const Evaluation& e, int ipopt_iterations,
-                    double elapsed_s) {
-  IterateRecord row;
-  row.outer = r.history.empty() ? 1 : r.history.back().outer + 1;
-  row.stage = stage;
-  row.secrecy_rate_bits_per_hz = e.guaranteed_secrecy_rate_bits_per_hz;
-  row.avg_secrecy_rate_bps_hz = e.avg_guaranteed_secrecy_rate_bps_hz;
-  row.max_violation = e.max_violation;
-  row.feasible = e.feasible;
-  row.ipopt_iterations = ipopt_iterations;
-  row.elapsed_s = elapsed_s;
-  r.history.push_back(row);
-}
-
 // " 3 step(s): 0.012 -> 0.015 bits/Hz per J"
 std::string steps_note(const DinkelbachResult& d) {
   char note[160];
@@ -92,7 +77,8 @@ DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const Plan
       r.plan = step.plan;
       r.evaluation = step.evaluation;
       out.steps.push_back(step_row(r.plan, r.evaluation, q, gain));
-      append_history(r, "dinkelbach", r.evaluation, step.ipopt_iterations, clock.elapsed_s());
+      const int outer = r.history.empty() ? 1 : r.history.back().outer + 1;
+      r.history.push_back(iterate_record(outer, 0, "dinkelbach", r.evaluation, step.ipopt_iterations, clock.elapsed_s()));
     } else {
       converged = true;  // no strict gain: q is a fixed point of the steps
     }

@@ -101,16 +101,7 @@ nlp::IpoptOptions PlanSearch::ipopt_options() const {
 }
 
 void PlanSearch::record(const std::string& stage, int outer, int inner, int ipopt_iterations) {
-  IterateRecord r;
-  r.outer = outer;
-  r.inner = inner;
-  r.stage = stage;
-  r.secrecy_rate_bits_per_hz = evaluation_.guaranteed_secrecy_rate_bits_per_hz;
-  r.avg_secrecy_rate_bps_hz = evaluation_.avg_guaranteed_secrecy_rate_bps_hz;
-  r.max_violation = evaluation_.max_violation;
-  r.feasible = evaluation_.feasible;
-  r.ipopt_iterations = ipopt_iterations;
-  r.elapsed_s = elapsed_s();
+  const IterateRecord r = iterate_record(outer, inner, stage, evaluation_, ipopt_iterations, elapsed_s());
   result_.history.push_back(r);
   if (options_.keep_iterate_plans) result_.iterate_plans.push_back(plan_);
   result_.ipopt_iterations += ipopt_iterations;
