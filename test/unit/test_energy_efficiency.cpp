@@ -166,8 +166,17 @@ TEST(EnergyEfficiencyDinkelbach, BitsPerJouleNeverDecreasesAndEveryIterateIsFeas
   // plan_relay with the objective gives the same kind of plan and reports the objective.
   urp::Scenario see = s;
   see.objective = urp::Objective::kSecrecyEnergyEfficiency;
-  const urp::SolveResult planned = urp::plan_relay(see, options, urp::PlanMode::kAlternating);
+  urp::PlannerOptions keep = options;
+  keep.keep_iterate_plans = true;
+  const urp::SolveResult planned = urp::plan_relay(see, keep, urp::PlanMode::kAlternating);
   ASSERT_TRUE(planned.success()) << planned.message;
+  // Its history: the rate run's rows, then one "dinkelbach" row per accepted step, numbered on.
+  ASSERT_FALSE(planned.history.empty());
+  EXPECT_EQ(planned.history.back().stage, "dinkelbach");
+  EXPECT_EQ(planned.iterate_plans.size(), planned.history.size());
+  for (size_t i = 1; i < planned.history.size(); ++i)
+    EXPECT_GE(planned.history[i].outer, planned.history[i - 1].outer) << "history row " << i;
+  EXPECT_EQ(planned.iterate_plans.back().x_m, planned.plan.x_m);
   EXPECT_GE(bits_per_joule(planned.evaluation), bits_per_joule(rate.evaluation) * (1.0 - 1e-9)) << planned.message;
   EXPECT_NE(planned.message.find("Dinkelbach"), std::string::npos) << planned.message;
   const std::string summary = urp::format_summary_json(see, planned, "ao", {});

@@ -125,14 +125,19 @@ SolveResult plan_energy_efficient(const Scenario& scenario, const PlannerOptions
     }
   }
   SolveResult r = std::move(best.result);
-  // The rate run's history first, then the kept run's Dinkelbach rows.
+  // The rate run's history first, then the kept run's Dinkelbach rows (and, with
+  // keep_iterate_plans, their plans after the rate run's).
   std::vector<IterateRecord> rows = rate.history;
-  for (const IterateRecord& row : r.history) {
-    IterateRecord shifted = row;
-    shifted.outer += rows.empty() ? 0 : rows.back().outer;
-    rows.push_back(shifted);
+  const int base = rows.empty() ? 0 : rows.back().outer;
+  for (IterateRecord row : r.history) {
+    row.outer += base;
+    rows.push_back(row);
   }
   r.history = std::move(rows);
+  if (options.keep_iterate_plans) {
+    r.iterate_plans = rate.iterate_plans;
+    for (size_t k = 1; k < best.steps.size(); ++k) r.iterate_plans.push_back(best.steps[k].plan);
+  }
   r.ipopt_iterations += rate.ipopt_iterations;
   r.message = rate.message + "; objective secrecy_energy_efficiency, Dinkelbach " + log;
   return r;
