@@ -1,11 +1,14 @@
 // Wall time and Ipopt iterations of a full plan on the paper scenario for growing N.
 //   relay_bench [--mode MODE] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K] [--concurrent C]
+//               [--budget-fraction F]
 // Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s). With --repeat K each
 // size is planned K times and the fastest run (by wall time) is reported; "cpu" is the process
 // CPU time of that run (user + system), which other load on the machine disturbs less.
 // With --concurrent C each size is also planned C times at once (C threads, one process): the
 // table adds the wall time of that batch, its ratio to one plan, and whether every concurrent
-// result equals the single one bit for bit.
+// result equals the single one bit for bit. With --budget-fraction F each size is planned again
+// under a battery budget, max_energy_j = F x the unconstrained plan's propulsion energy, on a row
+// of its own whose status gives its wall time over the unconstrained one's.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -36,6 +39,7 @@ int main(int argc, char** argv) {
   std::string mode_name = to_string(default_plan_mode()), sizes_list = "100,200,400,800,1600,3200";
   bool free_ends = false;
   int repeat = 1, concurrent = 1;
+  double budget_fraction = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
@@ -43,14 +47,36 @@ int main(int argc, char** argv) {
     else if (arg == "--free") free_ends = true;
     else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--concurrent" && i + 1 < argc) concurrent = std::clamp(std::atoi(argv[++i]), 1, 64);
+    else if (arg == "--budget-fraction" && i + 1 < argc) budget_fraction = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C]\n",
-                   mode_names("|").c_str());
+      std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C] "
+                   "[--budget-fraction F]\n", mode_names("|").c_str());
       return 2;
     }
   }
+  if (!(budget_fraction >= 0.0 && budget_fraction <= 10.0)) {
+    std::fprintf(stderr, "relay_bench: error: --budget-fraction: must be a number in (0, 10] (got %g)\n", budget_fraction);
+    return 2;
+  }
   try {
     const PlanMode mode = parse_plan_mode(mode_name);
+    // The fastest of `repeat` plans of `scenario`: its result, wall and CPU time.
+    struct Timed {
+      SolveResult r;
+      double wall = 0.0, cpu = 0.0;
+    };
+    auto timed = [&](const Scenario& scenario) {
+      Timed best;
+      for (int k = 0; k < repeat; ++k) {
+        const std::clock_t c0 = std::clock();
+        const auto t0 = std::chrono::steady_clock::now();
+        SolveResult run = plan_relay(scenario, PlannerOptions{}, mode);
+        const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double c = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (k == 0 || w < best.wall) best = {std::move(run), w, c};
+      }
+      return best;
+    };
     const bool batch = concurrent > 1;
     std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |%s\n",
                 batch ? " concurrent wall [s] | ratio | same result |" : "");
@@ -59,23 +85,15 @@ int main(int argc, char** argv) {
       Scenario scenario;
       scenario.slot_s = scenario.horizon_s / slots;
       if (free_ends) { scenario.start.reset(); scenario.end.reset(); }
-      SolveResult r;
-      double wall = 0.0, cpu = 0.0;
-      for (int k = 0; k < repeat; ++k) {
-        const std::clock_t c0 = std::clock();
-        const auto t0 = std::chrono::steady_clock::now();
-        SolveResult run = plan_relay(scenario, PlannerOptions{}, mode);
-        const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double c = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-        if (k == 0 || w < wall) {
-          wall = w;
-          cpu = c;
-          r = std::move(run);
-        }
-      }
-      std::printf("| %d | %g | %s | %.3f | %.3f | %d | %d | %.5f | %s%s |", slots, scenario.slot_s, mode_name.c_str(), wall, cpu,
-                  r.iterations, r.ipopt_iterations, r.evaluation.avg_secrecy_rate_bps_hz, to_string(r.status).c_str(),
-                  r.success() ? "" : " (not feasible)");
+      const Timed plain = timed(scenario);
+      const SolveResult& r = plain.r;
+      const double wall = plain.wall;
+      auto row = [&](const Timed& t, const std::string& label, const std::string& note) {
+        std::printf("| %d | %g | %s | %.3f | %.3f | %d | %d | %.5f | %s%s%s |", slots, scenario.slot_s, label.c_str(), t.wall,
+                    t.cpu, t.r.iterations, t.r.ipopt_iterations, t.r.evaluation.avg_secrecy_rate_bps_hz,
+                    to_string(t.r.status).c_str(), t.r.success() ? "" : " (not feasible)", note.c_str());
+      };
+      row(plain, mode_name, "");
       if (batch) {
         std::vector<SolveResult> runs(concurrent);
         const auto t0 = std::chrono::steady_clock::now();
@@ -92,6 +110,17 @@ int main(int argc, char** argv) {
         std::printf(" %.3f | %.2f | %s |", w, w / wall, same ? "yes" : "NO");
       }
       std::printf("\n");
+      if (budget_fraction > 0.0 && r.success()) {
+        Scenario budgeted = scenario;
+        budgeted.max_energy_j = budget_fraction * r.evaluation.propulsion_energy_j;
+        const Timed b = timed(budgeted);
+        char label[96], note[96];
+        std::snprintf(label, sizeof label, "%s, max_energy_j %.0f %% (%.0f J)", mode_name.c_str(), 100.0 * budget_fraction,
+                      *budgeted.max_energy_j);
+        std::snprintf(note, sizeof note, ", %.2fx the unconstrained time", b.wall / wall);
+        row(b, label, note);
+        std::printf("%s\n", batch ? " | | |" : "");
+      }
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {
