@@ -30,6 +30,7 @@ float64 initial_relay_buffer       # rates, bits/s/Hz; times slot_s for bits/Hz)
 float64[] initial_eve_information  # relay, held by it for Bob, and heard by each eve
 float64 initial_source_energy_j    # transmit energy spent so far [J]
 float64 initial_relay_energy_j
+float64 initial_propulsion_energy_j  # propulsion energy used so far [J] (a battery budget counts it)
 string mode                        # the mode that planned it (PlanRequest's MODE_*); modes: best | ao | trajectory | power | static | ferry | joint
 
 # The scenario.
@@ -55,6 +56,10 @@ bool has_flight_area               # the plan stays inside flight_area_min .. fl
 geometry_msgs/Point flight_area_min
 geometry_msgs/Point flight_area_max
 float64 max_accel_mps2             # the acceleration limit it was planned with [m/s^2]; 0 = none
+bool has_energy_budget             # planned under a battery budget (families/energy.cpp): the
+float64 max_energy_j               # flown path's propulsion energy at most max_energy_j -
+float64 energy_reserve_j           # energy_reserve_j [J] over the whole mission
+string objective                   # what it maximises: secrecy_rate | secrecy_energy_efficiency
 
 # The vehicle profile it was planned for (the scenario's `vehicle:` block, vehicle_profile.h), so a
 # consumer can rebuild the flight reference (ros_bridge::reference_from_msg).

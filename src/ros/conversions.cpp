@@ -272,7 +272,12 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
     m.initial_eve_information = st.eve_information_bits_per_hz;
     m.initial_source_energy_j = st.source_energy_j;
     m.initial_relay_energy_j = st.relay_energy_j;
+    m.initial_propulsion_energy_j = st.propulsion_energy_j;
   }
+  m.has_energy_budget = s.max_energy_j.has_value();
+  m.max_energy_j = s.max_energy_j.value_or(0.0);
+  m.energy_reserve_j = s.energy_reserve_j.value_or(0.0);
+  m.objective = objective_name(s.objective);
 
   const VehicleProfile& v = s.vehicle;
   // The velocity it really starts with (a plan from ENDPOINT_CURRENT: the UAV's, in initial_state),
@@ -399,6 +404,14 @@ Scenario scenario_from_msg(const RelayPlan& m) {
     s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
   s.max_accel_mps2.reset();
   if (m.max_accel_mps2 > 0.0) s.max_accel_mps2 = m.max_accel_mps2;
+  s.max_energy_j.reset();
+  s.energy_reserve_j.reset();
+  if (m.has_energy_budget) {
+    s.max_energy_j = m.max_energy_j;
+    if (m.energy_reserve_j > 0.0) s.energy_reserve_j = m.energy_reserve_j;
+  }
+  // A message from before the objective field has an empty one: the default.
+  s.objective = m.objective.empty() ? Objective::kSecrecyRate : parse_objective(m.objective, "plan.objective");
   VehicleProfile& v = s.vehicle;
   v.start_velocity_mps = Vec2(m.start_velocity_mps.x, m.start_velocity_mps.y);
   v.end_at_rest = m.end_at_rest;
@@ -445,6 +458,7 @@ Scenario scenario_from_msg(const RelayPlan& m) {
     st.eve_information_bits_per_hz = m.initial_eve_information;
     st.source_energy_j = m.initial_source_energy_j;
     st.relay_energy_j = m.initial_relay_energy_j;
+    st.propulsion_energy_j = m.initial_propulsion_energy_j;
     s.initial_state = st;
     try {
       validate_initial_state(s);

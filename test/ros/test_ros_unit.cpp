@@ -566,6 +566,59 @@ TEST(Trajectory, MavrosTimingIsTheMissionClock) {
 }
 
 // The vehicle profile travels in RelayPlan both ways, so any consumer rebuilds the reference.
+// A replan or a segment rebuilds its scenario from the running plan's message: the battery
+// budget, the objective and a mission under way's carried state (energy used included) must
+// travel with it, else a replan would plan without the budget, for the rate, from rest.
+TEST(Conversions, BudgetObjectiveAndCarriedStateRoundTripThroughThePlan) {
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/quadrotor.yaml", s, o);
+  s.max_energy_j = 30000.0;
+  s.energy_reserve_j = 2000.0;
+  s.objective = urp::Objective::kSecrecyEnergyEfficiency;
+  urp::InitialState st;
+  st.elapsed_s = 20.0;
+  st.velocity_mps = urp::Vec2(3.0, -1.0);
+  st.relay_received_bits_per_hz = 50.0;
+  st.relay_buffer_bits_per_hz = 12.5;
+  st.eve_information_bits_per_hz = {7.25};
+  st.source_energy_j = 0.2;
+  st.relay_energy_j = 0.05;
+  st.propulsion_energy_j = 3100.0;
+  s.initial_state = st;
+  s.horizon_s = 100.0;
+  urp::SolveResult r;
+  r.plan = urp::hover_plan(s.slots(), urp::Vec2(300, -100));
+  r.evaluation = urp::evaluate(s, r.plan);
+  const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kAlternating, "map", ros::Time(5, 0));
+  EXPECT_TRUE(m.has_energy_budget);
+  EXPECT_EQ(m.objective, "secrecy_energy_efficiency");
+  const urp::Scenario back = rb::scenario_from_msg(m);
+  ASSERT_TRUE(back.max_energy_j && back.energy_reserve_j);
+  EXPECT_EQ(*back.max_energy_j, 30000.0);
+  EXPECT_EQ(*back.energy_reserve_j, 2000.0);
+  EXPECT_EQ(back.objective, urp::Objective::kSecrecyEnergyEfficiency);
+  ASSERT_TRUE(back.initial_state);
+  const urp::InitialState& b = *back.initial_state;
+  EXPECT_EQ(b.elapsed_s, st.elapsed_s);
+  EXPECT_EQ(b.velocity_mps, st.velocity_mps);
+  EXPECT_EQ(b.relay_received_bits_per_hz, st.relay_received_bits_per_hz);
+  EXPECT_EQ(b.relay_buffer_bits_per_hz, st.relay_buffer_bits_per_hz);
+  EXPECT_EQ(b.eve_information_bits_per_hz, st.eve_information_bits_per_hz);
+  EXPECT_EQ(b.source_energy_j, st.source_energy_j);
+  EXPECT_EQ(b.relay_energy_j, st.relay_energy_j);
+  EXPECT_EQ(b.propulsion_energy_j, st.propulsion_energy_j);
+  EXPECT_DOUBLE_EQ(back.usable_energy_j(), 30000.0 - 2000.0 - 3100.0) << "the energy used so far counts";
+  // Without them: no budget, the rate, a fresh start.
+  urp::Scenario plain;
+  urp::SolveResult pr;
+  pr.plan = urp::hover_plan(plain.slots(), urp::Vec2(300, -100));
+  pr.evaluation = urp::evaluate(plain, pr.plan);
+  const urp::Scenario plain_back = rb::scenario_from_msg(rb::to_plan_msg(plain, pr, urp::PlanMode::kAlternating, "map", ros::Time(5, 0)));
+  EXPECT_FALSE(plain_back.max_energy_j || plain_back.initial_state);
+  EXPECT_EQ(plain_back.objective, urp::Objective::kSecrecyRate);
+}
+
 TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
   urp::Scenario s;
   urp::PlannerOptions o;

@@ -158,8 +158,33 @@ TEST(Resume, ReplanningASegmentCountsItsCarriedState) {
                 return e;
               }(),
               1e-12);
+  double moves_j = 0.0;  // the segment's first 10 moves, from its fixed start
+  for (int k = 0; k < 10; ++k) moves_j += evaluate(r.segment, r.plan.plan).move_power_w[k] * s.slot_s;
+  EXPECT_NEAR(after.propulsion_energy_j - base.propulsion_energy_j, moves_j, 1e-6);
   const ReplanResult again = replan(r.segment, r.plan.plan, 10, options, PlanMode::kAlternating);
   EXPECT_TRUE(again.mission.success()) << again.mission.message;
+}
+
+// A battery budget is per mission: the segment gets what the flown part left of it.
+TEST(Resume, ASegmentKeepsTheMissionWithinItsBatteryBudget) {
+  PlannerOptions options;
+  Scenario s = quadrotor(options);
+  const SolveResult free_run = plan_relay(s, options, PlanMode::kAlternating);
+  ASSERT_TRUE(free_run.success()) << free_run.message;
+  s.max_energy_j = 0.99 * free_run.evaluation.propulsion_energy_j;
+  const SolveResult old = plan_relay(s, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  const FlightReference ref(s, old.plan);
+  const int kept = slots_over_at(s, ref, 40.0);
+  const VehicleFix fix = predict_fix(s, old.plan, ref, kept, 40.0, ref.position(40.0).head<2>() + Vec2(0.0, -30.0),
+                                     ref.velocity(40.0).head<2>(), planned_information_at(s, old.plan, ref, 40.0));
+  const ResumeResult r = resume_from_vehicle(s, old.plan, kept, fix, options, PlanMode::kAlternating);
+  ASSERT_TRUE(r.plan.success()) << r.plan.message;
+  const double used_j = r.segment.initial_state->propulsion_energy_j;
+  EXPECT_GT(used_j, 0.0);
+  EXPECT_NEAR(r.segment.usable_energy_j(), *s.max_energy_j - used_j, 1e-9);
+  EXPECT_LE(used_j + r.plan.evaluation.propulsion_energy_j, *s.max_energy_j * (1.0 + 1e-6))
+      << "flown " << used_j << " J + the segment's " << r.plan.evaluation.propulsion_energy_j << " J";
 }
 
 TEST(Resume, ASplicePastTheLastSegmentSlotsIsRefusedNamingTheField) {

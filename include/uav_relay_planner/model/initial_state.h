@@ -28,6 +28,8 @@ struct InitialState {
   std::vector<double> eve_information_bits_per_hz;  // per eve (one per scenario eve): overheard so far
   double source_energy_j = 0.0;           // energy Alice has spent so far [J]
   double relay_energy_j = 0.0;            // energy the relay has spent so far [J]
+  double propulsion_energy_j = 0.0;       // propulsion energy the flown part used [J]: a battery
+                                          // budget (max_energy_j) is per mission, so it counts
 
   // The same information counted in slots `factor` times as long (a coarser mesh: factor < 1).
   void rescale_information(double factor) {

@@ -80,7 +80,8 @@ struct Scenario {
   // The velocity the UAV has at a fixed start [m/s]: the carried one of a mission under way, else
   // the profile's (at rest by default).
   Vec2 start_velocity_mps() const { return initial_state ? initial_state->velocity_mps : vehicle.start_velocity_mps; }
-  // The energy the flown path may use: max_energy_j - energy_reserve_j [J]; +inf without a budget.
+  // The energy the flown path may use: max_energy_j - energy_reserve_j, less what a mission under
+  // way already used (initial_state->propulsion_energy_j) [J]; +inf without a budget.
   double usable_energy_j() const;
   bool has_airspace_limits() const { return !no_fly_zones.empty() || flight_area.has_value(); }
 };

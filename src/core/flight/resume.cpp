@@ -59,6 +59,12 @@ double segment_start_s(const FlightReference& reference, int kept) { return refe
 InitialState carried_state(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix) {
   InitialState st = state_after(mission, plan, kept);
   st.elapsed_s += mission.slot_s;  // the fix's move: slot kept's window, nothing sent
+  {  // ... flown at about the old plan's move into slot kept
+    const Evaluation ev = evaluate(mission, plan);
+    const std::size_t move = mission.start ? kept : kept - 1;
+    if (move < ev.move_power_w.size() && std::isfinite(ev.move_power_w[move]))
+      st.propulsion_energy_j += ev.move_power_w[move] * mission.slot_s;
+  }
   st.velocity_mps = fix.velocity_mps;
   st.flown_velocity_mps.reset();
   if (fix.realized && fix.planned) {

@@ -62,7 +62,7 @@ double Scenario::ref_snr() const { return std::pow(10.0, ref_snr_db / 10.0); }
 
 double Scenario::usable_energy_j() const {
   if (!max_energy_j) return std::numeric_limits<double>::infinity();
-  return *max_energy_j - energy_reserve_j.value_or(0.0);
+  return *max_energy_j - energy_reserve_j.value_or(0.0) - (initial_state ? initial_state->propulsion_energy_j : 0.0);
 }
 namespace {
 // Mission budget left per second of the horizon after `spent_j` in the slots flown.
@@ -216,6 +216,7 @@ void validate_initial_state(const Scenario& s) {
   };
   nonnegative("relay_received_bits_per_hz", st.relay_received_bits_per_hz);
   nonnegative("relay_buffer_bits_per_hz", st.relay_buffer_bits_per_hz);
+  nonnegative("propulsion_energy_j", st.propulsion_energy_j);
   if (st.relay_buffer_bits_per_hz > st.relay_received_bits_per_hz * (1.0 + 1e-12))
     fail(f + "relay_buffer_bits_per_hz", "must not exceed relay_received_bits_per_hz " +
                                              num(st.relay_received_bits_per_hz) + " (got " +

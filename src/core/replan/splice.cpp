@@ -51,6 +51,10 @@ InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
   }
   const double received_kept = st.relay_received_bits_per_hz - received_before;
   st.relay_buffer_bits_per_hz = std::max(0.0, st.relay_buffer_bits_per_hz + received_kept - delivered);
+  // The moves into the kept slots (from a fixed start: kept of them; else kept - 1).
+  const int moves = mission.start ? kept : kept - 1;
+  for (int k = 0; k < moves && k < static_cast<int>(ev.move_power_w.size()); ++k)
+    if (std::isfinite(ev.move_power_w[k])) st.propulsion_energy_j += ev.move_power_w[k] * mission.slot_s;
   return st;
 }
 
