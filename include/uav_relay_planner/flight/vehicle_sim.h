@@ -203,6 +203,24 @@ struct FlightResult {
   std::vector<FlightSample> samples;          // every step, t = 0 to the reference's end
 };
 
+// Builds a FlightResult from a flight's states, step by step: the samples, the propulsion energy
+// (trapezoid at the airspeed), the accelerations and the saturated share; finish() adds the
+// tracking statistics, realize() the realized secrecy. fly() and fly_closed_loop() share it.
+class FlightRecorder {
+ public:
+  FlightRecorder(const Scenario& scenario, FlightResult& result, const VehicleState& first);
+  void step(const VehicleState& state, double h_s);  // after each step of h_s seconds
+  void finish();
+  void realize(const RealizedInformation& realized);
+
+ private:
+  void record(const VehicleState& state);
+  const Scenario* scenario_;
+  FlightResult* result_;
+  double power_w_ = 0.0;
+  int steps_ = 0, saturated_ = 0;
+};
+
 // Flies the plan's reference from t = 0 (on it, plus start_offset_m) to its end. Throws
 // InputError when the plan does not match the scenario or a parameter is out of range.
 FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions& options = {});

@@ -83,19 +83,8 @@ ClosedLoopFlight fly_closed_loop(const Scenario& scenario, const Plan& plan, con
   const Vec3 offset(options.start_offset_m.x(), options.start_offset_m.y(), 0.0);
   sim.reset(0.0, running->reference.position(0.0) + offset, running->reference.velocity(0.0));
 
-  auto record = [&](const VehicleState& s) {
-    FlightSample f;
-    f.t_s = s.t_s;
-    f.position_m = s.position_m;
-    f.velocity_mps = s.velocity_mps;
-    f.tracking_error_m = s.tracking_error_m;
-    f.commanded_accel_mps2 = s.commanded_accel_mps2;
-    result.samples.push_back(f);
-  };
-  record(sim.state());
+  FlightRecorder recorder(scenario, result, sim.state());
   Flown before;
-  double power0_w = propulsion_power_w(scenario, sim.state());
-  int saturated = 0, steps = 0;
   double holdoff_until_s = loop.holdoff_s, next_check_s = 0.0;
 
   for (long i = 0;; ++i) {
@@ -113,14 +102,7 @@ ClosedLoopFlight fly_closed_loop(const Scenario& scenario, const Plan& plan, con
     apply_upset(options, t0, h, sim);
     const VehicleState& s = sim.state();
     running->links->add(t0, p0, t0 + h, s.position_m);
-    const double power1_w = propulsion_power_w(scenario, s);
-    result.energy_used_j += 0.5 * (power0_w + power1_w) * h;
-    power0_w = power1_w;
-    record(s);
-    ++steps;
-    result.worst_commanded_accel_mps2 = std::max(result.worst_commanded_accel_mps2, s.commanded_accel_mps2.norm());
-    result.worst_demanded_accel_mps2 = std::max(result.worst_demanded_accel_mps2, s.demanded_accel_mps2);
-    if (s.demanded_accel_mps2 > result.accel_limit_mps2) ++saturated;
+    recorder.step(s, h);
 
     const double t1 = t0 + h;
     if (pending || t1 < holdoff_until_s || t1 < next_check_s) continue;
@@ -155,25 +137,16 @@ ClosedLoopFlight fly_closed_loop(const Scenario& scenario, const Plan& plan, con
     }
     out.events.push_back(ev);
   }
-  result.saturated_fraction = steps > 0 ? static_cast<double>(saturated) / steps : 0.0;
-
-  double sum = 0.0;
-  for (const FlightSample& f : result.samples) {
-    result.max_tracking_error_m = std::max(result.max_tracking_error_m, f.tracking_error_m);
-    sum += f.tracking_error_m;
-  }
-  result.mean_tracking_error_m = sum / result.samples.size();
-  result.realized = running->links->result();
-  before.add(result.realized);
-  result.realized.received_total = before.received;
-  result.realized.delivered_total = before.delivered;
-  result.realized.shortfall_total = before.shortfall;
-  result.realized.secrecy_rate_sum = before.secrecy_rate_sum;
-  result.realized.secrecy_bits_per_hz = before.secrecy_rate_sum * scenario.slot_s;
-  result.realized_secrecy_bits_per_hz = result.realized.secrecy_bits_per_hz;
-  result.realized_ratio = result.planned_secrecy_bits_per_hz != 0.0
-                              ? result.realized_secrecy_bits_per_hz / result.planned_secrecy_bits_per_hz
-                              : 1.0;
+  recorder.finish();
+  // The realized information of every plan flown, summed (per-slot vectors: the last plan's).
+  RealizedInformation realized = running->links->result();
+  before.add(realized);
+  realized.received_total = before.received;
+  realized.delivered_total = before.delivered;
+  realized.shortfall_total = before.shortfall;
+  realized.secrecy_rate_sum = before.secrecy_rate_sum;
+  realized.secrecy_bits_per_hz = before.secrecy_rate_sum * scenario.slot_s;
+  recorder.realize(realized);
   return out;
 }
 

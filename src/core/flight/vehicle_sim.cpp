@@ -268,6 +268,50 @@ double propulsion_power_w(const Scenario& scenario, const VehicleState& state) {
   return scenario.vehicle.propulsion.power_w((state.velocity_mps.head<2>() - state.wind_mps).norm());
 }
 
+FlightRecorder::FlightRecorder(const Scenario& scenario, FlightResult& result, const VehicleState& first)
+    : scenario_(&scenario), result_(&result), power_w_(propulsion_power_w(scenario, first)) {
+  record(first);
+}
+
+void FlightRecorder::record(const VehicleState& s) {
+  FlightSample f;
+  f.t_s = s.t_s;
+  f.position_m = s.position_m;
+  f.velocity_mps = s.velocity_mps;
+  f.tracking_error_m = s.tracking_error_m;
+  f.commanded_accel_mps2 = s.commanded_accel_mps2;
+  result_->samples.push_back(f);
+}
+
+void FlightRecorder::step(const VehicleState& s, double h_s) {
+  const double power_w = propulsion_power_w(*scenario_, s);
+  result_->energy_used_j += 0.5 * (power_w_ + power_w) * h_s;  // trapezoid
+  power_w_ = power_w;
+  record(s);
+  result_->worst_commanded_accel_mps2 = std::max(result_->worst_commanded_accel_mps2, s.commanded_accel_mps2.norm());
+  result_->worst_demanded_accel_mps2 = std::max(result_->worst_demanded_accel_mps2, s.demanded_accel_mps2);
+  ++steps_;
+  if (s.demanded_accel_mps2 > result_->accel_limit_mps2) ++saturated_;
+}
+
+void FlightRecorder::finish() {
+  FlightResult& r = *result_;
+  r.saturated_fraction = steps_ > 0 ? static_cast<double>(saturated_) / steps_ : 0.0;
+  double sum = 0.0;
+  for (const FlightSample& f : r.samples) {
+    r.max_tracking_error_m = std::max(r.max_tracking_error_m, f.tracking_error_m);
+    sum += f.tracking_error_m;
+  }
+  r.mean_tracking_error_m = sum / r.samples.size();
+}
+
+void FlightRecorder::realize(const RealizedInformation& realized) {
+  FlightResult& r = *result_;
+  r.realized = realized;
+  r.realized_secrecy_bits_per_hz = realized.secrecy_bits_per_hz;
+  r.realized_ratio = r.planned_secrecy_bits_per_hz != 0.0 ? r.realized_secrecy_bits_per_hz / r.planned_secrecy_bits_per_hz : 1.0;
+}
+
 void apply_upset(const FlightOptions& options, double t0_s, double h_s, VehicleSim& sim) {
   if (!(options.upset_at_s >= t0_s && options.upset_at_s < t0_s + h_s)) return;
   const VehicleState v = sim.state();
@@ -298,48 +342,18 @@ FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions
   sim.reset(0.0, reference.position(0.0) + offset, reference.velocity(0.0));
   RealizedLinks links(scenario, plan, reference);
 
-  auto record = [&](const VehicleState& s) {
-    FlightSample f;
-    f.t_s = s.t_s;
-    f.position_m = s.position_m;
-    f.velocity_mps = s.velocity_mps;
-    f.tracking_error_m = s.tracking_error_m;
-    f.commanded_accel_mps2 = s.commanded_accel_mps2;
-    result.samples.push_back(f);
-  };
   result.samples.reserve(steps + 1);
-  record(sim.state());
-  double power0_w = propulsion_power_w(scenario, sim.state());
-  int saturated = 0;
+  FlightRecorder recorder(scenario, result, sim.state());
   for (int i = 0; i < steps; ++i) {
     const double t0 = i * h;
     const Vec3 p0 = sim.state().position_m;
     sim.step(h, t0);
     apply_upset(options, t0, h, sim);
-    const VehicleState& s = sim.state();
-    links.add(t0, p0, (i + 1) * h, s.position_m);
-    const double power1_w = propulsion_power_w(scenario, s);
-    result.energy_used_j += 0.5 * (power0_w + power1_w) * h;  // trapezoid
-    power0_w = power1_w;
-    record(s);
-    result.worst_commanded_accel_mps2 = std::max(result.worst_commanded_accel_mps2, s.commanded_accel_mps2.norm());
-    result.worst_demanded_accel_mps2 = std::max(result.worst_demanded_accel_mps2, s.demanded_accel_mps2);
-    if (s.demanded_accel_mps2 > result.accel_limit_mps2) ++saturated;
+    links.add(t0, p0, (i + 1) * h, sim.state().position_m);
+    recorder.step(sim.state(), h);
   }
-  result.saturated_fraction = steps > 0 ? static_cast<double>(saturated) / steps : 0.0;
-
-  double sum = 0.0;
-  for (const FlightSample& f : result.samples) {
-    result.max_tracking_error_m = std::max(result.max_tracking_error_m, f.tracking_error_m);
-    sum += f.tracking_error_m;
-  }
-  result.mean_tracking_error_m = sum / result.samples.size();
-
-  result.realized = links.result();
-  result.realized_secrecy_bits_per_hz = result.realized.secrecy_bits_per_hz;
-  result.realized_ratio = result.planned_secrecy_bits_per_hz != 0.0
-                              ? result.realized_secrecy_bits_per_hz / result.planned_secrecy_bits_per_hz
-                              : 1.0;
+  recorder.finish();
+  recorder.realize(links.result());
   return result;
 }
 
