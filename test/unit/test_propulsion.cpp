@@ -140,15 +140,24 @@ TEST(Propulsion, PlanEnergyIsEveryMoveAtItsSpeedOverTheFlownPath) {
   EXPECT_NEAR(f.propulsion_energy_j, energy - 0.5 * paper_rotary_power_w(0), 1e-9 * energy);
 }
 
-TEST(Propulsion, EnergyChangesNoJudgement) {
-  // Reporting only: another model leaves every rate and violation as it was.
+TEST(Propulsion, EnergyChangesNoJudgementButAFixedWingsMinimumSpeed) {
+  // Reporting only without a budget: another model leaves every rate and violation as it was,
+  // except that a fixed wing must not fly slower than min_speed_mps (families/min_speed.cpp).
   const urp::Plan plan = hand_plan();
   const urp::Evaluation a = urp::evaluate(scene(), plan);
   const urp::Evaluation b = urp::evaluate(scene({"vehicle.propulsion=fixed_wing", "vehicle.rotary_wing.weight_n=50"}), plan);
+  const urp::Evaluation c = urp::evaluate(scene({"vehicle.rotary_wing.weight_n=50"}), plan);
   EXPECT_EQ(a.secrecy_rate_bits_per_hz, b.secrecy_rate_bits_per_hz);
-  EXPECT_EQ(a.max_violation, b.max_violation);
-  EXPECT_EQ(a.feasible, b.feasible);
-  for (size_t i = 0; i < a.violations.size(); ++i) EXPECT_EQ(a.violations[i], b.violations[i]);
+  EXPECT_EQ(a.max_violation, c.max_violation);
+  EXPECT_EQ(a.feasible, c.feasible);
+  const int min_speed = urp::family_index("min_speed");
+  for (size_t i = 0; i < a.violations.size(); ++i) {
+    if (static_cast<int>(i) != min_speed) EXPECT_EQ(a.violations[i], b.violations[i]);
+    EXPECT_EQ(a.violations[i], c.violations[i]);
+  }
+  EXPECT_EQ(a.violations.at("min_speed"), 0.0);
+  EXPECT_NEAR(b.violations.at("min_speed"), 1.5 / 25.0, 1e-12);  // the hovering moves: (3 m/s * 0.5 s) / V
+  EXPECT_FALSE(b.feasible);
 }
 
 TEST(Propulsion, AFixedWingCannotHoverSoItsEnergyIsUndefined) {

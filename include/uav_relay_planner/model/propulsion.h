@@ -1,5 +1,7 @@
 // Propulsion power of the UAV in straight level flight at constant speed, and the energy of a flown
-// path. Reporting only: no constraint and no objective uses it yet (issue 18 part 1). ROS-free.
+// path. Reported for every plan; a rotary wing's energy can be budgeted (families/energy.cpp) or
+// priced (objective secrecy_energy_efficiency); a fixed wing's min_speed_mps is a constraint
+// (families/min_speed.cpp). ROS-free.
 //
 // Rotary wing: Y. Zeng, J. Xu, R. Zhang, "Energy Minimization for Wireless Communication with
 // Rotary-Wing UAV", IEEE TWC 18(4), 2019, eq. (12), defaults from its Table I:
@@ -15,9 +17,11 @@
 // Fixed wing: Y. Zeng, R. Zhang, "Energy-Efficient UAV Communication With Trajectory
 // Optimization", IEEE TWC 16(6), 2017: P(V) = c1 V^3 + c2 / V (level flight, no acceleration
 // term: the paper's kinetic-energy term cancels over a path that starts and ends at the same
-// speed, and a plan's speed changes are reported, not priced). It cannot hover: P -> inf as V -> 0,
-// and the model holds only above a stall speed, `min_speed_mps`. A path with a move slower than it
-// has no energy (NaN, null in JSON) and a note saying which move; the plan is not changed.
+// speed, and a plan's speed changes are reported, not priced: the acceleration term is left out).
+// It cannot hover: P -> inf as V -> 0, and the model holds only above a stall speed,
+// `min_speed_mps`, which the planner enforces on every move (families/min_speed.cpp; starting plans
+// loiter instead of hovering, starts/keep_moving.h). A path with a move slower than it (an
+// infeasible plan) has no energy (NaN, null in JSON) and a note saying which move.
 #pragma once
 
 #include <Eigen/Core>
@@ -65,7 +69,7 @@ struct RotaryWingParams {
 struct FixedWingParams {
   double c1_kg_per_m = 9.26e-4;       // parasitic term: P = c1 V^3 [kg/m]
   double c2_kg_m3_per_s4 = 2250.0;    // induced term: P = c2 / V [kg m^3 / s^4]
-  double min_speed_mps = 3.0;         // stall speed: slower moves cannot be flown (the model's floor) [m/s]
+  double min_speed_mps = 3.0;         // stall speed: every move is at least this fast (families/min_speed.cpp) [m/s]
 
   bool operator==(const FixedWingParams& o) const {
     return c1_kg_per_m == o.c1_kg_per_m && c2_kg_m3_per_s4 == o.c2_kg_m3_per_s4 && min_speed_mps == o.min_speed_mps;

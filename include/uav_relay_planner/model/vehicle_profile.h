@@ -37,7 +37,8 @@ struct VehicleProfile {
   // max_climb_rate_mps, at rest horizontally, before the mission's first slot. Empty = at altitude.
   std::optional<double> start_altitude_m;
   // Propulsion power model (propulsion.h): `vehicle.propulsion` picks the kind, `vehicle.rotary_wing`
-  // and `vehicle.fixed_wing` set its parameters. Reporting only (a plan's energy): no plan changes.
+  // and `vehicle.fixed_wing` set its parameters. A fixed wing's min_speed_mps bounds every move
+  // (families/min_speed.cpp); otherwise reported (a plan's energy) unless budgeted or priced.
   PropulsionModel propulsion;
 
   bool operator==(const VehicleProfile& o) const {

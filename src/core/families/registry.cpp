@@ -17,6 +17,7 @@ const ConstraintFamily& no_fly_family();
 const ConstraintFamily& flight_area_family();
 const ConstraintFamily& accel_family();
 const ConstraintFamily& energy_family();
+const ConstraintFamily& min_speed_family();
 
 const std::vector<const ConstraintFamily*>& families() {
   static const std::vector<const ConstraintFamily*> list = {
@@ -24,6 +25,7 @@ const std::vector<const ConstraintFamily*>& families() {
       &source_budget_family(), &relay_budget_family(),   &nonnegativity_family(),
       &causality_bob_family(), &causality_eve_family(), &no_fly_family(),
       &flight_area_family(),   &accel_family(),          &energy_family(),
+      &min_speed_family(),
   };
   return list;
 }

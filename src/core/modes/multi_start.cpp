@@ -15,6 +15,7 @@
 #include "uav_relay_planner/search/plan_search.h"
 #include "uav_relay_planner/starts/initial_path.h"
 #include "uav_relay_planner/starts/initial_plan.h"
+#include "uav_relay_planner/starts/keep_moving.h"
 #include "uav_relay_planner/starts/least_energy.h"
 
 namespace uav_relay_planner {
@@ -119,7 +120,8 @@ std::vector<Plan> within_energy_budget(const Scenario& scenario, std::vector<Pla
 SolveResult improve_plan(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
                          const Plan& initial, const ProgressCallback& progress) {
   PlanSearch search(scenario, options, progress);
-  search.start(initial);  // evaluate() checks the plan's shape
+  // A fixed wing's start keeps moving where it would hover (starts/keep_moving.h).
+  search.start(initial.slots() == scenario.slots() ? keep_moving(scenario, initial) : initial);  // evaluate() checks the plan's shape
   return improve(search, options);
 }
 

@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/model/limits.h"
 #include "uav_relay_planner/starts/speed_profile.h"
+#include "uav_relay_planner/starts/keep_moving.h"
 
 namespace uav_relay_planner {
 
@@ -94,7 +96,7 @@ FerryTimeline best_ferry_timeline(const Scenario& s) {
 Plan ferry_initial_plan(const Scenario& s, const FerryTimeline& t) {
   const Vec2 alice = ground_xy(s.alice), bob = ground_xy(s.bob);
   Plan plan = hover_plan(s.slots(), alice);
-  if (!t.fits()) return plan;
+  if (!t.fits()) return keep_moving(s, std::move(plan));
   const int arrive = t.first_transmit_slot();
   if (s.max_accel_mps2) {  // the ramped trip (ramped_moves_m)
     const std::vector<double> d = ramped_moves_m(s);
@@ -118,7 +120,7 @@ Plan ferry_initial_plan(const Scenario& s, const FerryTimeline& t) {
   }
   for (int n = 0; n < t.receive_slots; ++n) plan.source_power_w[n] = s.source_budget_w() * t.slots / t.receive_slots;
   for (int n = arrive; n < t.slots; ++n) plan.relay_power_w[n] = s.relay_budget_w() * t.slots / t.transmit_slots;
-  return plan;
+  return keep_moving(s, std::move(plan));  // a fixed wing loiters at the hover points
 }
 
 PowerMask ferry_power_mask(const FerryTimeline& t) {

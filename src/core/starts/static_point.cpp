@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "uav_relay_planner/starts/baseline_plans.h"
 #include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/model/limits.h"
+#include "uav_relay_planner/starts/keep_moving.h"
 
 namespace uav_relay_planner {
 
@@ -125,7 +127,7 @@ StaticPoint find_static_point(const Scenario& s) {
 Plan static_initial_plan(const Scenario& scenario, const Vec2& point) {
   Plan plan = hover_plan(scenario.slots(), point);
   set_equal_power(scenario, plan);
-  return plan;
+  return keep_moving(scenario, std::move(plan));  // a fixed wing loiters there
 }
 
 namespace detail {
