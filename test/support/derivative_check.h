@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "uav_relay_planner/nlp/problem.h"
@@ -65,6 +66,13 @@ inline void check_derivatives(const uav_relay_planner::nlp::Problem& problem, co
           << "Hessian (" << j << ", " << i << ")";
     }
   }
+}
+
+// The first row of the named constraint block, or -1 when the problem has no such rows.
+inline int block_row(const uav_relay_planner::nlp::Problem& p, const std::string& name) {
+  for (const uav_relay_planner::nlp::Block& b : p.constraint_blocks())
+    if (b.name == name && b.count > 0) return b.offset;
+  return -1;
 }
 
 }  // namespace uav_relay_planner_test

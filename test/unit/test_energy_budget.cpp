@@ -41,13 +41,7 @@ double energy_of(const urp::Scenario& s, const urp::Plan& p) {
 }
 
 using uav_relay_planner_test::check_derivatives;
-
-// The first row of the named constraint block.
-int block_row(const urp::nlp::Problem& p, const std::string& name) {
-  for (const urp::nlp::Block& b : p.constraint_blocks())
-    if (b.name == name && b.count > 0) return b.offset;
-  return -1;
-}
+using uav_relay_planner_test::block_row;
 
 }  // namespace
 

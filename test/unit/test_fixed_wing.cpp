@@ -28,6 +28,7 @@ namespace urp = uav_relay_planner;
 namespace {
 
 using uav_relay_planner_test::check_derivatives;
+using uav_relay_planner_test::block_row;
 using uav_relay_planner_test::config_scenario;
 using uav_relay_planner_test::describe;
 
@@ -55,12 +56,6 @@ void expect_flying(const urp::Scenario& s, const urp::SolveResult& r, const std:
   EXPECT_GE(shortest_move_m(s, r.plan), least * (1.0 - 1e-6)) << what;
   EXPECT_TRUE(e.propulsion_note.empty()) << what << ": " << e.propulsion_note;
   EXPECT_TRUE(std::isfinite(e.propulsion_energy_j)) << what;
-}
-
-int block_row(const urp::nlp::Problem& p, const std::string& name) {
-  for (const urp::nlp::Block& b : p.constraint_blocks())
-    if (b.name == name && b.count > 0) return b.offset;
-  return -1;
 }
 
 }  // namespace

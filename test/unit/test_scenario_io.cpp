@@ -560,7 +560,7 @@ TEST(OutputIo, WritesTheFourFilesWithTheirHeaders) {
   for (const std::string key :
        {"\"avg_secrecy_rate_bps_hz\": 0.5,", "\"secrecy_rate_bits_per_hz\": 2,", "\"secrecy_bits\": null",
         "\"feasible\": true", "\"max_violation\": 0,", "\"worst_constraint\"", "\"violations\": {\"mobility\": 0",
-        "\"causality_eve\": 0,", "\"no_fly\": 0, \"flight_area\": 0, \"accel\": 0, \"energy\": 0}", "\"no_fly_violation_m\": 0,", "\"iterations\": 1,", "\"ipopt_iterations\": 12,", "\"solve_time_s\": 0.125,",
+        "\"causality_eve\": 0,", "\"no_fly\": 0, \"flight_area\": 0, \"accel\": 0, \"energy\": 0, \"min_speed\": 0}", "\"no_fly_violation_m\": 0,", "\"iterations\": 1,", "\"ipopt_iterations\": 12,", "\"solve_time_s\": 0.125,",
         "\"status\": ", "\"message\": \"a \\\"quoted\\\"\\nmessage\"", "\"mode\": \"ao\"", "\"N\": 4,",
         "\"slot_s\": 0.5,", "\"initial_avg_secrecy_rate_bps_hz\": 0.5,", "\"initial_feasible\": false",
         "\"bandwidth_hz\": 1000000,", "\"free_start\": true"}) {
