@@ -174,7 +174,7 @@ TEST(FixedWing, KeepMovingRepairsHoversAndSlowLinesAndKeepsTheEndpoints) {
   }
 }
 
-TEST(FixedWing, MinSpeedMustBeBelowMaxSpeed) {
+TEST(FixedWing, MinSpeedMustBeBelowMaxSpeedAndReachableUnderAnAccelerationLimit) {
   urp::Scenario s = fixed_wing(urp::Scenario{}, 50.0);
   try {
     urp::validate(s);
@@ -186,6 +186,23 @@ TEST(FixedWing, MinSpeedMustBeBelowMaxSpeed) {
   urp::Scenario rotary = s;
   rotary.vehicle.propulsion.kind = urp::PropulsionKind::kRotaryWing;
   EXPECT_NO_THROW(urp::validate(rotary));
+  // quadrotor.yaml: 4 m/s^2, 0.5 s slots, at rest at both ends: 2 m/s after one slot, < 3 m/s.
+  auto error_of = [](const std::vector<std::string>& overrides) {
+    try {
+      config_scenario("quadrotor.yaml", overrides);
+    } catch (const urp::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of({"vehicle.propulsion=fixed_wing"}).find("vehicle.fixed_wing.min_speed_mps: a fixed wing cannot leave the fixed start at 0 m/s"),
+            std::string::npos);
+  EXPECT_NE(error_of({"vehicle.propulsion=fixed_wing", "vehicle.start_velocity_mps=[10, 0]"})
+                .find("vehicle.end_at_rest: a fixed wing cannot stop at the fixed end"),
+            std::string::npos);
+  EXPECT_EQ(error_of({"vehicle.propulsion=fixed_wing", "vehicle.start_velocity_mps=[10, 0]", "vehicle.end_at_rest=false"}),
+            "no error");
+  EXPECT_EQ(error_of({"vehicle.propulsion=fixed_wing", "max_accel_mps2=6"}), "no error");  // 3 m/s after one slot
 }
 
 TEST(FixedWing, EveryModeOnThePaperSceneKeepsFlying) {
