@@ -91,11 +91,12 @@ TEST(EnergyEfficiencyInput, TheObjectiveKeyParsesAndBadValuesAreInputErrorsNamin
     EXPECT_NE(what.find("objective: must be secrecy_rate or secrecy_energy_efficiency"), std::string::npos)
         << bad[0] << ": " << what;
   }
-  const std::string fixed_wing = input_error({"objective=secrecy_energy_efficiency", "vehicle.propulsion=fixed_wing"});
+  // quadrotor.yaml leaves the start at rest under 4 m/s^2, which a fixed wing cannot (min_speed.cpp).
+  const std::string fixed_wing = input_error({"objective=secrecy_energy_efficiency", "vehicle.propulsion=fixed_wing", "max_accel_mps2=null"});
   EXPECT_NE(fixed_wing.find("objective: secrecy_energy_efficiency is supported for vehicle.propulsion rotary_wing"),
             std::string::npos)
       << fixed_wing;
-  EXPECT_EQ(input_error({"objective=secrecy_rate", "vehicle.propulsion=fixed_wing"}), "");
+  EXPECT_EQ(input_error({"objective=secrecy_rate", "vehicle.propulsion=fixed_wing", "max_accel_mps2=null"}), "");
   urp::Scenario s = small_quadrotor();
   s.objective = urp::Objective::kSecrecyEnergyEfficiency;
   try {
