@@ -102,6 +102,18 @@ std::vector<std::string> overrides_from_request(const std::vector<std::string>& 
   return out;
 }
 
+void check_mission_start(const PlanRequest& r, const ros::Time& now) {
+  const bool own = !r.mission_start.isZero();
+  if (!own && r.header.stamp.isZero()) return;
+  const ros::Time& start = own ? r.mission_start : r.header.stamp;
+  const double offset_s = start.toSec() - now.toSec();  // doubles: no ros::Duration range to leave
+  if (std::abs(offset_s) <= kMaxMissionStartOffset_s) return;
+  throw InputError(std::string(own ? "mission_start" : "header.stamp (the mission start, mission_start 0)") +
+                   ": must be 0 or within " + format_number(kMaxMissionStartOffset_s) +
+                   " s (one day) of the planner's clock " + format_number(now.toSec(), 12) + " s (got " +
+                   format_number(start.toSec(), 12) + " s, " + format_number(offset_s, 6) + " s away)");
+}
+
 PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, const std::optional<Vec2>& current_xy) {
   if (!r.header.frame_id.empty() && r.header.frame_id != d.world_frame) {
     throw InputError("header.frame_id: must be \"\" or the planner's world frame '" + d.world_frame + "' (got '" +

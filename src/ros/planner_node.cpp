@@ -139,6 +139,7 @@ class PlannerNode {
     rb::PlanInput in;
     try {
       const rb::NodeDefaults defaults = rb::load_node_defaults(pnh_);  // re-read per request
+      rb::check_mission_start(request, ros::Time::now());  // before tf and the solve
       const std::optional<urp::Vec3> uav = current_position(request, defaults.world_frame);
       in = rb::plan_input_from_request(request, defaults, uav ? std::optional<urp::Vec2>(uav->head<2>()) : std::nullopt);
       if (uav) start_at_current_height(in, uav->z());

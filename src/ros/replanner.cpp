@@ -119,6 +119,76 @@ Vec2 odom_velocity_mps(const nav_msgs::Odometry& msg, const std::string& world_f
   return (q.normalized() * twist).head<2>();
 }
 
+bool continues_mission(const std::optional<RelayPlan>& running, const RelayPlan& next) {
+  if (!running) return false;
+  return next.header.stamp == running->header.stamp ||
+         (!next.continues.isZero() && next.continues == running->header.stamp);
+}
+
+void MissionEstimate::on_plan(const std::optional<RelayPlan>& running, const RelayPlan& next) {
+  if (!eves_) return;
+  if (continues_mission(running, next) && mission_ == running->header.stamp) {
+    mission_ = next.header.stamp;  // a segment's own stamp: the mission goes on under it
+  } else {
+    eves_.reset();
+  }
+}
+
+bool MissionEstimate::on_estimate(const std::optional<RelayPlan>& running, const EveSet& eves) {
+  if (!running) {
+    eves_.reset();
+    return false;
+  }
+  eves_ = eves;
+  mission_ = running->header.stamp;
+  return true;
+}
+
+std::optional<EveSet> MissionEstimate::of(const std::optional<RelayPlan>& running) const {
+  if (!eves_ || !running || running->header.stamp != mission_) return std::nullopt;
+  return eves_;
+}
+
+double mission_time_at_s(const ros::Time& now, const ros::Time& plan_stamp, const std::optional<RelayState>& state,
+                         double time_scale) {
+  if (state && state->plan_stamp == plan_stamp) {
+    const double since_s = seconds_between(state->header.stamp, now);
+    if (std::abs(since_s) < 2.0) return state->t_s + since_s * state->time_scale;
+  }
+  return seconds_between(plan_stamp, now) * time_scale;
+}
+
+double odom_age_s(const ros::Time& now, const ros::Time& stamp, const ros::Time& received) {
+  double age_s = seconds_between(received, now);
+  if (!stamp.isZero()) age_s = std::max(age_s, seconds_between(stamp, now));
+  return age_s;
+}
+
+std::string odom_unusable(const nav_msgs::Odometry& msg) {
+  const auto& v = msg.twist.twist.linear;
+  if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
+    return "odom.twist.twist.linear: every component must be finite";
+  const auto& o = msg.pose.pose.orientation;
+  if (!msg.child_frame_id.empty() &&
+      !(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z) && std::isfinite(o.w)))
+    return "odom.pose.pose.orientation: must be finite (it turns the body-frame twist)";
+  return "";
+}
+
+std::string velocity_off_path(const Vec2& measured, const Vec2& flown, const std::optional<double>& max_accel_mps2,
+                              double slot_s) {
+  if (!max_accel_mps2) return "";
+  const double off = (measured - flown).norm(), allowed = 2.0 * *max_accel_mps2 * slot_s;
+  if (off <= allowed) return "";
+  return "the odometry velocity (" + format_number(measured.x(), 4) + ", " + format_number(measured.y(), 4) +
+         ") m/s is " + format_number(off, 4) + " m/s off the plan's last kept move (" + format_number(flown.x(), 4) +
+         ", " + format_number(flown.y(), 4) + ") m/s at the splice; under max_accel_mps2 " +
+         format_number(*max_accel_mps2) + " the first hop can follow both only when they differ by at most "
+         "2 max_accel_mps2 slot_s = " + format_number(allowed, 4) +
+         " m/s, so no replan of this plan is feasible: replan from the vehicle (~replan from_vehicle) or plan anew "
+         "from ENDPOINT_CURRENT";
+}
+
 Replanner::Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
                      std::timed_mutex& solver)
     : settings_(std::move(settings)), defaults_(std::move(defaults)), publish_(std::move(publish)), solver_(solver) {
@@ -130,6 +200,7 @@ Replanner::Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults def
 
 void Replanner::set_running(const RelayPlan& plan) {
   std::lock_guard<std::mutex> lock(mutex_);
+  estimate_.on_plan(running_, plan);  // a new mission drops the last one's estimate
   running_ = plan;
 }
 
@@ -171,27 +242,34 @@ std::string Replanner::closed_loop_reason(const RelayState& st) {
 }
 
 void Replanner::on_odom(const nav_msgs::Odometry& msg) {
+  const std::string unusable = odom_unusable(msg);
+  if (!unusable.empty()) {  // dropped: the last good message stays
+    ROS_WARN_THROTTLE(10.0, "odometry on %s dropped: %s", settings_.odom_topic.c_str(), unusable.c_str());
+    return;
+  }
+  const ros::Time received = ros::Time::now();
   std::lock_guard<std::mutex> lock(mutex_);
   odom_ = msg;
+  odom_received_ = received;
 }
 
 double Replanner::mission_time_now_s(const RelayPlan& running) const {
   const ros::Time now = ros::Time::now();
   std::lock_guard<std::mutex> lock(mutex_);
-  if (state_ && state_->plan_stamp == running.header.stamp && (now - state_->header.stamp).toSec() < 2.0)
-    return state_->t_s + (now - state_->header.stamp).toSec() * state_->time_scale;
-  return (now - running.header.stamp).toSec() * settings_.time_scale;
+  return mission_time_at_s(now, running.header.stamp, state_, settings_.time_scale);
 }
 
 std::optional<Vec2> Replanner::measured_velocity_mps(double max_speed_mps) const {
   std::optional<nav_msgs::Odometry> odom;
+  ros::Time received;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     odom = odom_;
+    received = odom_received_;
   }
   if (!odom) return std::nullopt;
-  const double age_s = (ros::Time::now() - odom->header.stamp).toSec();
-  if (!odom->header.stamp.isZero() && age_s > settings_.odom_timeout_s) {
+  const double age_s = odom_age_s(ros::Time::now(), odom->header.stamp, received);
+  if (age_s > settings_.odom_timeout_s) {
     ROS_WARN_THROTTLE(10.0, "replan: odometry on %s is %.1f s old (~odom_timeout_s %g): velocity from the plan",
                       settings_.odom_topic.c_str(), age_s, settings_.odom_timeout_s);
     return std::nullopt;
@@ -256,8 +334,11 @@ void Replanner::on_eves(const EveEstimates& msg) {
     EveSet running;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      estimate_ = eves;
-      if (!running_) return;
+      if (!estimate_.on_estimate(running_, eves)) {
+        ROS_WARN_THROTTLE(10.0, "eves: estimate not kept: no mission runs (an estimate belongs to the running "
+                                "mission; send it after ~plan_relay)");
+        return;
+      }
       for (const auto& p : running_->eves) running.eves.push_back(to_vec3(p));
       running.radius_m = running_->eve_uncertainty_radius_m;
     }
@@ -280,7 +361,7 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
   {
     std::lock_guard<std::mutex> lock(mutex_);
     running = running_;
-    if (!eves && estimate_) eves = estimate_;
+    if (!eves) eves = estimate_.of(running_);  // only the running mission's own estimate
   }
   try {
     if (!running) throw InputError("no running mission: plan one first (~plan_relay)");
@@ -299,6 +380,11 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
     const int kept = kept_slots_at(mission, splice_s - climb_s,
                                    "splice (mission time " + format_number(now_s, 6) + " s + ~replan_lead_time_s)");
     const std::optional<Vec2> velocity = measured_velocity_mps(mission.max_speed_mps);
+    if (velocity) {  // a measured velocity the kept path cannot turn into: say so rather than solve
+      const std::string off = velocity_off_path(*velocity, state_after(mission, old, kept).velocity_mps,
+                                                mission.max_accel_mps2, mission.slot_s);
+      if (!off.empty()) throw InputError(off);
+    }
     std::unique_lock<std::timed_mutex> turn(solver_);
     const ReplanResult r = uav_relay_planner::replan(mission, old, kept, defaults.options, mode, {}, velocity);
     turn.unlock();
@@ -360,7 +446,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     const std::string& as_replan = settings_.mode.empty() ? running->mode : settings_.mode;
     const PlanMode mode = parse_plan_mode(settings_.closed_loop_mode.empty() ? as_replan : settings_.closed_loop_mode);
     const double scale = st.time_scale > 0.0 ? st.time_scale : settings_.time_scale;
-    auto flight_time_now = [&] { return st.t_s + (ros::Time::now() - st.header.stamp).toSec() * scale; };
+    auto flight_time_now = [&] { return st.t_s + seconds_between(st.header.stamp, ros::Time::now()) * scale; };
     const double now_s = flight_time_now();
     const int kept = slots_over_at(mission, reference, now_s + settings_.closed_loop_lead_time_s,
                                    "splice (flight time " + format_number(now_s, 6) + " s + ~closed_loop_lead_time_s)");

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "uav_relay_planner/PlanRelay.h"
+#include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/conversions.h"
@@ -400,6 +401,135 @@ TEST(PlannerService, MissionStartStampsThePlan) {
   EXPECT_EQ(res.plan.header.stamp, req.mission_start);
   EXPECT_LE(res.plan.planned_at, ros::Time::now());
 }
+
+// Issue 20 (4): a mission start far from the clock is refused at the request, naming the field
+// (4e9 s used to be accepted and then broke every later replan and ENDPOINT_CURRENT request; the
+// largest stamp failed after the whole solve). A start an hour away is fine.
+TEST(PlannerService, MissionStartFarFromTheClockIsRefused) {
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 4"};
+  req.mode = urp::PlanRequest::MODE_POWER;
+  for (double far : {4e9, 4294967295.0}) {
+    req.mission_start = ros::Time(far);
+    const urp::PlanRelay::Response res = call(req);
+    EXPECT_FALSE(res.success);
+    EXPECT_EQ(res.message.rfind("mission_start: must be 0 or within 86400 s", 0), 0u) << res.message;
+  }
+  req.mission_start = ros::Time::now() + ros::Duration(3600.0);
+  EXPECT_TRUE(call(req).success);
+}
+
+namespace odom_hardening {
+
+nav_msgs::Odometry odom_at(const urp::Vec2& at, const urp::Vec2& velocity_mps, const ros::Time& stamp) {
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = "map";
+  odom.pose.pose.position.x = at.x();
+  odom.pose.pose.position.y = at.y();
+  odom.pose.pose.orientation.w = 1;
+  odom.twist.twist.linear.x = velocity_mps.x();
+  odom.twist.twist.linear.y = velocity_mps.y();
+  return odom;
+}
+
+// The first move of an ENDPOINT_CURRENT plan under max_accel_mps2 5 with slot_s 1 from `at`.
+double first_move_m(const urp::PlanRelay::Response& res, const urp::Vec2& at) {
+  return std::hypot(res.plan.positions[0].x - at.x(), res.plan.positions[0].y - at.y());
+}
+
+urp::PlanRequest from_current() {
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 1", "max_accel_mps2: 5"};
+  req.mode = urp::PlanRequest::MODE_AO;
+  req.start = urp::PlanRequest::ENDPOINT_CURRENT;
+  return req;
+}
+
+// No running plan the node could take the velocity from: one that starts in an hour.
+void park_running_plan() {
+  urp::PlanRequest later = paper_nodes();
+  later.overrides = {"slot_s: 4"};
+  later.mode = urp::PlanRequest::MODE_POWER;
+  later.mission_start = ros::Time::now() + ros::Duration(3600.0);
+  ASSERT_TRUE(call(later).success);
+}
+
+// Issue 20 (5): odometry stamped in the future (or 0) ages from its receipt, so when its publisher
+// stops it times out (~odom_timeout_s 1 s): the plan then starts at rest (first move <= a slot^2 =
+// 5 m), not at the stale 40 m/s (first move >= 35 m).
+TEST(PlannerService, OdometryStampedInTheFutureTimesOut) {
+  ros::NodeHandle nh;
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/uav/odom", 1, true);
+  tf2_ros::StaticTransformBroadcaster tf;
+  const urp::Vec2 at(600.0, -100.0), velocity_mps(-40.0, 0.0);
+  send_uav_pose(tf, at);
+  for (const ros::Time stamp : {ros::Time::now() + ros::Duration(1e6), ros::Time()}) {
+    park_running_plan();  // (the last round's plan runs now: its move would be the velocity)
+    odom_pub.publish(odom_at(at, velocity_mps, stamp));
+    ros::Duration(2.0).sleep();  // the publisher stops: older than ~odom_timeout_s by receipt
+    const urp::PlanRelay::Response res = call(from_current());
+    ASSERT_TRUE(res.success) << res.message;
+    EXPECT_LE(first_move_m(res, at), 5.0 * (1 + 1e-6) + 1e-6)
+        << "stale odometry stamped " << stamp.toSec() << " was used (first move " << first_move_m(res, at) << " m)";
+  }
+}
+
+// Issue 20 (5): one non-finite odometry message is dropped at receipt; the last good one stays.
+TEST(PlannerService, NonFiniteOdometryIsDroppedAndTheLastGoodOneStays) {
+  park_running_plan();
+  ros::NodeHandle nh;
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/uav/odom", 10, false);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (odom_pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  tf2_ros::StaticTransformBroadcaster tf;
+  const urp::Vec2 at(600.0, -100.0), velocity_mps(-40.0, 0.0);
+  send_uav_pose(tf, at);
+  ros::Duration(0.3).sleep();
+  odom_pub.publish(odom_at(at, velocity_mps, ros::Time::now()));
+  nav_msgs::Odometry bad = odom_at(at, velocity_mps, ros::Time::now());
+  bad.twist.twist.linear.x = std::nan("");
+  ros::Duration(0.05).sleep();
+  odom_pub.publish(bad);
+  ros::Duration(0.2).sleep();
+  const urp::PlanRelay::Response res = call(from_current());
+  ASSERT_TRUE(res.success) << res.message;
+  EXPECT_GE(first_move_m(res, at), 30.0) << "the last good odometry (40 m/s) was not used";
+}
+
+// Issue 20 (5): under an acceleration limit, a measured velocity more than 2 a slot_s off the
+// running plan's move at the splice cannot be followed: ~replan says why (it used to end
+// 'infeasible' with no reason).
+TEST(PlannerService, ReplanWithOdometryOffThePathSaysWhy) {
+  urp::PlanRequest req = paper_nodes();
+  req.overrides = {"slot_s: 1", "max_accel_mps2: 5"};
+  req.mode = urp::PlanRequest::MODE_AO;
+  const urp::PlanRelay::Response running = call(req);
+  ASSERT_TRUE(running.success) << running.message;
+  // A velocity far (>= 2 a slot_s = 10 m/s) from every move of slots 3..30: the splice is ~10 s in.
+  const auto& q = running.plan.positions;
+  urp::Vec2 pick(0, 0);
+  double best = -1.0;
+  for (int deg = 0; deg < 360; deg += 5) {
+    const urp::Vec2 v = 45.0 * urp::Vec2(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int n = 3; n <= 30; ++n) nearest = std::min(nearest, (v - urp::Vec2(q[n].x - q[n - 1].x, q[n].y - q[n - 1].y)).norm());
+    if (nearest > best) best = nearest, pick = v;
+  }
+  ASSERT_GT(best, 12.0);
+  ros::NodeHandle nh;
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/uav/odom", 1, true);
+  odom_pub.publish(odom_at(urp::Vec2(q[10].x, q[10].y), pick, ros::Time::now()));
+  ros::Duration(0.3).sleep();
+  ros::ServiceClient client = nh.serviceClient<urp::Replan>("/uav_relay_planner/replan");
+  urp::Replan srv;
+  ASSERT_TRUE(client.call(srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("m/s off the plan's last kept move"), std::string::npos) << srv.response.message;
+  EXPECT_NE(srv.response.message.find("max_accel_mps2 5"), std::string::npos) << srv.response.message;
+}
+
+}  // namespace odom_hardening
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

@@ -196,6 +196,48 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   if (again.success) EXPECT_GE(again.plan.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz - 1e-9);
 }
 
+// Issue 20 (2): an ~eves estimate belongs to the mission it was sent for. Mission A gets an
+// estimate (Eve at (1000, -2000): it replans A); mission B is planned with its eve at (1700, -60);
+// a plain ~replan of B (no eves) must replan B against B's eve, not A's estimate.
+TEST(Replan, AnotherMissionsEstimateIsNotUsed) {
+  ros::NodeHandle nh;
+  Latest<urp::RelayPlan> plans;
+  ros::Subscriber plan_sub = nh.subscribe("/uav_relay_planner/plan", 10, &Latest<urp::RelayPlan>::add, &plans);
+  ros::Publisher eves_pub = nh.advertise<urp::EveEstimates>("/uav_relay_planner/eves", 1, true);
+  const urp::PlanRelay::Response a = plan_paper();
+  ASSERT_TRUE(a.success) << a.message;
+  urp::EveEstimates estimate;
+  estimate.eves = {rb::to_point(1000, -2000, 0)};
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (eves_pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  eves_pub.publish(estimate);
+  // The node heard it: A is replanned against it (a 2100 m move).
+  bool heard = false;
+  while (!heard && ros::WallTime::now() < deadline) {
+    for (const auto& p : plans.get())
+      if (is_replan(p) && p.header.stamp == a.plan.header.stamp && !p.eves.empty() && p.eves[0].y == -2000.0)
+        heard = true;
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(heard) << "mission A was not replanned on its estimate";
+
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
+  urp::PlanRelay srv;
+  urp::PlanRequest& req = srv.request.request;
+  req.alice = rb::to_point(0, 0, 0);
+  req.bob = rb::to_point(2000, 0, 0);
+  req.eves = {rb::to_point(1700, -60, 0)};
+  req.mode = urp::PlanRequest::MODE_AO;
+  ASSERT_TRUE(client.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  ASSERT_NE(srv.response.plan.header.stamp, a.plan.header.stamp);
+
+  const urp::Replan::Response b = call_replan({});
+  ASSERT_EQ(b.plan.eves.size(), 1u) << b.message;
+  EXPECT_EQ(b.plan.eves[0].x, 1700.0) << "mission B was replanned against mission A's estimate: " << b.message;
+  EXPECT_EQ(b.plan.eves[0].y, -60.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

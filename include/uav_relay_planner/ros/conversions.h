@@ -39,6 +39,16 @@ struct PlanInput {
 PlanInput plan_input_from_request(const PlanRequest& request, const NodeDefaults& defaults,
                                   const std::optional<Vec2>& current_xy = std::nullopt);
 
+// How far a request's mission start may lie from the node's clock [s]: one day either way. A plan
+// stamped far away (e.g. mission_start 4e9 s) makes every later time difference leave ROS's
+// 32-bit Duration range, so it is refused at the request.
+constexpr double kMaxMissionStartOffset_s = 86400.0;
+// Checks the request's mission start against `now` (the node's clock): mission_start when set,
+// else header.stamp when set (0 and 0: the plan starts when it is ready, nothing to check). Throws
+// InputError naming mission_start (or header.stamp) when it lies more than
+// kMaxMissionStartOffset_s from now.
+void check_mission_start(const PlanRequest& request, const ros::Time& now);
+
 // The request's `key: value` override lines as the core's key=value form. Refuses (InputError
 // naming overrides[i]) a line that is not `key: value`, and the keys that are request fields.
 std::vector<std::string> overrides_from_request(const std::vector<std::string>& lines);

@@ -1,7 +1,8 @@
 // Replanning the running mission on the planner node: the ~replan service, the ~eves estimates,
 // the relay's state (for the mission time) and optionally odometry (for the UAV velocity). The
 // node hands it every plan it publishes and a way to publish; the planning itself is the core's
-// replan() (splice.h).
+// replan() (splice.h). An ~eves estimate belongs to the mission it was sent for (MissionEstimate):
+// a plain ~replan or a later trigger of the same mission uses it; a new mission does not.
 #pragma once
 
 #include <nav_msgs/Odometry.h>
@@ -77,6 +78,50 @@ EveSet eves_from_msg(const EveEstimates& msg, const std::string& world_frame);
 // for another pose frame or non-finite values.
 Vec2 odom_velocity_mps(const nav_msgs::Odometry& msg, const std::string& world_frame);
 
+// An ~eves estimate belongs to the mission it was sent for: the running plan's stamp when it came.
+// A replan (the same header.stamp) or a segment that continues the running plan (its `continues`
+// is the running stamp) carries the mission on and keeps the estimate; any other plan is a new
+// mission and drops it. An estimate that comes while no mission runs is not kept (it belongs to no
+// mission, so it can never steer a later one).
+bool continues_mission(const std::optional<RelayPlan>& running, const RelayPlan& next);
+class MissionEstimate {
+ public:
+  // `next` becomes the running mission (running: the one before, if any).
+  void on_plan(const std::optional<RelayPlan>& running, const RelayPlan& next);
+  // An estimate while `running` runs; false (not kept) when no mission runs.
+  bool on_estimate(const std::optional<RelayPlan>& running, const EveSet& eves);
+  // The estimate of the mission `running`, if one came for it.
+  std::optional<EveSet> of(const std::optional<RelayPlan>& running) const;
+
+ private:
+  std::optional<EveSet> eves_;
+  ros::Time mission_;  // the running plan's stamp when the estimate came
+};
+
+// Seconds from `from` to `to` in doubles: unlike ros::Time's operator-, never throws for stamps
+// more than 2^31 s apart (a plan or message stamped far off must not poison later calls).
+inline double seconds_between(const ros::Time& from, const ros::Time& to) { return to.toSec() - from.toSec(); }
+
+// Mission time at `now` [s] of the plan stamped `plan_stamp`: from the relay's last state of that
+// plan when it is stamped within 2 s of now, else from the clock at `time_scale` mission seconds per ROS s.
+double mission_time_at_s(const ros::Time& now, const ros::Time& plan_stamp, const std::optional<RelayState>& state,
+                         double time_scale);
+
+// The age of an odometry message at `now` [s]: from when it was received, or from its stamp when
+// that is older (a late message). A stamp in the future or 0 counts from its receipt, so odometry
+// whose publisher stopped always times out.
+double odom_age_s(const ros::Time& now, const ros::Time& stamp, const ros::Time& received);
+
+// Why an odometry message cannot be used at all ("" = usable): a non-finite twist, or a non-finite
+// orientation with a body-frame twist. Such a message is dropped at receipt (the previous one stays).
+std::string odom_unusable(const nav_msgs::Odometry& msg);
+
+// Under an acceleration limit a replan's first hop must follow both the measured velocity and the
+// kept slots' last move (the accel family): possible only when they differ by at most
+// 2 max_accel_mps2 slot_s. Returns why not ("" when they fit or there is no limit).
+std::string velocity_off_path(const Vec2& measured_mps, const Vec2& flown_mps, const std::optional<double>& max_accel_mps2,
+                              double slot_s);
+
 class Replanner {
  public:
   using Publish = std::function<void(const RelayPlan&)>;
@@ -115,8 +160,9 @@ class Replanner {
   mutable std::mutex mutex_;  // guards the members below
   std::optional<RelayPlan> running_;
   std::optional<RelayState> state_;
-  std::optional<EveSet> estimate_;
+  MissionEstimate estimate_;
   std::optional<nav_msgs::Odometry> odom_;
+  ros::Time odom_received_;  // when odom_ came (ros::Time::now() at receipt)
   // The closed loop's memory: the plan the trigger last saw, its shortfall then, and no trigger
   // before holdoff_until_s of that plan's clock.
   ros::Time loop_plan_stamp_;
