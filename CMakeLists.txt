@@ -117,9 +117,13 @@ include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
 #catkin_lint: ignore_once external_directory
 include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
 add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp
-  src/ros/replanner.cpp src/ros/setpoints.cpp)
+  src/ros/replanner.cpp src/ros/setpoints.cpp src/ros/logger_services.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})
+# ~get_loggers / ~set_logger_level through log4cxx itself (logger_services.h): rosconsole's
+# backend is log4cxx here, so this adds no new library to the process.
+find_library(UAV_RELAY_LOG4CXX_LIBRARY log4cxx REQUIRED)
+target_link_libraries(uav_relay_planner_ros PRIVATE ${UAV_RELAY_LOG4CXX_LIBRARY})
 add_dependencies(uav_relay_planner_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
 foreach(_node planner_node relay_sim_node demo_client)

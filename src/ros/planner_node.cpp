@@ -55,6 +55,7 @@
 #include "uav_relay_planner/PlanRelayAction.h"
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/ros/logger_services.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replanner.h"
@@ -350,6 +351,8 @@ class PlannerNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "uav_relay_planner");
   ros::NodeHandle pnh("~");
+  // rqt_logger_level must not crash the node (logger_services.h).
+  const auto logger_services = rb::replace_logger_services();
 
   rb::NodeDefaults defaults;
   NodeParams params;

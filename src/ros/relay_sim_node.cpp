@@ -34,6 +34,7 @@
 
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/RelayState.h"
+#include "uav_relay_planner/ros/logger_services.h"
 #include "uav_relay_planner/ros/replay.h"
 #include "uav_relay_planner/ros/vehicle_flight.h"
 
@@ -196,6 +197,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "relay_sim");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  // rqt_logger_level must not crash the node (logger_services.h).
+  const auto logger_services = uav_relay_planner::ros_bridge::replace_logger_services();
   SimParams p;
   pnh.param("world_frame", p.world_frame, p.world_frame);
   pnh.param("uav_frame", p.uav_frame, p.uav_frame);

@@ -3,6 +3,8 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <roscpp/GetLoggers.h>
+#include <roscpp/SetLoggerLevel.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <trajectory_msgs/MultiDOFJointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -530,6 +532,35 @@ TEST(PlannerService, ReplanWithOdometryOffThePathSaysWhy) {
 }
 
 }  // namespace odom_hardening
+
+// Issue 20 (1): after a client calls ~get_loggers (rqt_logger_level), planner_node's next new log
+// message (a refused request's ROS_WARN) crashed it: signal 11 in log4cxx::LogManager::getLogger
+// (Debian 12's rosconsole 1.14 with liblog4cxx 1.0). It answers both calls and a good request after.
+TEST(PlannerService, SurvivesGetLoggersAndTheNextLogMessage) {
+  roscpp::GetLoggers loggers;
+  ASSERT_TRUE(ros::service::call("/uav_relay_planner/get_loggers", loggers));
+  bool found = false;
+  for (const auto& l : loggers.response.loggers) found = found || l.name == "ros.uav_relay_planner";
+  EXPECT_TRUE(found) << "no ros.uav_relay_planner logger among " << loggers.response.loggers.size();
+  roscpp::SetLoggerLevel level;
+  level.request.logger = "ros.uav_relay_planner";
+  level.request.level = "debug";
+  EXPECT_TRUE(ros::service::call("/uav_relay_planner/set_logger_level", level));
+  level.request.level = "info";
+  EXPECT_TRUE(ros::service::call("/uav_relay_planner/set_logger_level", level));
+  level.request.level = "loud";
+  EXPECT_FALSE(ros::service::call("/uav_relay_planner/set_logger_level", level)) << "an unknown level fails";
+  EXPECT_TRUE(ros::service::call("/uav_relay_planner/get_loggers", loggers));
+  urp::PlanRequest bad = paper_nodes();
+  bad.mode = "bogus";  // refused, with a ROS_WARN
+  const urp::PlanRelay::Response refused = call(bad);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.message.find("mode"), std::string::npos) << refused.message;
+  urp::PlanRequest good = paper_nodes();
+  good.overrides = {"slot_s: 4"};
+  good.mode = urp::PlanRequest::MODE_POWER;
+  EXPECT_TRUE(call(good).success) << "planner_node died after get_loggers";
+}
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <roscpp/GetLoggers.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -325,6 +326,26 @@ TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
   EXPECT_EQ(odoms.back().header.frame_id, "map");
   EXPECT_EQ(odoms.back().child_frame_id, "vehicle_base_link");
   EXPECT_NEAR(odoms.back().pose.pose.position.x, res.plan.end.x, 0.5) << "at rest at the end";
+}
+
+// Issue 20 (1): after a client calls ~get_loggers (rqt_logger_level), relay_sim's next new log
+// message (a plan it ignores, with a ROS_WARN) crashed it (signal 11 in log4cxx on Debian 12's
+// rosconsole with liblog4cxx 1.0). It lives on, answering ~get_loggers again.
+TEST(RelaySim, SurvivesGetLoggersAndTheNextLogMessage) {
+  ros::NodeHandle nh;
+  roscpp::GetLoggers loggers;
+  ASSERT_TRUE(ros::service::waitForService("/relay_sim/get_loggers", ros::Duration(30.0)));
+  ASSERT_TRUE(ros::service::call("/relay_sim/get_loggers", loggers));
+  EXPECT_FALSE(loggers.response.loggers.empty());
+  ros::Publisher bad_pub = nh.advertise<urp::RelayPlan>("/uav_relay_planner/plan", 1, false);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (bad_pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  urp::RelayPlan bad;
+  bad.alice.x = std::nan("");  // refused: "relay_sim: ignoring a plan: ..." (a ROS_WARN)
+  bad_pub.publish(bad);
+  ros::WallDuration(1.0).sleep();
+  roscpp::GetLoggers again;
+  EXPECT_TRUE(ros::service::call("/relay_sim/get_loggers", again)) << "relay_sim died after get_loggers";
 }
 
 int main(int argc, char** argv) {
