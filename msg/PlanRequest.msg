@@ -31,7 +31,8 @@ std_msgs/Header header             # frame_id: the frame of every point below ("
                                    # ~world_frame; another frame is refused); stamp: the time the
                                    # request refers to (tf lookup of ENDPOINT_CURRENT); 0 = now
 time mission_start                 # when slot 0 begins; the plan and its Path / trajectory are
-                                   # stamped with it; 0 = header.stamp (after its 0 = now rule)
+                                   # stamped with it; 0 = header.stamp (after its 0 = now rule);
+                                   # must lie within one day (86400 s) of the planner's clock
 geometry_msgs/Point alice          # source [m]
 geometry_msgs/Point bob            # legitimate receiver [m]
 geometry_msgs/Point[] eves         # eavesdroppers [m], 1 to 16
