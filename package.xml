@@ -25,6 +25,7 @@
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <depend>roscpp</depend>
+  <depend>log4cxx</depend>  <!-- logger_services.cpp: ~get_loggers through log4cxx (rosconsole's backend) -->
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
