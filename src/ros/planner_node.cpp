@@ -55,6 +55,7 @@
 #include "uav_relay_planner/PlanRelayAction.h"
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/ros/logger_services.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replanner.h"
@@ -139,6 +140,7 @@ class PlannerNode {
     rb::PlanInput in;
     try {
       const rb::NodeDefaults defaults = rb::load_node_defaults(pnh_);  // re-read per request
+      rb::check_mission_start(request, ros::Time::now());  // before tf and the solve
       const std::optional<urp::Vec3> uav = current_position(request, defaults.world_frame);
       in = rb::plan_input_from_request(request, defaults, uav ? std::optional<urp::Vec2>(uav->head<2>()) : std::nullopt);
       if (uav) start_at_current_height(in, uav->z());
@@ -349,6 +351,8 @@ class PlannerNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "uav_relay_planner");
   ros::NodeHandle pnh("~");
+  // rqt_logger_level must not crash the node (logger_services.h).
+  const auto logger_services = rb::replace_logger_services();
 
   rb::NodeDefaults defaults;
   NodeParams params;
