@@ -13,6 +13,8 @@
 #include "../support/scenarios.h"
 #include "uav_relay_planner/campaign/metamorphic.h"
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/io/output_io.h"
+#include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/propulsion.h"
@@ -226,7 +228,9 @@ TEST(EnergyBudgetProperty, SecrecyIsNonDecreasingInTheBudgetOnSeededScenarios) {
       }
       const double rate = r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : 0.0;
       if (r.success()) {
-        EXPECT_LE(energy_of(b, r.plan), *b.max_energy_j * (1.0 + 1e-6)) << "seed " << seed << " f " << f;
+        // As a user checks it: from the plan.csv the planner writes, the moves' energy recomputed.
+        const urp::Plan written = urp::parse_plan_csv(urp::format_plan_csv(b, r), "plan.csv", b.slot_s);
+        EXPECT_LE(energy_of(b, written), *b.max_energy_j * (1.0 + 1e-6)) << "seed " << seed << " f " << f;
         below = r.plan;
       }
       EXPECT_GE(rate, previous - 1e-9) << "seed " << seed << " budget " << *b.max_energy_j << " J (f " << f << ")";
