@@ -29,6 +29,8 @@
   <arg name="replan_lead_time_s" default="10.0"/>
   <arg name="replan_mode" default=""/>
   <arg name="odom_topic" default=""/>
+  <!-- wall seconds between the starts of replans triggered by ~eves or the closed loop (0 = no limit) -->
+  <arg name="replan_min_interval_s" default="0.5"/>
 
   <node name="uav_relay_planner" pkg="uav_relay_planner" type="planner_node" output="$(arg output)" required="true"
         clear_params="true">
@@ -36,6 +38,7 @@
     <param name="replan_lead_time_s" value="$(arg replan_lead_time_s)" type="double"/>
     <param name="replan_mode" value="$(arg replan_mode)" type="str"/>
     <param name="odom_topic" value="$(arg odom_topic)" type="str"/>
+    <param name="replan_min_interval_s" value="$(arg replan_min_interval_s)" type="double"/>
     <rosparam command="load" file="$(arg scenario)" ns="scenario"/>
     <param name="scenario/start" value="free" if="$(arg free_endpoints)"/>
     <param name="scenario/end" value="free" if="$(arg free_endpoints)"/>

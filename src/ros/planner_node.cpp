@@ -21,8 +21,9 @@
 // Threads. Service calls run on the global queue served by ~threads spinner threads. The action
 // server has its own callback queue and spinner thread, so a cancel or a status request is
 // always handled, however many service calls are waiting (its goals execute on actionlib's own
-// thread). A service call that finds ~max_waiting_requests calls already waiting for the solver
-// is answered at once with success = false, "busy: ...".
+// thread). A ~plan_relay or ~replan call that finds ~max_waiting_requests calls already waiting
+// for the solver is answered at once with success = false, "busy: ..." (call_admission.h); ~eves
+// and closed-loop replans run on the replanner's own worker thread and hold no spinner thread.
 //
 // Every request builds its own Scenario / PlannerOptions and the core keeps its solver state per
 // plan_relay() call. The core takes its Ipopt lock only around MUMPS solves (ipopt_solver.cpp);
@@ -55,8 +56,9 @@
 #include "uav_relay_planner/PlanRelayAction.h"
 #include "uav_relay_planner/RelayPlan.h"
 #include "uav_relay_planner/planner.h"
-#include "uav_relay_planner/ros/logger_services.h"
+#include "uav_relay_planner/ros/call_admission.h"
 #include "uav_relay_planner/ros/conversions.h"
+#include "uav_relay_planner/ros/logger_services.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replanner.h"
 #include "uav_relay_planner/ros/setpoints.h"
@@ -116,6 +118,7 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& pnh, const NodeParams& params, const rb::ReplanSettings& replan)
       : pnh_(pnh),
         params_(params),
+        admission_(params.max_waiting_requests),
         tf_listener_(tf_buffer_),
         plan_pub_(pnh.advertise<urp::RelayPlan>("plan", 1, true)),
         path_pub_(pnh.advertise<nav_msgs::Path>("path", 1, true)),
@@ -127,7 +130,7 @@ class PlannerNode {
         action_spinner_(1, &action_queue_) {
     service_ = pnh.advertiseService("plan_relay", &PlannerNode::on_plan, this);
     replanner_.emplace(pnh, replan, [this] { return rb::load_node_defaults(pnh_); },
-                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_mutex_);
+                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_mutex_, admission_);
     action_.start();
     action_spinner_.start();
   }
@@ -237,15 +240,10 @@ class PlannerNode {
     // Never let an exception escape a callback; failures go into success / message.
     try {
       // Bounded waiting: a call beyond ~max_waiting_requests is refused rather than queued.
-      struct Waiting {
-        std::atomic<int>& n;
-        ~Waiting() { --n; }
-      } waiting{waiting_};
-      if (++waiting_ > params_.max_waiting_requests + 1) {  // + 1: the one being solved
+      const rb::CallAdmission::Place place(admission_);
+      if (!place.admitted()) {
         res.success = false;
-        res.message = "busy: " + std::to_string(waiting_.load() - 1) +
-                      " requests are already being planned or waiting (~max_waiting_requests " +
-                      std::to_string(params_.max_waiting_requests) + "); try again later";
+        res.message = place.busy_message();
         ROS_WARN_STREAM("plan (service): " << res.message);
         return true;
       }
@@ -331,11 +329,11 @@ class PlannerNode {
 
   ros::NodeHandle pnh_;
   const NodeParams params_;
+  rb::CallAdmission admission_;   // ~plan_relay and ~replan calls in progress (call_admission.h)
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::timed_mutex solve_mutex_;  // one plan_relay() at a time (scheduling, see the top)
   std::mutex publish_mutex_;
-  std::atomic<int> waiting_{0};   // service calls in on_plan
   ros::Publisher plan_pub_, path_pub_, trajectory_pub_, markers_pub_;
   rb::SetpointPublisher setpoints_;  // ~setpoint/*, ~mavros_trajectory
   ros::ServiceServer service_;

@@ -60,6 +60,10 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
           std::isfinite(s.closed_loop_shortfall_bits_per_hz) && s.closed_loop_shortfall_bits_per_hz >= 0.0, ">= 0 (0 = off)");
   require("closed_loop_holdoff_s", s.closed_loop_holdoff_s,
           std::isfinite(s.closed_loop_holdoff_s) && s.closed_loop_holdoff_s >= 0.0, ">= 0");
+  pnh.param("replan_min_interval_s", s.min_interval_s, s.min_interval_s);
+  require("replan_min_interval_s", s.min_interval_s,
+          std::isfinite(s.min_interval_s) && s.min_interval_s >= 0.0 && s.min_interval_s <= 3600.0,
+          "in [0, 3600] (0 = no limit)");
   return s;
 }
 
@@ -189,13 +193,107 @@ std::string velocity_off_path(const Vec2& measured, const Vec2& flown, const std
          "from ENDPOINT_CURRENT";
 }
 
+int TriggerQueue::offer_eves(EveSet eves) {
+  const int replaced = eves_ ? 1 : 0;
+  superseded_ += replaced;
+  eves_ = std::move(eves);
+  return replaced;
+}
+
+void TriggerQueue::offer_from_vehicle() { from_vehicle_ = true; }
+
+std::optional<TriggerQueue::Trigger> TriggerQueue::take() {
+  Trigger t;
+  if (eves_) {
+    t.eves = std::move(eves_);
+    t.superseded = superseded_;
+    eves_.reset();
+    superseded_ = 0;
+  } else if (from_vehicle_) {
+    t.from_vehicle = true;
+    from_vehicle_ = false;
+  } else {
+    return std::nullopt;
+  }
+  return t;
+}
+
 Replanner::Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
-                     std::timed_mutex& solver)
-    : settings_(std::move(settings)), defaults_(std::move(defaults)), publish_(std::move(publish)), solver_(solver) {
+                     std::timed_mutex& solver, CallAdmission& admission)
+    : settings_(std::move(settings)),
+      defaults_(std::move(defaults)),
+      publish_(std::move(publish)),
+      solver_(solver),
+      admission_(admission) {
+  worker_ = std::thread([this] { work(); });
   service_ = pnh.advertiseService("replan", &Replanner::on_replan, this);
   eves_sub_ = pnh.subscribe("eves", 10, &Replanner::on_eves, this);
   state_sub_ = pnh.subscribe("relay_state", 10, &Replanner::on_state, this);
   if (!settings_.odom_topic.empty()) odom_sub_ = pnh.subscribe(settings_.odom_topic, 10, &Replanner::on_odom, this);
+}
+
+Replanner::~Replanner() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stopping_ = true;
+  }
+  queue_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void Replanner::work() {
+  using Clock = std::chrono::steady_clock;
+  std::optional<Clock::time_point> last_start;
+  const auto interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.min_interval_s));
+  for (;;) {
+    std::optional<TriggerQueue::Trigger> trigger;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      queue_cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      // The rate limit: triggers arriving meanwhile coalesce in the queue (the newest estimate wins).
+      if (last_start) queue_cv_.wait_until(lock, *last_start + interval, [this] { return stopping_; });
+      if (stopping_) return;
+      trigger = queue_.take();
+    }
+    if (!trigger) continue;
+    last_start = Clock::now();
+    try {
+      run_trigger(*trigger);
+    } catch (const std::exception& e) {
+      ROS_ERROR_STREAM("replan (worker): internal error: " << e.what());
+    } catch (...) {
+      ROS_ERROR_STREAM("replan (worker): internal error: unknown exception");
+    }
+  }
+}
+
+void Replanner::run_trigger(const TriggerQueue::Trigger& trigger) {
+  if (trigger.from_vehicle) {
+    std::optional<RelayState> state;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state = state_;  // the newest state: the vehicle has flown on since the trigger
+    }
+    if (state) replan_from_vehicle(*state, "closed loop");
+    return;
+  }
+  // Against the plan running now: an earlier replan may have taken a nearby estimate already.
+  EveSet running;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_) return;
+    for (const auto& p : running_->eves) running.eves.push_back(to_vec3(p));
+    running.radius_m = running_->eve_uncertainty_radius_m;
+  }
+  const double moved = largest_eve_move_m(running, *trigger.eves);
+  if (moved <= settings_.distance_m) {
+    ROS_INFO("eves: the newest estimate is within %.1f m of the running plan's eves now: no replan", settings_.distance_m);
+    return;
+  }
+  ROS_INFO("eve estimate moved %.1f m (threshold %.1f m): replanning on the newest estimate (%d older ones waiting "
+           "were replaced by it)",
+           moved, settings_.distance_m, trigger.superseded);
+  replan(trigger.eves, "eves");
 }
 
 void Replanner::set_running(const RelayPlan& plan) {
@@ -212,12 +310,12 @@ void Replanner::on_state(const RelayState& msg) {
     reason = closed_loop_reason(msg);
   }
   if (reason.empty()) return;
-  try {
-    ROS_INFO_STREAM("closed loop: " << reason << ": replanning from the vehicle");
-    replan_from_vehicle(msg, "closed loop");
-  } catch (const std::exception& e) {
-    ROS_ERROR_STREAM("closed loop: internal error: " << e.what());
+  ROS_INFO_STREAM("closed loop: " << reason << ": replanning from the vehicle");
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queue_.offer_from_vehicle();
   }
+  queue_cv_.notify_one();
 }
 
 std::string Replanner::closed_loop_reason(const RelayState& st) {
@@ -300,6 +398,13 @@ std::optional<Vec2> Replanner::current_velocity_mps(double max_speed_mps) const 
 
 bool Replanner::on_replan(Replan::Request& req, Replan::Response& res) {
   try {
+    const CallAdmission::Place place(admission_);  // a replan holds its thread like a plan
+    if (!place.admitted()) {
+      res = Replan::Response();
+      res.message = place.busy_message();
+      ROS_WARN_STREAM("replan (service): " << res.message);
+      return true;
+    }
     if (req.from_vehicle) {
       if (!req.eves.empty() || !req.eve_uncertainty_radius_m.empty())
         throw InputError("replan.eves: must be empty with from_vehicle (a segment keeps the running plan's eves)");
@@ -342,10 +447,15 @@ void Replanner::on_eves(const EveEstimates& msg) {
       for (const auto& p : running_->eves) running.eves.push_back(to_vec3(p));
       running.radius_m = running_->eve_uncertainty_radius_m;
     }
-    const double moved = largest_eve_move_m(running, eves);
-    if (moved <= settings_.distance_m) return;
-    ROS_INFO("eve estimate moved %.1f m (threshold %.1f m): replanning", moved, settings_.distance_m);
-    replan(std::move(eves), "eves");
+    if (largest_eve_move_m(running, eves) <= settings_.distance_m) return;
+    int replaced = 0;
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      replaced = queue_.offer_eves(std::move(eves));
+    }
+    queue_cv_.notify_one();
+    if (replaced)
+      ROS_INFO_THROTTLE(1.0, "eves: a newer estimate replaces the one waiting for a replan (the newest wins)");
   } catch (const InputError& e) {
     ROS_WARN_STREAM("eves: estimate ignored: " << e.what());
   } catch (const std::exception& e) {

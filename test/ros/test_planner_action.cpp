@@ -11,6 +11,7 @@
 
 #include "uav_relay_planner/PlanRelay.h"
 #include "uav_relay_planner/PlanRelayAction.h"
+#include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/ros/conversions.h"
 
@@ -201,6 +202,69 @@ TEST(PlannerAction, CancelActsAtOnceWhileServiceCallsWait) {
   }
   EXPECT_EQ(busy, 2) << "5 calls, at most 1 solving + 2 waiting: 2 are refused as busy";
   EXPECT_EQ(planned, 3);
+}
+
+// Issue 20 item 3: ~replan calls hold a spinner thread like ~plan_relay calls, so they count toward
+// ~max_waiting_requests. With a long goal solving, 3 replans and 3 plans at once: 1 + 2 may wait,
+// the other 3 are answered busy at once. Before, the replans were not counted: all 6 waited (up
+// to 54 s) with every spinner thread blocked.
+TEST(PlannerAction, ReplanCallsCountTowardTheWaitingBound) {
+  urp::PlanRelay mission;  // a running mission for the replans
+  mission.request.request = paper_goal(4.0).request;
+  ASSERT_TRUE(ros::service::call("/uav_relay_planner/plan_relay", mission));
+  ASSERT_TRUE(mission.response.success) << mission.response.message;
+
+  Client client(kAction, true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
+  std::atomic<int> feedbacks{0};
+  urp::PlanRelayGoal goal = paper_goal(0.02);  // N = 5000: solving for a long time
+  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
+  goal.request.overrides.push_back("solver.time_limit_s: 90");
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const urp::PlanRelayFeedbackConstPtr&) { ++feedbacks; });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (feedbacks < 1 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  ASSERT_GE(feedbacks, 1) << "the goal did not start within 60 s";
+
+  struct Answer {
+    bool busy = false;
+    double took_s = 0.0;
+    std::string what;
+  };
+  std::vector<std::future<Answer>> calls;
+  for (int k = 0; k < 6; ++k) {
+    calls.push_back(std::async(std::launch::async, [k] {
+      Answer a;
+      const ros::WallTime began = ros::WallTime::now();
+      std::string message;
+      if (k % 2 == 0) {
+        urp::Replan srv;
+        EXPECT_TRUE(ros::service::call("/uav_relay_planner/replan", srv));
+        message = srv.response.message;
+        a.what = "replan";
+      } else {
+        urp::PlanRelay srv;
+        srv.request.request = paper_goal(4.0).request;
+        EXPECT_TRUE(ros::service::call("/uav_relay_planner/plan_relay", srv));
+        message = srv.response.message;
+        a.what = "plan";
+      }
+      a.busy = message.rfind("busy", 0) == 0;
+      a.took_s = (ros::WallTime::now() - began).toSec();
+      return a;
+    }));
+  }
+  ros::WallDuration(3.0).sleep();
+  client.cancelGoal();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(30.0)));
+  int busy = 0;
+  for (auto& c : calls) {
+    const Answer a = c.get();
+    if (!a.busy) continue;
+    ++busy;
+    EXPECT_LT(a.took_s, 2.5) << "a busy " << a.what << " answer took " << a.took_s << " s: it waited for a thread";
+  }
+  EXPECT_EQ(busy, 3) << "6 calls (3 replans, 3 plans), at most 1 + ~max_waiting_requests 2 in progress";
 }
 
 int main(int argc, char** argv) {

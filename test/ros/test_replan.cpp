@@ -193,7 +193,9 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
   // An explicit call on the same picture: the node answers and the mission stays feasible.
   const urp::Replan::Response again = call_replan({});
   EXPECT_TRUE(again.success || again.message.find("splice") != std::string::npos) << again.message;
-  if (again.success) EXPECT_GE(again.plan.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz - 1e-9);
+  if (again.success) {
+    EXPECT_GE(again.plan.avg_secrecy_rate_bps_hz, fresh.avg_secrecy_rate_bps_hz - 1e-9);
+  }
 }
 
 // Issue 20 (2): an ~eves estimate belongs to the mission it was sent for. Mission A gets an
@@ -236,6 +238,59 @@ TEST(Replan, AnotherMissionsEstimateIsNotUsed) {
   ASSERT_EQ(b.plan.eves.size(), 1u) << b.message;
   EXPECT_EQ(b.plan.eves[0].x, 1700.0) << "mission B was replanned against mission A's estimate: " << b.message;
   EXPECT_EQ(b.plan.eves[0].y, -60.0);
+}
+
+// Issue 21 item 2: a burst of estimates coalesces. 50 estimates at 50 Hz, each moving Eve 60 m
+// farther (every one a replan on its own): at most one replan runs at a time, the ones waiting
+// are replaced by newer ones, and the newest estimate is the one the mission ends up planned for.
+// Before, each estimate blocked a spinner thread for its own replan and the subscriber queue (10)
+// dropped the rest: a dozen replans, the newest estimate possibly lost.
+TEST(Replan, ABurstOfEstimatesCoalescesAndTheNewestWins) {
+  ros::NodeHandle nh;
+  Latest<urp::RelayPlan> plans;
+  ros::Subscriber plan_sub = nh.subscribe("/uav_relay_planner/plan", 100, &Latest<urp::RelayPlan>::add, &plans);
+  ros::Publisher eves_pub = nh.advertise<urp::EveEstimates>("/uav_relay_planner/eves", 100);
+  const urp::PlanRelay::Response mission = plan_paper();
+  ASSERT_TRUE(mission.success) << mission.message;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (eves_pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  auto eve_of = [](int k) { return rb::to_point(100.0 + 60.0 * k, -300.0, 0.0); };
+  const int burst = 50;
+  for (int k = 0; k < burst; ++k) {
+    urp::EveEstimates estimate;
+    estimate.header.stamp = ros::Time::now();
+    estimate.eves = {eve_of(k)};
+    eves_pub.publish(estimate);
+    ros::WallDuration(0.02).sleep();  // 50 Hz
+  }
+  const geometry_msgs::Point newest = eve_of(burst - 1);
+  auto replans = [&] {
+    std::vector<urp::RelayPlan> out;
+    for (const auto& p : plans.get())
+      if (is_replan(p) && p.header.stamp == mission.plan.header.stamp) out.push_back(p);
+    return out;
+  };
+  bool planned_for_newest = false;
+  while (!planned_for_newest && ros::WallTime::now() < deadline) {
+    const auto got = replans();
+    planned_for_newest = !got.empty() && got.back().eves.size() == 1 && got.back().eves[0].x == newest.x &&
+                         got.back().eves[0].y == newest.y;
+    ros::WallDuration(0.02).sleep();
+  }
+  ros::WallDuration(2.0).sleep();  // nothing more is coming: the newest was the last
+  const auto got = replans();
+  ASSERT_FALSE(got.empty()) << "no replan was published for the burst";
+  EXPECT_TRUE(planned_for_newest) << "the mission's last replan is for Eve at (" << got.back().eves[0].x << ", "
+                                  << got.back().eves[0].y << "), not the newest estimate (" << newest.x << ", "
+                                  << newest.y << ")";
+  // 1 s of burst, ~replan_min_interval_s 0.5: about 3 replans (the first at once, one per interval).
+  EXPECT_LE(got.size(), 5u) << got.size() << " replans for one 1 s burst: estimates were not coalesced";
+  for (const auto& p : got) {
+    const urp::Evaluation ev = urp::evaluate(rb::scenario_from_msg(p), rb::plan_from_msg(p));
+    EXPECT_TRUE(ev.feasible) << ev.violations.worst();
+  }
+  std::printf("[ burst ] %d estimates at 50 Hz: %zu replans, the last for the newest estimate: %s\n", burst, got.size(),
+              planned_for_newest ? "yes" : "no");
 }
 
 }  // namespace

@@ -216,3 +216,31 @@ TEST(Odometry, VelocityOffThePathUnderAnAccelLimitIsExplained) {
   EXPECT_NE(why.find("max_accel_mps2 5"), std::string::npos) << why;
   EXPECT_NE(why.find("= 10 m/s"), std::string::npos) << why;
 }
+
+// Issue 21 item 2: the worker's queue keeps the newest estimate (counting the ones it replaced)
+// and a closed-loop trigger beside it; estimates go first; a taken trigger frees its place.
+TEST(TriggerQueue, TheNewestEstimateWinsAndNoneIsLostUnseen) {
+  rb::TriggerQueue q;
+  EXPECT_TRUE(q.empty());
+  EXPECT_FALSE(q.take());
+  auto set_at = [](double x) {
+    rb::EveSet s;
+    s.eves = {urp::Vec3(x, 0.0, 0.0)};
+    return s;
+  };
+  EXPECT_EQ(q.offer_eves(set_at(1.0)), 0);
+  q.offer_from_vehicle();
+  EXPECT_EQ(q.offer_eves(set_at(2.0)), 1);
+  EXPECT_EQ(q.offer_eves(set_at(3.0)), 1);
+  const auto first = q.take();
+  ASSERT_TRUE(first && first->eves);
+  EXPECT_EQ(first->eves->eves[0].x(), 3.0) << "the newest estimate must win";
+  EXPECT_EQ(first->superseded, 2) << "both older estimates were replaced by it";
+  EXPECT_FALSE(first->from_vehicle);
+  const auto second = q.take();
+  ASSERT_TRUE(second);
+  EXPECT_TRUE(second->from_vehicle) << "the closed-loop trigger waits beside the estimate";
+  EXPECT_FALSE(second->eves);
+  EXPECT_TRUE(q.empty());
+  EXPECT_EQ(q.offer_eves(set_at(4.0)), 0) << "a taken trigger's place is free again";
+}

@@ -1,17 +1,21 @@
 // Replanning the running mission on the planner node: the ~replan service, the ~eves estimates,
 // the relay's state (for the mission time) and optionally odometry (for the UAV velocity). The
 // node hands it every plan it publishes and a way to publish; the planning itself is the core's
-// replan() (splice.h). An ~eves estimate belongs to the mission it was sent for (MissionEstimate):
+// replan() (splice.h). ~replan calls block their spinner thread and count toward
+// ~max_waiting_requests; ~eves and closed-loop triggers go to one worker thread (TriggerQueue). An ~eves estimate belongs to the mission it was sent for (MissionEstimate):
 // a plain ~replan or a later trigger of the same mission uses it; a new mission does not.
 #pragma once
 
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "uav_relay_planner/EveEstimates.h"
@@ -20,6 +24,7 @@
 #include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
+#include "uav_relay_planner/ros/call_admission.h"
 #include "uav_relay_planner/ros/parameters.h"
 
 namespace uav_relay_planner {
@@ -51,6 +56,9 @@ struct ReplanSettings {
                                       // replan: ~replan_mode, else the running plan's); ao is quick
   double closed_loop_holdoff_s = 20.0;  // ~closed_loop_holdoff_s: mission seconds a new plan (or a
                                       // refused closed-loop replan) runs before the next trigger
+  double min_interval_s = 0.5;       // ~replan_min_interval_s: wall seconds from the start of one
+                                     // triggered replan (~eves, closed loop) to the next; a trigger
+                                     // sooner waits (the newest one wins), 0 = no limit
 };
 
 // Reads the settings above from `pnh`; throws InputError naming the parameter.
@@ -122,13 +130,41 @@ std::string odom_unusable(const nav_msgs::Odometry& msg);
 std::string velocity_off_path(const Vec2& measured_mps, const Vec2& flown_mps, const std::optional<double>& max_accel_mps2,
                               double slot_s);
 
+// Triggered replans wait here for the replanner's worker thread: at most one runs at a time; a
+// newer ~eves estimate replaces the one waiting (the newest wins, the replaced one is counted, never
+// dropped unseen) and a closed-loop trigger waits beside it. Estimates go first: a new eve changes
+// what the vehicle should fly. Plain data, so the rules are tested without ROS.
+class TriggerQueue {
+ public:
+  struct Trigger {
+    std::optional<EveSet> eves;         // an estimate to replan on
+    bool from_vehicle = false;          // a closed-loop trigger (the newest relay state is used)
+    int superseded = 0;                 // estimates this one replaced while they waited
+  };
+  // Returns how many estimates were waiting and are replaced by this one (0 or 1).
+  int offer_eves(EveSet eves);
+  void offer_from_vehicle();
+  // The next trigger to run (estimates first), if any; its place is free again.
+  std::optional<Trigger> take();
+  bool empty() const { return !eves_ && !from_vehicle_; }
+
+ private:
+  std::optional<EveSet> eves_;
+  int superseded_ = 0;
+  bool from_vehicle_ = false;
+};
+
 class Replanner {
  public:
   using Publish = std::function<void(const RelayPlan&)>;
   using Defaults = std::function<NodeDefaults()>;  // the node's defaults, re-read per replan
-  // `solver` is the node's one-solve-at-a-time lock (planner_node.cpp).
+  // `solver` is the node's one-solve-at-a-time lock and `admission` its bound on blocking calls
+  // (planner_node.cpp): a ~replan call takes a place like a ~plan_relay call.
   Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
-            std::timed_mutex& solver);
+            std::timed_mutex& solver, CallAdmission& admission);
+  ~Replanner();  // stops the worker (a replan in flight ends first)
+  Replanner(const Replanner&) = delete;
+  Replanner& operator=(const Replanner&) = delete;
 
   // Every plan the node publishes becomes the running mission (a replan's too).
   void set_running(const RelayPlan& plan);
@@ -151,6 +187,9 @@ class Replanner {
   Replan::Response replan_from_vehicle(const RelayState& state, const char* via);
   // The closed loop's trigger on a relay state: why to replan from the vehicle, or "".
   std::string closed_loop_reason(const RelayState& state);
+  // The worker thread: runs the triggers of queue_, one at a time, at most one per min_interval_s.
+  void work();
+  void run_trigger(const TriggerQueue::Trigger& trigger);
 
   const ReplanSettings settings_;
   Defaults defaults_;
@@ -168,6 +207,13 @@ class Replanner {
   ros::Time loop_plan_stamp_;
   double loop_shortfall_base_ = 0.0;
   double loop_holdoff_until_s_ = 0.0;
+  CallAdmission& admission_;
+  // The worker's queue (under queue_mutex_): triggers from callbacks, so no spinner thread waits.
+  std::mutex queue_mutex_;
+  std::condition_variable queue_cv_;
+  TriggerQueue queue_;
+  bool stopping_ = false;
+  std::thread worker_;
   ros::ServiceServer service_;
   ros::Subscriber eves_sub_, state_sub_, odom_sub_;
 };
