@@ -134,7 +134,8 @@ class RelaySim {
     rb::Replay::Tick ev;
     if (!replay_.tick(now, s, &ev)) return;
     const urp::RelayPlan& plan = *replay_.current();
-    if (ev.clock_reset) ROS_WARN("relay_sim: the clock jumped backwards; the replay restarts at mission time 0");
+    if (ev.clock_reset) ROS_WARN("relay_sim: the clock jumped backwards; the replay restarts at mission time 0 (the same plan "
+                               "sent again keeps this restarted clock)");
     s.mode = "replay";
     if (vehicle_) {
       if (ev.clock_reset) vehicle_->reset();

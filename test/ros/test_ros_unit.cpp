@@ -501,8 +501,9 @@ TEST(Trajectory, IsTheReferenceSampledAtTheSetpointRate) {
     EXPECT_NEAR(pt.transforms[0].translation.x, ref.position(t).x(), 1e-9);
     EXPECT_NEAR(pt.transforms[0].translation.z, 100.0, 1e-12);
     EXPECT_NEAR(pt.velocities[0].linear.y, ref.velocity(t).y(), 1e-9);
-    if (k > 0 && k + 1 < traj.points.size())
+    if (k > 0 && k + 1 < traj.points.size()) {
       EXPECT_NEAR(pt.accelerations[0].linear.x, ref.accel(t).x(), 1e-9);
+    }
     EXPECT_LE(std::hypot(pt.velocities[0].linear.x, pt.velocities[0].linear.y), p.max_speed_mps + 1e-9);
     EXPECT_LE(std::abs(pt.velocities[0].angular.z), p.max_yaw_rate_radps + 1e-9);
     // Every move here is (10, -5): the motion policy heads that way from the start.
@@ -772,6 +773,22 @@ TEST(Replay, ResetsOnABackwardClockJump) {
   EXPECT_FALSE(ev.clock_reset);
   EXPECT_DOUBLE_EQ(s.t_s, 3.0) << "the replay runs on from the jump, not frozen at slot 0";
   EXPECT_EQ(s.slot, 1);
+  // Issue 20: the plan arriving again (a latched topic re-delivered, a republish) keeps the
+  // restarted clock: before, it restarted at its stamp and the UAV teleported back to t = 0.
+  ASSERT_EQ(replay.offer(shared(p), ros::Time(13, 0)), "");
+  replay.tick(ros::Time(13, 0), s, &ev);
+  EXPECT_DOUBLE_EQ(s.t_s, 3.0) << "the same plan again sent the replay back to t = 0";
+  replay.tick(ros::Time(14, 0), s, &ev);
+  EXPECT_DOUBLE_EQ(s.t_s, 4.0);
+  // A replan of it (same stamp, a splice at mission time 6 s) takes over on the restarted clock.
+  urp::RelayPlan r = small_plan();
+  r.header.stamp = p.header.stamp;
+  r.valid_from_s = 6.0;
+  ASSERT_EQ(replay.offer(shared(r), ros::Time(14, 0)), "");
+  EXPECT_TRUE(replay.pending()) << "the splice at 6 s is still ahead on the restarted clock";
+  replay.tick(ros::Time(16, 500000000), s, &ev);
+  EXPECT_TRUE(ev.switched);
+  EXPECT_DOUBLE_EQ(s.t_s, 6.5);
 }
 
 TEST(Parameters, NodeDefaultsKeepTheScenarioText) {

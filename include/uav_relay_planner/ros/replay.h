@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -153,7 +154,9 @@ inline double heading_at(const RelayPlan& p, double t) {
 // other plan replaces it at once, except a segment (continues = the running plan's stamp: a
 // closed-loop replan, flight/resume.h), which waits for its own stamp and then takes over with
 // the mission's totals carried on. A clock that jumps backwards (e.g. a restarted bag or simulator
-// under use_sim_time) resets the replay to mission time 0 at the new time, as tf clears its buffer.
+// under use_sim_time) resets the replay to mission time 0 at the new time, as tf clears its buffer;
+// that mission start then stands for the plan's stamp: the same plan (or a replan of it) arriving
+// again keeps the restarted clock rather than sending the UAV back to t = 0.
 class Replay {
  public:
   Replay(double time_scale, bool loop) : time_scale_(time_scale), loop_(loop) {}
@@ -163,7 +166,7 @@ class Replay {
     const std::string problem = plan ? replay_problem(*plan) : "no plan";
     if (!problem.empty()) return problem;
     const bool waits = current_ && (plan->valid_from_s > 0.0 || continues_current(*plan));
-    if (!waits || mission_time(*plan, plan->header.stamp, now) >= plan->valid_from_s) {
+    if (!waits || mission_time(*plan, anchor_of(*plan), now) >= plan->valid_from_s) {
       start(plan, now);
     } else {
       pending_ = plan;
@@ -184,10 +187,11 @@ class Replay {
     if (!current_) return false;
     if (now < last_now_ - ros::Duration(1e-3)) {  // backwards: restart the mission clock here
       anchor_ = now;
+      rebased_ = Rebase{current_->header.stamp, now};
       reset_totals();
       ev.clock_reset = true;
     }
-    if (pending_ && mission_time(*pending_, pending_->header.stamp, now) >= pending_->valid_from_s) {
+    if (pending_ && mission_time(*pending_, anchor_of(*pending_), now) >= pending_->valid_from_s) {
       // The splice: same mission clock if the new plan shares the mission start.
       const RelayPlan::ConstPtr next = pending_;
       pending_.reset();
@@ -196,7 +200,7 @@ class Replay {
       const bool segment = continues_current(*next);
       start(next, now);
       if (same_mission) {
-        anchor_ = current_->header.stamp;
+        anchor_ = anchor_of(*current_);
         last_t_ = t_prev;  // keep the totals: the mission goes on
         restore_totals();
       } else if (segment) {
@@ -264,10 +268,14 @@ class Replay {
   double mission_time(const RelayPlan&, const ros::Time& anchor, const ros::Time& now) const {
     return (now - anchor).toSec() * time_scale_;
   }
+  // Where a plan's mission clock starts: its stamp, or the restart after a backward jump.
+  ros::Time anchor_of(const RelayPlan& plan) const {
+    return rebased_ && rebased_->stamp == plan.header.stamp ? rebased_->anchor : plan.header.stamp;
+  }
   void start(const RelayPlan::ConstPtr& plan, const ros::Time& now) {
     saved_ = {received_, forwarded_, leaked_};
     current_ = plan;
-    anchor_ = plan->header.stamp;
+    anchor_ = anchor_of(*plan);
     last_now_ = now;
     reset_totals();
   }
@@ -285,6 +293,10 @@ class Replay {
   const bool loop_;
   RelayPlan::ConstPtr current_, pending_;
   ros::Time anchor_, last_now_;
+  struct Rebase {
+    ros::Time stamp, anchor;  // the plan stamp whose mission restarted at `anchor` (a backward jump)
+  };
+  std::optional<Rebase> rebased_;
   double last_t_ = 0.0;
   double received_ = 0.0, forwarded_ = 0.0, leaked_ = 0.0;  // [bits/Hz] since the mission start
   std::array<double, 3> saved_{{0.0, 0.0, 0.0}};
