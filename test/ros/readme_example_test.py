@@ -99,6 +99,14 @@ class ReadmeExample(unittest.TestCase):
             return yaml.safe_load(m.group(1))
 
         hint = "; run bash scripts/readme_example"
+        # Every field the node returns is shown (issue 20: fields added since were missing while
+        # only the numbers were compared): the plan's at two spaces, a history row's at four.
+        missing = [k for k in plan if not re.search(r"^  %s: " % re.escape(k), block, re.M)]
+        self.assertEqual(missing, [], "README example lacks plan fields the node returns" + hint)
+        missing = [k for k in res["history"][0] if not re.search(r"^    %s: " % re.escape(k), block, re.M)]
+        self.assertEqual(missing, [], "README example lacks history fields the node returns" + hint)
+        missing = [k for k in res if not re.search(r"^%s: " % re.escape(k), block, re.M)]
+        self.assertEqual(missing, [], "README example lacks response fields" + hint)
         self.assertEqual(shown("status"), plan["status"], "README example status drifted" + hint)
         self.assertEqual(shown("iterations"), plan["iterations"], "README example outer iterations drifted" + hint)
         self.assertEqual(shown("ipopt_iterations"), plan["ipopt_iterations"],
