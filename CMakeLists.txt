@@ -116,7 +116,7 @@ endif()
 include_directories(SYSTEM ${UAV_RELAY_ROS_INCLUDE_DIRS})
 #catkin_lint: ignore_once external_directory
 include_directories(${UAV_RELAY_MSG_INCLUDE_DIR})
-add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/parameters.cpp src/ros/trajectory.cpp
+add_library(uav_relay_planner_ros src/ros/conversions.cpp src/ros/markers.cpp src/ros/parameters.cpp src/ros/trajectory.cpp
   src/ros/replanner.cpp src/ros/setpoints.cpp src/ros/logger_services.cpp)
 target_include_directories(uav_relay_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(uav_relay_planner_ros PUBLIC uav_relay_planner_core ${catkin_LIBRARIES})

@@ -2,7 +2,7 @@
 <!-- Demo: the planner, the simulated relay (tf world -> uav, static alice / bob / eve_k) and a
      client that plans the scenario once and prints the result. Headless unless rviz:=true.
        roslaunch uav_relay_planner demo.launch [rviz:=true] [overrides:="['slot_s: 2']"]
-                                               [mode:=trajectory] [time_scale:=10] [loop:=true]
+                                               [mode:=trajectory] [time_scale:=1] [loop:=true]
                                                [scenario:=FILE.yaml] [no_fly_zones:=true]
      The scenario is config/quadrotor.yaml (the paper's scene, a quadrotor that can fly it);
      no_fly_zones:=true plans config/paper_obstacles.yaml (the paper scenario with three no-fly
@@ -17,7 +17,10 @@
   <arg name="mode" default="best"/>
   <arg name="free_endpoints" default="false"/>
   <arg name="overrides" default="[]"/>      <!-- the demo request's `key: value` override lines -->
-  <arg name="time_scale" default="10"/>
+  <!-- mission seconds per ROS second: 1 keeps relay_sim's tf on the clock of the planner's ~path,
+       ~trajectory and setpoints (real time, as a vehicle flies them); time_scale:=10 fast-forwards
+       relay_sim only (its tf then runs 10x ahead of those stamps; it warns so) -->
+  <arg name="time_scale" default="1"/>
   <arg name="rate_hz" default="20"/>
   <arg name="loop" default="false"/>
   <arg name="rviz" default="false"/>
@@ -42,6 +45,8 @@
     <arg name="replan_mode" value="ao"/>
     <arg name="odom_topic" value="/relay_sim/odom" if="$(eval sim_mode == 'vehicle')"/>
   </include>
+  <!-- the replanner's clock when it hears no relay state: relay_sim's -->
+  <param name="/uav_relay_planner/replan_time_scale" value="$(arg time_scale)" type="double"/>
 
   <node name="relay_sim" pkg="uav_relay_planner" type="relay_sim_node" output="screen" required="true"
         clear_params="true">

@@ -244,6 +244,10 @@ int main(int argc, char** argv) {
   }
   try {
     RelaySim sim(nh, pnh, p);
+    if (p.time_scale != 1.0)
+      ROS_WARN("relay_sim: ~time_scale %g fast-forwards the simulation: tf and ~state run %gx ahead of the "
+               "planner's ~path, ~trajectory and setpoint stamps (real time); 1 keeps them on one clock",
+               p.time_scale, p.time_scale);
     ROS_INFO("relay_sim: waiting for a plan on %s (tf %s -> %s at %g Hz, time scale %g)",
              nh.resolveName("plan").c_str(), p.world_frame.c_str(), p.uav_frame.c_str(), p.rate_hz, p.time_scale);
     ros::spin();

@@ -11,6 +11,7 @@
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/ros/conversions.h"
+#include "uav_relay_planner/ros/markers.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replay.h"
 #include "uav_relay_planner/ros/trajectory.h"
@@ -375,6 +376,47 @@ TEST(Conversions, PlanMessageRoundTrip) {
   const visualization_msgs::MarkerArray markers = rb::to_marker_array(m);
   ASSERT_FALSE(markers.markers.empty());
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETEALL);
+}
+
+// Issue 20: the trajectory's relay-power colours get a legend: five swatches from 0 to the plan's
+// largest relay power, each the colour the trajectory uses for that power, labelled in mW; a
+// silent relay says so.
+TEST(Markers, ALegendNamesTheRelayPowerColours) {
+  urp::RelayPlan m;
+  m.header.frame_id = "map";
+  m.alice = rb::to_point(0, 0, 0);
+  m.bob = rb::to_point(2000, 0, 0);
+  m.eves = {rb::to_point(1000, 100, 0)};
+  m.altitude_m = 100.0;
+  for (int n = 0; n < 4; ++n) m.positions.push_back(rb::to_point(500.0 * n, -100.0, 100.0));
+  m.relay_power_w = {0.0, 0.004, 0.008, 0.002};
+  std::vector<visualization_msgs::Marker> legend;
+  const visualization_msgs::MarkerArray all = rb::to_marker_array(m);
+  for (const auto& marker : all.markers)
+    if (marker.ns == "legend") legend.push_back(marker);
+  ASSERT_EQ(legend.size(), 11u) << "a title and 5 swatches with their values";
+  EXPECT_EQ(legend[0].text, "relay power (trajectory colour)");
+  const visualization_msgs::Marker* dots = nullptr;
+  for (const auto& marker : all.markers)
+    if (marker.ns == "trajectory" && marker.type == visualization_msgs::Marker::SPHERE_LIST) dots = &marker;
+  ASSERT_NE(dots, nullptr);
+  // The full-power swatch is the colour of slot 2 (the largest power), the zero one that of slot 0.
+  const auto& top = legend[9], &bottom = legend[1];
+  EXPECT_EQ(legend[10].text, "8 mW");
+  EXPECT_EQ(legend[2].text, "0 mW");
+  EXPECT_EQ(legend[6].text, "4 mW");
+  EXPECT_FLOAT_EQ(top.color.r, dots->colors[2].r);
+  EXPECT_FLOAT_EQ(top.color.b, dots->colors[2].b);
+  EXPECT_FLOAT_EQ(bottom.color.b, dots->colors[0].b);
+  EXPECT_FLOAT_EQ(bottom.color.r, dots->colors[0].r);
+  for (const auto& marker : legend) EXPECT_LT(marker.pose.position.y, -100.0) << "the legend is below the scene";
+
+  m.relay_power_w.assign(4, 0.0);
+  legend.clear();
+  for (const auto& marker : rb::to_marker_array(m).markers)
+    if (marker.ns == "legend") legend.push_back(marker);
+  ASSERT_EQ(legend.size(), 1u);
+  EXPECT_NE(legend[0].text.find("silent"), std::string::npos) << legend[0].text;
 }
 
 // Zones travel in the request (as an override line) and in the plan, the plan's evaluation counts

@@ -3,7 +3,6 @@
 
 #include <geometry_msgs/Point.h>
 #include <ros/time.h>
-#include <visualization_msgs/MarkerArray.h>
 
 #include <optional>
 #include <string>
@@ -83,11 +82,6 @@ Plan plan_from_msg(const RelayPlan& plan);
 // The plan's flight reference, as the planner built it (flight/reference.h): what relay_sim or a
 // flight stack tracks. Throws InputError for a plan without slots or with a bad profile.
 FlightReference reference_from_msg(const RelayPlan& plan);
-
-// Alice, Bob, the eves, start / end, the no-fly zones (prisms and clearance rings) and the
-// trajectory coloured by relay power (blue = 0, red =
-// the plan's largest relay power). Starts with a DELETEALL so older markers disappear.
-visualization_msgs::MarkerArray to_marker_array(const RelayPlan& plan);
 
 }  // namespace ros_bridge
 }  // namespace uav_relay_planner
