@@ -21,6 +21,8 @@
   <arg name="base_frame" default="base_link"/>
   <arg name="threads" default="4"/>
   <arg name="max_waiting_requests" default="2"/>
+  <!-- plan_relay() calls run at once (solver_slots.h): 2 = two solves on two cores -->
+  <arg name="max_concurrent_solves" default="2"/>
   <arg name="output" default="screen"/>
   <!-- the relay's RelayState: the mission time a replan starts from -->
   <arg name="relay_state" default="/relay_sim/state"/>
@@ -47,5 +49,6 @@
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="max_waiting_requests" value="$(arg max_waiting_requests)"/>
+    <param name="max_concurrent_solves" value="$(arg max_concurrent_solves)"/>
   </node>
 </launch>

@@ -27,9 +27,10 @@
 //
 // Every request builds its own Scenario / PlannerOptions and the core keeps its solver state per
 // plan_relay() call. The core takes its Ipopt lock only around MUMPS solves (ipopt_solver.cpp);
-// the node keeps solve_mutex_ for scheduling: whole plan_relay() calls take turns, so a queued
-// action goal can be cancelled before it starts and its wait does not count toward its
-// time_limit_s (requests still parse, validate, convert and publish concurrently).
+// the node schedules whole plan_relay() calls on ~max_concurrent_solves slots (solver_slots.h,
+// default 2: two solves at once on two cores), so a queued action goal can be cancelled before it
+// starts and its wait does not count toward its time_limit_s (requests still parse, validate,
+// convert and publish concurrently).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <malloc.h>
@@ -59,9 +60,11 @@
 #include "uav_relay_planner/ros/call_admission.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/logger_services.h"
+#include "uav_relay_planner/ros/markers.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/replanner.h"
 #include "uav_relay_planner/ros/setpoints.h"
+#include "uav_relay_planner/ros/solver_slots.h"
 #include "uav_relay_planner/ros/trajectory.h"
 
 namespace urp = uav_relay_planner;
@@ -81,6 +84,7 @@ struct NodeParams {
   std::string base_frame = "base_link";  // UAV body frame (REP-105) for ENDPOINT_CURRENT
   int threads = 4;                       // spinner threads for service calls
   int max_waiting_requests = 2;          // service calls allowed to wait for the solver
+  int max_concurrent_solves = 2;         // plan_relay() calls at once (one per free core)
 };
 
 // "2 zones (cylinder (1000, 0) r 150, polygon of 4 vertices), clearance 20 m"
@@ -119,6 +123,7 @@ class PlannerNode {
       : pnh_(pnh),
         params_(params),
         admission_(params.max_waiting_requests),
+        solve_slots_(params.max_concurrent_solves),
         tf_listener_(tf_buffer_),
         plan_pub_(pnh.advertise<urp::RelayPlan>("plan", 1, true)),
         path_pub_(pnh.advertise<nav_msgs::Path>("path", 1, true)),
@@ -130,7 +135,7 @@ class PlannerNode {
         action_spinner_(1, &action_queue_) {
     service_ = pnh.advertiseService("plan_relay", &PlannerNode::on_plan, this);
     replanner_.emplace(pnh, replan, [this] { return rb::load_node_defaults(pnh_); },
-                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_mutex_, admission_);
+                       [this](const urp::RelayPlan& plan) { publish(plan); }, solve_slots_, admission_);
     action_.start();
     action_spinner_.start();
   }
@@ -155,7 +160,7 @@ class PlannerNode {
       return out;
     }
     const std::string frame = out.plan.header.frame_id;
-    std::unique_lock<std::timed_mutex> solver_turn(solve_mutex_, std::defer_lock);
+    std::unique_lock<rb::SolverSlots> solver_turn(solve_slots_, std::defer_lock);
     while (!solver_turn.try_lock_for(std::chrono::milliseconds(50))) {
       if (!keep_waiting()) {
         out.cancelled = true;
@@ -330,9 +335,9 @@ class PlannerNode {
   ros::NodeHandle pnh_;
   const NodeParams params_;
   rb::CallAdmission admission_;   // ~plan_relay and ~replan calls in progress (call_admission.h)
+  rb::SolverSlots solve_slots_;   // ~max_concurrent_solves plan_relay() calls at a time (see the top)
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::timed_mutex solve_mutex_;  // one plan_relay() at a time (scheduling, see the top)
   std::mutex publish_mutex_;
   ros::Publisher plan_pub_, path_pub_, trajectory_pub_, markers_pub_;
   rb::SetpointPublisher setpoints_;  // ~setpoint/*, ~mavros_trajectory
@@ -365,6 +370,12 @@ int main(int argc, char** argv) {
   pnh.param<std::string>("base_frame", params.base_frame, params.base_frame);
   pnh.param("threads", params.threads, params.threads);
   pnh.param("max_waiting_requests", params.max_waiting_requests, params.max_waiting_requests);
+  pnh.param("max_concurrent_solves", params.max_concurrent_solves, params.max_concurrent_solves);
+  if (params.max_concurrent_solves < 1 || params.max_concurrent_solves > 16) {
+    ROS_FATAL_STREAM("invalid parameters, not starting: " << pnh.resolveName("max_concurrent_solves")
+                     << " must be an integer in [1, 16] (got " << params.max_concurrent_solves << ")");
+    return 1;
+  }
   // threads >= max_waiting_requests + 2: one solving, the waiting ones, and a spare thread that
   // answers "busy" at once (otherwise extra calls would queue, unbounded, for a thread).
   if (params.base_frame.empty() || params.threads > 64 || params.max_waiting_requests < 0 ||
@@ -380,10 +391,10 @@ int main(int argc, char** argv) {
   try {
     PlannerNode node(pnh, params, replan);
     ROS_INFO("planner ready: service %s, action %s; defaults: mode %s, N %d, %zu eve(s); %d threads, at most %d "
-             "waiting calls; world frame %s, UAV frame %s; replan service %s, estimates %s, lead %g s, velocity from %s",
+             "waiting calls, %d solve(s) at once; world frame %s, UAV frame %s; replan service %s, estimates %s, lead %g s, velocity from %s",
              pnh.resolveName("plan_relay").c_str(), pnh.resolveName("plan_action").c_str(), defaults.mode.c_str(),
              defaults.scenario.slots(), defaults.scenario.eves.size(), params.threads, params.max_waiting_requests,
-             defaults.world_frame.c_str(), params.base_frame.c_str(), pnh.resolveName("replan").c_str(),
+             params.max_concurrent_solves, defaults.world_frame.c_str(), params.base_frame.c_str(), pnh.resolveName("replan").c_str(),
              pnh.resolveName("eves").c_str(), replan.lead_time_s,
              replan.odom_topic.empty() ? "the replayed plan" : replan.odom_topic.c_str());
     // Which zones and endpoints a request gets by default, so stale parameters show in the log.

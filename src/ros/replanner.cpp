@@ -219,7 +219,7 @@ std::optional<TriggerQueue::Trigger> TriggerQueue::take() {
 }
 
 Replanner::Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
-                     std::timed_mutex& solver, CallAdmission& admission)
+                     SolverSlots& solver, CallAdmission& admission)
     : settings_(std::move(settings)),
       defaults_(std::move(defaults)),
       publish_(std::move(publish)),
@@ -495,7 +495,7 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
                                                 mission.max_accel_mps2, mission.slot_s);
       if (!off.empty()) throw InputError(off);
     }
-    std::unique_lock<std::timed_mutex> turn(solver_);
+    std::unique_lock<SolverSlots> turn(solver_);
     const ReplanResult r = uav_relay_planner::replan(mission, old, kept, defaults.options, mode, {}, velocity);
     turn.unlock();
     res.resumed_at_slot = kept + 1;
@@ -569,7 +569,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
                        std::to_string(mission.eves.size()) + ", got " + std::to_string(realized.eve.size()) + ")");
     const VehicleFix fix = predict_fix(mission, old, reference, kept, st.t_s, Vec2(st.position.x, st.position.y),
                                        Vec2(st.velocity_mps.x, st.velocity_mps.y), realized);
-    std::unique_lock<std::timed_mutex> turn(solver_);
+    std::unique_lock<SolverSlots> turn(solver_);
     const ResumeResult r = resume_from_vehicle(mission, old, kept, fix, defaults.options, mode);
     turn.unlock();
     const double start_s = segment_start_s(reference, kept);

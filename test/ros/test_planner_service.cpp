@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <chrono>
 #include <future>
 #include <limits>
 #include <string>
@@ -211,6 +212,29 @@ TEST(PlannerService, ConcurrentClientsGetIndependentAnswers) {
     EXPECT_DOUBLE_EQ(res.plan.eves[0].x, reqs[k].eves[0].x) << "client " << k << " got another request's plan";
     expect_same_plan(res.plan, expected, "client " + std::to_string(k));
   }
+}
+
+// Issue 21 item 5: two solves run at once (~max_concurrent_solves 2, the default). A short plan
+// sent while a long one solves comes back before the long one ends; with whole plan_relay() calls
+// taking turns (before) it waited for the long solve.
+TEST(PlannerService, AShortPlanIsNotHeldBehindALongOne) {
+  urp::PlanRequest long_request = paper_nodes();
+  long_request.overrides.push_back(rb::override_line("slot_s", 0.02));  // N = 5000
+  long_request.overrides.push_back("solver.time_limit_s: 8");
+  long_request.mode = "ao";
+  auto long_call = std::async(std::launch::async, [long_request] { return call(long_request); });
+  ros::WallDuration(1.5).sleep();  // the long one is solving now
+  ASSERT_NE(long_call.wait_for(std::chrono::seconds(0)), std::future_status::ready) << "the long plan ended already";
+  urp::PlanRequest short_request = paper_nodes();
+  short_request.overrides.push_back(rb::override_line("slot_s", 4.0));
+  short_request.mode = "ao";
+  const urp::PlanRelay::Response short_answer = call(short_request);
+  EXPECT_TRUE(short_answer.success) << short_answer.message;
+  EXPECT_NE(long_call.wait_for(std::chrono::seconds(0)), std::future_status::ready)
+      << "the short plan came back only after the long one: the solves took turns";
+  const urp::PlanRelay::Response long_answer = long_call.get();
+  EXPECT_EQ(long_answer.plan.positions.size(), 5000u) << long_answer.message;
+  if (short_answer.success) expect_passes_evaluator(short_answer.plan);
 }
 
 // ~plan, ~path and ~markers are latched and describe the last feasible plan.

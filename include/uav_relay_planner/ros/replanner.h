@@ -26,6 +26,7 @@
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/call_admission.h"
 #include "uav_relay_planner/ros/parameters.h"
+#include "uav_relay_planner/ros/solver_slots.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
@@ -158,10 +159,10 @@ class Replanner {
  public:
   using Publish = std::function<void(const RelayPlan&)>;
   using Defaults = std::function<NodeDefaults()>;  // the node's defaults, re-read per replan
-  // `solver` is the node's one-solve-at-a-time lock and `admission` its bound on blocking calls
+  // `solver` is the node's solve slots and `admission` its bound on blocking calls
   // (planner_node.cpp): a ~replan call takes a place like a ~plan_relay call.
   Replanner(ros::NodeHandle& pnh, ReplanSettings settings, Defaults defaults, Publish publish,
-            std::timed_mutex& solver, CallAdmission& admission);
+            SolverSlots& solver, CallAdmission& admission);
   ~Replanner();  // stops the worker (a replan in flight ends first)
   Replanner(const Replanner&) = delete;
   Replanner& operator=(const Replanner&) = delete;
@@ -194,7 +195,7 @@ class Replanner {
   const ReplanSettings settings_;
   Defaults defaults_;
   Publish publish_;
-  std::timed_mutex& solver_;
+  SolverSlots& solver_;
   std::mutex replan_mutex_;   // one replan at a time
   mutable std::mutex mutex_;  // guards the members below
   std::optional<RelayPlan> running_;
