@@ -18,6 +18,11 @@ std_msgs/Header header             # frame_id: the world frame (REP-103 ENU: x e
 time planned_at                    # when the solve began
 float64 valid_from_s               # mission time from which this plan is to be flown [s]: a replan
                                    # of a running mission (same stamp) takes over from there; 0 = all of it
+string plan_stage                  # "" = a fresh plan; a replan of a running mission (anytime,
+                                   # replanner.h): "first" = the first plan for its splice (a short
+                                   # AO, published at once), "improved" = a better plan for the same
+                                   # splice (the full mode), published while the splice is ahead;
+                                   # "segment" = a closed-loop segment
 time continues                     # a segment (a closed-loop replan from the vehicle's actual state,
                                    # flight/resume.h): the stamp of the plan it takes over from, at
                                    # this plan's own stamp; zero = none

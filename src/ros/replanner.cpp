@@ -495,42 +495,78 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
                                                 mission.max_accel_mps2, mission.slot_s);
       if (!off.empty()) throw InputError(off);
     }
-    std::unique_lock<SolverSlots> turn(solver_);
-    const ReplanResult r = uav_relay_planner::replan(mission, old, kept, defaults.options, mode, {}, velocity);
-    turn.unlock();
-    res.resumed_at_slot = kept + 1;
-    res.old_plan_avg_secrecy_rate_bps_hz = r.old_plan.avg_secrecy_rate_bps_hz;
-    res.old_plan_avg_guaranteed_secrecy_rate_bps_hz = r.old_plan.avg_guaranteed_secrecy_rate_bps_hz;
-    res.old_plan_feasible = r.old_plan.feasible;
-    res.plan = to_plan_msg(mission, r.mission, mode, running->header.frame_id, running->header.stamp);
-    // The switch: where both plans are at the last kept slot's waypoint (replay.h), so no jump.
-    res.plan.valid_from_s = slot_time(res.plan, kept - 1) + climb_s;
-    res.splice_time_s = res.plan.valid_from_s;
-    res.message = to_string(r.mission.status) + ": " + r.mission.message;
-    const double done_s = mission_time_now_s(*running);
-    if (!r.mission.success()) {
-      res.success = false;
-    } else if (done_s > res.splice_time_s) {
-      // The UAV is past the splice already: switching now would make it jump.
-      res.success = false;
-      res.message = "the replan ended at mission time " + format_number(done_s, 6) + " s, after the splice at " +
-                    format_number(res.splice_time_s, 6) + " s; raise ~replan_lead_time_s (" +
-                    format_number(settings_.lead_time_s) + ")";
-    } else {
-      res.success = true;
-      publish_(res.plan);
+    // Anytime: a short AO first (published at once), then the full mode, published only when it
+    // is better for the same splice and still ahead of it (anytime_stages).
+    std::optional<double> published_rate;  // the guaranteed rate last published for this splice
+    std::string stages_said;
+    for (const AnytimeStage& stage : anytime_stages(mode, defaults.options)) {
+      if (published_rate && newer_trigger_waiting()) {
+        stages_said += "; " + stage.name + " skipped (a newer estimate is waiting)";
+        break;
+      }
+      std::unique_lock<SolverSlots> turn(solver_);
+      const ReplanResult r = uav_relay_planner::replan(mission, old, kept, stage.options, stage.mode, {}, velocity);
+      turn.unlock();
+      Replan::Response stage_res;
+      stage_res.resumed_at_slot = kept + 1;
+      stage_res.old_plan_avg_secrecy_rate_bps_hz = r.old_plan.avg_secrecy_rate_bps_hz;
+      stage_res.old_plan_avg_guaranteed_secrecy_rate_bps_hz = r.old_plan.avg_guaranteed_secrecy_rate_bps_hz;
+      stage_res.old_plan_feasible = r.old_plan.feasible;
+      stage_res.plan = to_plan_msg(mission, r.mission, mode, running->header.frame_id, running->header.stamp);
+      // The switch: where both plans are at the last kept slot's waypoint (replay.h), so no jump.
+      stage_res.plan.valid_from_s = slot_time(stage_res.plan, kept - 1) + climb_s;
+      stage_res.plan.plan_stage = published_rate ? "improved" : "first";
+      stage_res.splice_time_s = stage_res.plan.valid_from_s;
+      stage_res.message = to_string(r.mission.status) + ": " + r.mission.message;
+      const double done_s = mission_time_now_s(*running);
+      const double rate = r.mission.evaluation.avg_guaranteed_secrecy_rate_bps_hz;
+      std::string outcome;
+      if (!r.mission.success()) {
+        outcome = "not feasible";
+      } else if (done_s > stage_res.splice_time_s) {
+        // The UAV is past the splice already: switching now would make it jump.
+        outcome = "ended after the splice";
+        if (!published_rate)
+          stage_res.message = "the replan ended at mission time " + format_number(done_s, 6) + " s, after the splice at " +
+                              format_number(stage_res.splice_time_s, 6) + " s; raise ~replan_lead_time_s (" +
+                              format_number(settings_.lead_time_s) + ")";
+      } else if (published_rate && !(rate > *published_rate + 1e-9 * std::abs(*published_rate))) {
+        outcome = "no better";
+      } else {
+        stage_res.success = true;
+        publish_(stage_res.plan);
+        published_rate = rate;
+        outcome = "published as " + stage_res.plan.plan_stage;
+      }
+      stages_said += (stages_said.empty() ? "" : "; ") + stage.name + " " +
+                     format_number(r.mission.evaluation.avg_secrecy_rate_bps_hz, 6) + " (" + r.chosen + ", " + outcome + ")";
+      ROS_INFO("replan (%s, stage %s): resumed at slot %d (switch at t = %.2f s, now %.2f s, done %.2f s), velocity from "
+               "%s, old plan %.6f bps/Hz on the new eves, replanned %.6f bps/Hz (%s), %s",
+               via, stage.name.c_str(), stage_res.resumed_at_slot, stage_res.splice_time_s, now_s, done_s,
+               velocity ? "odometry" : "the plan", stage_res.old_plan_avg_secrecy_rate_bps_hz,
+               r.mission.evaluation.avg_secrecy_rate_bps_hz, r.chosen.c_str(), outcome.c_str());
+      // The answer: the last plan published, else the first stage's failure.
+      if (stage_res.success || !published_rate) res = std::move(stage_res);
     }
-    ROS_INFO("replan (%s): resumed at slot %d (switch at t = %.2f s, now %.2f s), velocity from %s, old plan %.6f "
-             "bps/Hz on the new eves, replanned %.6f bps/Hz (%s), %s",
-             via, res.resumed_at_slot, res.splice_time_s, now_s, velocity ? "odometry" : "the plan",
-             res.old_plan_avg_secrecy_rate_bps_hz, r.mission.evaluation.avg_secrecy_rate_bps_hz, r.chosen.c_str(),
-             res.success ? "published" : res.message.c_str());
+    res.message += " [anytime: " + stages_said + "]";
   } catch (const InputError& e) {
+    res = Replan::Response();
     res.success = false;
     res.message = e.what();
     ROS_WARN_STREAM("replan (" << via << "): rejected: " << res.message);
   }
   return res;
+}
+
+std::vector<Replanner::AnytimeStage> Replanner::anytime_stages(PlanMode mode, const PlannerOptions& options) {
+  AnytimeStage first{"first (ao, 1 outer iteration)", PlanMode::kAlternating, options};
+  first.options.max_outer_iterations = 1;  // one power and one trajectory step from the warm plan
+  return {first, AnytimeStage{to_string(mode), mode, options}};
+}
+
+bool Replanner::newer_trigger_waiting() {
+  std::lock_guard<std::mutex> lock(queue_mutex_);
+  return queue_.has_eves();
 }
 
 Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char* via) {
@@ -582,6 +618,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     res.plan = to_plan_msg(r.segment, r.plan, mode, running->header.frame_id,
                            running->header.stamp + ros::Duration(start_s / scale));
     res.plan.continues = running->header.stamp;
+    res.plan.plan_stage = "segment";
     res.message = to_string(r.plan.status) + ": " + r.plan.message;
     const double done_s = flight_time_now();
     if (!r.plan.success()) {

@@ -1,6 +1,6 @@
 // Wall time and Ipopt iterations of a full plan on the paper scenario for growing N.
 //   relay_bench [--mode MODE] [--sizes 100,200,400,800,1600,3200] [--free] [--repeat K] [--concurrent C]
-//               [--budget-fraction F]
+//               [--budget-fraction F] [--replan]
 // Prints a Markdown table; N is varied through slot_s = T / N (T = 100 s). With --repeat K each
 // size is planned K times and the fastest run (by wall time) is reported; "cpu" is the process
 // CPU time of that run (user + system), which other load on the machine disturbs less.
@@ -8,7 +8,8 @@
 // table adds the wall time of that batch, its ratio to one plan, and whether every concurrent
 // result equals the single one bit for bit. With --budget-fraction F each size is planned again
 // under a battery budget, max_energy_j = F x the unconstrained plan's propulsion energy, on a row
-// of its own whose status gives its wall time over the unconstrained one's.
+// of its own whose status gives its wall time over the unconstrained one's. --replan times an
+// anytime replan's stages instead (replan_benchmark.h; sizes default 50,200).
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -19,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "replan_benchmark.h"
 #include "uav_relay_planner/planner.h"
 
 using namespace uav_relay_planner;
@@ -40,17 +42,19 @@ int main(int argc, char** argv) {
   bool free_ends = false;
   int repeat = 1, concurrent = 1;
   double budget_fraction = 0.0;
+  bool replan_bench = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
     else if (arg == "--sizes" && i + 1 < argc) sizes_list = argv[++i];
     else if (arg == "--free") free_ends = true;
+    else if (arg == "--replan") replan_bench = true;
     else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (arg == "--concurrent" && i + 1 < argc) concurrent = std::clamp(std::atoi(argv[++i]), 1, 64);
     else if (arg == "--budget-fraction" && i + 1 < argc) budget_fraction = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C] "
-                   "[--budget-fraction F]\n", mode_names("|").c_str());
+                   "[--budget-fraction F] [--replan]\n", mode_names("|").c_str());
       return 2;
     }
   }
@@ -59,6 +63,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (replan_bench) return bench::replan_benchmark(parse_sizes(sizes_list == "100,200,400,800,1600,3200" ? "50,200" : sizes_list), repeat);
     const PlanMode mode = parse_plan_mode(mode_name);
     // The fastest of `repeat` plans of `scenario`: its result, wall and CPU time.
     struct Timed {

@@ -148,6 +148,7 @@ class TriggerQueue {
   // The next trigger to run (estimates first), if any; its place is free again.
   std::optional<Trigger> take();
   bool empty() const { return !eves_ && !from_vehicle_; }
+  bool has_eves() const { return eves_.has_value(); }
 
  private:
   std::optional<EveSet> eves_;
@@ -183,6 +184,18 @@ class Replanner {
   double mission_time_now_s(const RelayPlan& running) const;
   // The odometry velocity if a recent one came (and ~odom_topic is set), clamped to max_speed_mps.
   std::optional<Vec2> measured_velocity_mps(double max_speed_mps) const;
+  // Anytime (issue 21): the stages of one replan, each planned for the same splice; the first
+  // feasible one is published at once, a later one only when its guaranteed rate is higher and the
+  // splice is still ahead (so every plan published for a splice is at least the one before).
+  struct AnytimeStage {
+    std::string name;
+    PlanMode mode;
+    PlannerOptions options;
+  };
+  // A short AO (one outer iteration from the warm plan: tens of ms), then `mode` in full.
+  static std::vector<AnytimeStage> anytime_stages(PlanMode mode, const PlannerOptions& options);
+  // A newer ~eves estimate waits in the worker's queue (the rest of a replan is then moot).
+  bool newer_trigger_waiting();
   Replan::Response replan(std::optional<EveSet> eves, const char* via);
   // A segment from the vehicle's actual state in `state` (resume.h), published when it is in time.
   Replan::Response replan_from_vehicle(const RelayState& state, const char* via);
