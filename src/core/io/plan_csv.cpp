@@ -4,10 +4,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "uav_relay_planner/io/bounded_read.h"
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/scenario.h"
 
@@ -51,6 +51,12 @@ Plan parse_plan_csv(const std::string& text, const std::string& name, double slo
   if (!std::getline(in, line)) throw InputError(name + ": empty file (expected a header line)");
   const std::vector<std::string> header = split(line);
   const char* wanted[] = {"x_m", "y_m", "source_power_w", "relay_power_w"};
+  // A column named twice is ambiguous (which one is the plan?): refused, never guessed.
+  for (size_t i = 0; i < header.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (header[i] == header[j] && !header[i].empty())
+        throw InputError(name + ": header names the column " + header[i] + " twice (columns " + std::to_string(j + 1) +
+                         " and " + std::to_string(i + 1) + "); each column may appear once");
   int column[4];
   for (int c = 0; c < 4; ++c) {
     column[c] = -1;
@@ -63,9 +69,16 @@ Plan parse_plan_csv(const std::string& text, const std::string& name, double slo
     if (header[i] == "t_s" && slot_s > 0.0) t_column = static_cast<int>(i);
   Plan plan;
   std::vector<double>* target[] = {&plan.x_m, &plan.y_m, &plan.source_power_w, &plan.relay_power_w};
+  size_t blank_lines = 0;
   for (int line_no = 2; std::getline(in, line); ++line_no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
+    if (line.empty()) {
+      // A few blank lines (a trailing newline, an editor's) are skipped; a flood is refused.
+      if (++blank_lines > kMaxPlanCsvBlankLines)
+        throw InputError(name + " line " + std::to_string(line_no) + ": more than " +
+                         std::to_string(kMaxPlanCsvBlankLines) + " blank lines; a plan.csv holds one row per slot");
+      continue;
+    }
     const std::vector<std::string> cells = split(line);
     if (plan.x_m.size() >= static_cast<size_t>(kMaxSlots))
       throw InputError(name + ": more than " + std::to_string(kMaxSlots) + " slots");
@@ -84,11 +97,7 @@ Plan parse_plan_csv(const std::string& text, const std::string& name, double slo
 }
 
 Plan read_plan_csv_file(const std::string& path, double slot_s) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_plan_csv(text.str(), path, slot_s);
+  return parse_plan_csv(read_regular_file(path, "plan.csv"), path, slot_s);
 }
 
 }  // namespace uav_relay_planner
