@@ -2,6 +2,7 @@
 #include "uav_relay_planner/io/scenario_io.h"
 
 #include "uav_relay_planner/families/registry.h"
+#include "uav_relay_planner/io/bounded_read.h"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -456,6 +457,8 @@ class OverrideError : public InputError {
 // The key of "key=value" (the whole text when there is no '=').
 std::string override_key(const std::string& key_eq_value) { return key_eq_value.substr(0, key_eq_value.find('=')); }
 
+void apply_override_owning(YAML::Node& root, const std::string& key_eq_value, std::string& owned);
+
 // True when `message` ("field: rule") is about `key` or a field below it.
 bool names_key(const std::string& message, const std::string& key) {
   const std::string field = message.substr(0, message.find(": "));
@@ -465,9 +468,13 @@ bool names_key(const std::string& message, const std::string& key) {
 void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
           const std::vector<std::string>& overrides) {
   YAML::Node root = parse(text);
-  for (const auto& ov : overrides) {
+  // What each override owns: its key, or the first mapping it had to create on the way there
+  // (`--set solver.bogus.x=1` owns solver.bogus; `--set flight_area.min_x=5` over a null area
+  // owns flight_area, so the area's missing max_x is the override's doing, not the file's).
+  std::vector<std::string> owned(overrides.size());
+  for (size_t i = 0; i < overrides.size(); ++i) {
     try {
-      apply_override(root, ov);
+      apply_override_owning(root, overrides[i], owned[i]);
     } catch (const InputError& e) {
       throw OverrideError(e.what());
     }
@@ -475,15 +482,30 @@ void load(const std::string& text, Scenario& scenario, PlannerOptions& options,
   try {
     read_and_validate(root, scenario, options);
   } catch (const InputError& e) {
-    for (const auto& ov : overrides)
-      if (names_key(e.what(), override_key(ov))) throw OverrideError("--set " + std::string(e.what()));
+    const std::string what = e.what();
+    for (size_t i = overrides.size(); i-- > 0;) {  // the last override of a key is the one in effect
+      const std::string key = override_key(overrides[i]);
+      if (names_key(what, key)) throw OverrideError("--set " + what);
+      if (names_key(what, owned[i])) throw OverrideError("--set " + key + ": " + what);
+    }
     throw;
   }
 }
 
-}  // namespace
+// A --set value is one YAML node: "1\n---\n2" would otherwise load as 1, the rest dropped.
+void require_one_value_document(const std::string& key, const std::string& value_text) {
+  try {
+    require_one_document(value_text);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("top level:", 0) == 0)
+      throw InputError("--set " + key + ": value '" + value_text +
+                       "' holds more than one YAML document (a --- separator); a value is one YAML node");
+    throw InputError("--set " + key + ": value '" + value_text + "' is not valid YAML (" + what + ")");
+  }
+}
 
-void apply_override(YAML::Node& root, const std::string& key_eq_value) {
+void apply_override_owning(YAML::Node& root, const std::string& key_eq_value, std::string& owned) {
   const auto eq = key_eq_value.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set: expected key=value (got '" + key_eq_value + "')");
@@ -501,6 +523,7 @@ void apply_override(YAML::Node& root, const std::string& key_eq_value) {
 
   YAML::Node value;
   try {
+    require_one_value_document(key, value_text);
     value = YAML::Load(value_text);
   } catch (const YAML::ParserException& e) {
     throw InputError("--set " + key + ": value '" + value_text + "' is not valid YAML (" + e.msg + ")");
@@ -510,9 +533,15 @@ void apply_override(YAML::Node& root, const std::string& key_eq_value) {
   if (!root.IsMap()) throw InputError("--set " + key + ": the document's top level is not a mapping");
   YAML::Node cur;
   cur.reset(root);
+  owned = key;
+  std::string prefix;
+  bool created = false;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    prefix += (i ? "." : "") + path[i];
     YAML::Node child = cur[path[i]];
     if (!child.IsDefined() || child.IsNull()) {
+      if (!created) owned = prefix;
+      created = true;
       cur[path[i]] = YAML::Node(YAML::NodeType::Map);
       child.reset(cur[path[i]]);
     } else if (!child.IsMap()) {
@@ -523,6 +552,13 @@ void apply_override(YAML::Node& root, const std::string& key_eq_value) {
   cur[path.back()] = value;
 }
 
+}  // namespace
+
+void apply_override(YAML::Node& root, const std::string& key_eq_value) {
+  std::string owned;
+  apply_override_owning(root, key_eq_value, owned);
+}
+
 void load_scenario_string(const std::string& yaml, Scenario& scenario, PlannerOptions& options,
                           const std::vector<std::string>& overrides) {
   load(yaml, scenario, options, overrides);
@@ -530,15 +566,9 @@ void load_scenario_string(const std::string& yaml, Scenario& scenario, PlannerOp
 
 void load_scenario_file(const std::string& path, Scenario& scenario, PlannerOptions& options,
                         const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a YAML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
+  const std::string text = read_regular_file(path, "scenario YAML");
   try {
-    load(buf.str(), scenario, options, overrides);
+    load(text, scenario, options, overrides);
   } catch (const OverrideError& e) {
     throw InputError(e.what());  // about --set, not the file
   } catch (const InputError& e) {
