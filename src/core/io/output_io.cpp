@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/xattr.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -232,10 +233,31 @@ bool is_output_name(const std::string& name) {
 fs::path target_directory(const std::string& dir) {
   std::error_code ec;
   const fs::path given(dir.empty() ? "." : dir);
+  if (fs::is_symlink(fs::symlink_status(given, ec)) && !fs::exists(given, ec))
+    throw OutputError("'" + given.string() + "' is a symbolic link to '" + fs::read_symlink(given, ec).string() +
+                      "', which does not exist; give an existing directory or a path that does not exist yet");
   fs::path p = fs::exists(given, ec) ? fs::canonical(given, ec) : fs::absolute(given, ec).lexically_normal();
   if (ec) throw OutputError("cannot resolve output directory '" + given.string() + "' (" + ec.message() + ")");
   if (p.filename().empty()) p = p.parent_path();
   return p;
+}
+
+// The directory is swapped for a new one on every run, so it must not be the shell's own
+// directory or one holding it: the shell would be left in the deleted old directory.
+void refuse_working_directory(const fs::path& root) {
+  std::error_code ec;
+  const fs::path cwd = fs::canonical(fs::current_path(ec), ec);
+  if (ec || !fs::exists(root, ec)) return;
+  const fs::path real_root = fs::canonical(root, ec);
+  if (ec) return;
+  auto r = real_root.begin();
+  auto c = cwd.begin();
+  for (; r != real_root.end() && c != cwd.end() && *r == *c; ++r, ++c) {
+  }
+  if (r == real_root.end())
+    throw OutputError("'" + root.string() + "' is the current directory or holds it (" + cwd.string() +
+                      "); relay_plan replaces the output directory on every run, so give a subdirectory "
+                      "(e.g. --out results)");
 }
 
 // Refuses to replace a directory that holds anything but the outputs of an earlier run.
@@ -251,19 +273,35 @@ void check_replaceable(const fs::path& root) {
                         "so choose an empty directory or one relay_plan wrote");
   }
   if (ec) throw OutputError("cannot read output directory '" + root.string() + "' (" + ec.message() + ")");
+  refuse_working_directory(root);
 }
 
-// A new, empty sibling directory of `root` (same file system, so a rename can swap them).
-fs::path make_staging_directory(const fs::path& root) {
+// A new, empty sibling directory of `root` (same file system, so a rename can swap them). When
+// root exists, the new one gets root's mode (setgid and sticky bits too), owner and group, so the
+// swap keeps them; `same_attributes` is false when that is impossible (not our directory, or it
+// carries ACLs or other extended attributes we do not copy): the caller then writes in place.
+fs::path make_staging_directory(const fs::path& root, bool& same_attributes) {
   static std::atomic<unsigned> counter{0};
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path p = root.parent_path() / ("." + root.filename().string() + ".tmp-" +
-                                             std::to_string(static_cast<long>(::getpid())) + "-" +
-                                             std::to_string(counter++));
-    if (::mkdir(p.c_str(), 0777) == 0) return p;  // the umask applies, as for create_directories
+  struct stat old {};
+  const bool replacing = ::stat(root.c_str(), &old) == 0;
+  fs::path p;
+  for (int attempt = 0;; ++attempt) {
+    if (attempt == 100) throw OutputError("cannot create a staging directory beside '" + root.string() + "'");
+    p = root.parent_path() / ("." + root.filename().string() + ".tmp-" + std::to_string(static_cast<long>(::getpid())) +
+                              "-" + std::to_string(counter++));
+    // A new DIR: the umask applies, as for create_directories. Else private until root's mode is set.
+    if (::mkdir(p.c_str(), replacing ? 0700 : 0777) == 0) break;
     if (errno != EEXIST) throw OutputError("cannot create '" + p.string() + "' (" + std::strerror(errno) + ")");
   }
-  throw OutputError("cannot create a staging directory beside '" + root.string() + "'");
+  same_attributes = true;
+  if (!replacing) return p;
+  // chown first: it clears the setgid bit, which chmod then sets.
+  same_attributes = ::listxattr(root.c_str(), nullptr, 0) <= 0 && ::chown(p.c_str(), old.st_uid, old.st_gid) == 0 &&
+                    ::chmod(p.c_str(), old.st_mode & 07777) == 0;
+  struct stat now {};
+  same_attributes = same_attributes && ::stat(p.c_str(), &now) == 0 && now.st_uid == old.st_uid &&
+                    now.st_gid == old.st_gid && (now.st_mode & 07777) == (old.st_mode & 07777);
+  return p;
 }
 
 // Removes a staging directory: only the output names (never anything else a user put there).
@@ -293,9 +331,41 @@ bool swap_in(const fs::path& staged, const fs::path& root) {
   throw OutputError("cannot swap '" + staged.string() + "' with '" + root.string() + "' (" + std::strerror(errno) + ")");
 }
 
+// The nearest existing directory at or above `p` (where write_outputs() will create things).
+fs::path existing_ancestor(fs::path p) {
+  std::error_code ec;
+  while (!p.empty() && !fs::exists(p, ec) && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
+// What write_outputs() needs of the file system, tried for real (a staging directory made and
+// removed; root written into when it exists): read-only mounts and missing permissions fail here.
+void probe_writable(const fs::path& root) {
+  std::error_code ec;
+  const fs::path parent = root.parent_path();
+  if (!fs::exists(parent, ec)) {
+    const fs::path up = existing_ancestor(parent);
+    if (!fs::is_directory(up, ec))
+      throw OutputError("cannot create output directory '" + root.string() + "': '" + up.string() + "' is not a directory");
+    if (::access(up.c_str(), W_OK | X_OK) != 0)
+      throw OutputError("cannot create output directory '" + root.string() + "' under '" + up.string() + "' (" +
+                        std::strerror(errno) + ")");
+    return;
+  }
+  bool same_attributes = false;
+  const fs::path staged = make_staging_directory(root, same_attributes);
+  remove_staging(staged);
+  if (fs::exists(root, ec) && !same_attributes && ::access(root.c_str(), W_OK | X_OK) != 0)
+    throw OutputError("cannot write into '" + root.string() + "' (" + std::strerror(errno) + ")");
+}
+
 }  // namespace
 
-void check_output_directory(const std::string& dir) { check_replaceable(target_directory(dir)); }
+void check_output_directory(const std::string& dir) {
+  const fs::path root = target_directory(dir);
+  check_replaceable(root);
+  probe_writable(root);
+}
 
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
                    const std::string& mode_name, const JsonFields& extra_summary) {
@@ -318,12 +388,16 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
   // The whole set is written into a staging directory and swapped in at once: a reader of DIR
   // sees the old set or the new one, never a mix, and files of earlier runs that this run does
   // not write (iterates.csv) go with the old set.
-  const fs::path staged = make_staging_directory(root);
+  bool same_attributes = false;
+  const fs::path staged = make_staging_directory(root, same_attributes);
   try {
     for (const auto& f : files) write_file(staged / f.first, f.second);
-    if (!swap_in(staged, root)) {
-      // No RENAME_EXCHANGE on this file system: rename file by file (each file whole, the set
-      // not atomic), then drop the names this run did not write.
+    // Without root's attributes on the staged directory a swap would change DIR's mode, owner or
+    // group: then the files move into DIR instead, DIR itself stays.
+    if (!same_attributes || !swap_in(staged, root)) {
+      // No RENAME_EXCHANGE on this file system, or DIR's attributes could not be copied: rename
+      // file by file (each file whole, the set not atomic), then drop the names this run did not write.
+      fs::create_directories(root);
       for (const auto& f : files) fs::rename(staged / f.first, root / f.first);
       for (const char* n : kOutputNames) {
         bool written = false;
