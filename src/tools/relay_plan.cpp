@@ -10,6 +10,7 @@
 // 130 = interrupted by SIGINT (128 + 2, as a shell reports it; outputs untouched).
 #include <cerrno>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <csignal>
@@ -44,6 +45,17 @@ void on_sigint(int) {
   std::signal(SIGINT, SIG_DFL);
 }
 constexpr int kExitInterrupted = 130;
+// --evaluate writes nothing, so its first SIGINT ends the process at once (write and _exit are
+// async-signal-safe), wherever the evaluation is: the Monte Carlo loop polls nothing.
+void on_sigint_evaluate(int) {
+  static const char msg[] = "relay_plan: interrupted (--evaluate); nothing was written\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)ignored;
+  ::_exit(kExitInterrupted);
+}
+// Monte Carlo draws of --evaluate: each costs a whole evaluation (0.12 s at N = 20000 with 16
+// uncertain eves), so 1e5 is hours there and seconds at the paper's N.
+constexpr long long kMaxSamples = 100000;
 
 // The mode list and help come from the mode table (modes/mode_table.h).
 std::string usage() {
@@ -76,7 +88,7 @@ std::string usage() {
          "                  the state there; the outputs hold the whole mission\n"
          "  --at T_S        the splice time [s] (with --resume)\n"
          "  --evaluate DIR  re-evaluate DIR/plan.csv (see above)\n"
-         "  --samples K     Monte Carlo draws for --evaluate (default 1000)\n"
+         "  --samples K     Monte Carlo draws for --evaluate (default 1000, at most 100000)\n"
          "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
          "  --list-modes    print the mode table (Markdown, as in the README) and exit\n"
          "  -h, --help      this help\n"
@@ -93,6 +105,8 @@ struct Args {
   bool quiet = false;
   bool save_iterates = false;
   bool out_given = false;
+  bool mode_given = false;
+  bool starts_given = false;
   std::string resume;  // old output directory, empty = a fresh plan
   std::string at;      // splice time [s], as given
   std::string evaluate;  // plan directory to re-evaluate; empty = plan
@@ -135,10 +149,12 @@ Args parse_args(int argc, char** argv) {
       a.out_given = true;
     } else if (arg == "--mode") {
       a.mode = take();
+      a.mode_given = true;
     } else if (arg == "--set") {
       a.overrides.push_back(take());
     } else if (arg == "--starts") {
       a.overrides.push_back("solver.starts=" + take());
+      a.starts_given = true;
     } else if (arg == "--resume") {
       a.resume = take();
       if (a.resume.empty()) usage_error("--resume needs a non-empty directory");
@@ -148,7 +164,7 @@ Args parse_args(int argc, char** argv) {
       a.evaluate = take();
       if (a.evaluate.empty()) usage_error("--evaluate needs a plan directory");
     } else if (arg == "--samples") {
-      a.report.monte_carlo_samples = static_cast<int>(parse_integer("--samples", take(), 1, 10000000));
+      a.report.monte_carlo_samples = static_cast<int>(parse_integer("--samples", take(), 1, kMaxSamples));
     } else if (arg == "--seed") {
       a.report.seed = static_cast<unsigned>(parse_integer("--seed", take(), 0, 4294967295LL));
     } else if (arg == "--quiet" && !has_inline) {
@@ -164,6 +180,13 @@ Args parse_args(int argc, char** argv) {
   if (!a.resume.empty() && a.at.empty()) usage_error("--resume needs --at T_S");
   if (a.resume.empty() && !a.at.empty()) usage_error("--at needs --resume OLD_OUT_DIR");
   if (!a.resume.empty() && !a.evaluate.empty()) usage_error("--resume and --evaluate do not go together");
+  // --evaluate plans nothing and writes nothing: a planning option with it would be silently ignored.
+  if (!a.evaluate.empty()) {
+    if (a.out_given) usage_error("--evaluate writes nothing; --out does not go with it (it prints to stdout)");
+    if (a.mode_given) usage_error("--evaluate plans nothing; --mode does not go with it");
+    if (a.save_iterates) usage_error("--evaluate plans nothing; --save-iterates does not go with it");
+    if (a.starts_given) usage_error("--evaluate plans nothing; --starts does not go with it");
+  }
   return a;
 }
 
@@ -268,6 +291,10 @@ std::string xy(const urp::Vec3& p) { return "(" + fmt("%.2f", p.x()) + ", " + fm
 
 // --evaluate: the plan in PLAN_DIR/plan.csv judged against the given scenario.
 int run_evaluate(const Args& args) {
+  // A Ctrl-C from here on ends the process at once (a SIGINT ignored on entry stays ignored).
+  struct sigaction current {};
+  if (::sigaction(SIGINT, nullptr, &current) == 0 && current.sa_handler != SIG_IGN) std::signal(SIGINT, on_sigint_evaluate);
+  if (g_interrupted) return kExitInterrupted;  // before the handler was replaced
   urp::Scenario s;
   urp::PlannerOptions options;
   urp::Plan plan;
