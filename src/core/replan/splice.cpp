@@ -16,9 +16,10 @@ int kept_slots_at(const Scenario& mission, double at_s, const std::string& field
   if (!std::isfinite(at_s)) throw InputError(field + ": must be a finite number of seconds (got " + format_number(at_s) + ")");
   const double flown = std::floor(at_s / mission.slot_s + 1e-9);
   if (flown < 1.0 || flown > slots - 2) {
+    // The slots that end at or before at_s are kept: any time below (N - 1) * slot_s keeps N - 2.
     throw InputError(field + ": must keep at least one flown slot and leave at least two to plan, i.e. lie in [" +
-                     format_number(mission.slot_s) + ", " + format_number((slots - 2) * mission.slot_s) +
-                     "] s for N = " + std::to_string(slots) + " slots of " + format_number(mission.slot_s) +
+                     format_number(mission.slot_s) + ", " + format_number((slots - 1) * mission.slot_s) +
+                     ") s for N = " + std::to_string(slots) + " slots of " + format_number(mission.slot_s) +
                      " s (got " + format_number(at_s) + ")");
   }
   return static_cast<int>(flown);
@@ -92,6 +93,45 @@ Plan join(const Plan& flown, int kept, const Plan& rest) {
 
 namespace {
 
+// What the user gave that a carried-state field (model/initial_state.h) was computed from: the
+// state is never written by hand, so its field names alone would point nowhere.
+std::string carried_from(const std::string& field, int kept, bool measured_velocity) {
+  const std::string slots = "the kept slots 1.." + std::to_string(kept) + " of the old plan";
+  if (field == "velocity_mps")
+    return measured_velocity ? "the measured velocity at the splice"
+                             : "the last kept move (x_m, y_m of slots " + std::to_string(std::max(1, kept - 1)) + " and " +
+                                   std::to_string(kept) + ")";
+  if (field == "flown_velocity_mps") return "the last kept move of the old plan";
+  if (field == "source_energy_j") return "source_power_w of " + slots;
+  if (field == "relay_energy_j") return "relay_power_w of " + slots;
+  if (field == "propulsion_energy_j") return "the moves of " + slots;
+  return "the rates of " + slots;  // relay_received, relay_buffer, eve_information
+}
+
+// validate(rest) with its messages about the splice, not about keys the user never wrote: the
+// rest's start is where the UAV is at the splice, and initial_state is computed from the kept slots.
+void validate_rest(const Scenario& mission, const Scenario& rest, int kept, bool measured_velocity) {
+  try {
+    validate(rest);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    const std::string at = "the splice at t = " + format_number(kept * mission.slot_s) + " s (after slot " +
+                           std::to_string(kept) + ")";
+    if (what.rfind("start: ", 0) == 0)
+      throw InputError(at + ": the UAV is at slot " + std::to_string(kept) + "'s point " + what.substr(7) +
+                       ", and the kept slots cannot change; splice earlier or move the zone");
+    const std::string prefix = "initial_state.";
+    if (what.rfind(prefix, 0) == 0) {
+      const size_t colon = what.find(": ");
+      std::string field = what.substr(prefix.size(), colon - prefix.size());
+      field = field.substr(0, field.find('['));
+      throw InputError(at + ": " + carried_from(field, kept, measured_velocity) + ": " + what.substr(colon + 2) +
+                       " (carried state " + what.substr(0, colon) + ")");
+    }
+    throw;
+  }
+}
+
 // The old plan's remaining slots, unchanged if the new picture still allows them, else with the
 // relay power scaled down to the largest feasible factor (the power stage's own restore step).
 SolveResult kept_candidate(const Scenario& rest, const Plan& old_rest) {
@@ -127,7 +167,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   out.kept_slots = kept;
   out.old_plan = evaluate(mission, old_plan);  // checks the shape
   const Scenario rest = remaining_scenario(mission, old_plan, kept, velocity_mps);
-  validate(rest);
+  validate_rest(mission, rest, kept, velocity_mps.has_value());
   const Plan old_rest = slice(old_plan, kept, rest.slots());
 
   SolveResult best = kept_candidate(rest, old_rest);
@@ -138,6 +178,8 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   if (best.evaluation.violations.at("accel") > 0.0)
     if (std::optional<Plan> braking = braking_start_plan(rest)) warm_start = std::move(*braking);
   SolveResult warm = plan_relay_from(rest, options, mode, warm_start, progress);
+  const bool warm_cut = warm.status == SolveStatus::kTimeLimit;
+  bool fresh_cut = false;
   if (better(warm, best) || !best.success()) {
     best = std::move(warm);
     out.chosen = "warm";
@@ -149,14 +191,22 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   if (mode != PlanMode::kBest && best.status != SolveStatus::kCancelled && time_left) {
     if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
     SolveResult fresh = plan_relay(rest, fresh_options, mode, progress);
+    fresh_cut = fresh.status == SolveStatus::kTimeLimit;
     if (better(fresh, best)) {
       best = std::move(fresh);
       out.chosen = "fresh";
     }
   }
 
+  // A time limit that cut any candidate (or the whole run) is the status, whichever plan won:
+  // "converged" for a kept plan after a cut search would claim a search that did not finish.
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const bool cut = warm_cut || fresh_cut ||
+                   (options.time_limit_s > 0.0 && total_s >= options.time_limit_s);
   SolveResult& whole = out.mission;
   whole = best;
+  const bool relabel = cut && whole.status == SolveStatus::kConverged;
+  if (relabel) whole.status = SolveStatus::kTimeLimit;
   whole.plan = join(old_plan, kept, best.plan);
   whole.evaluation = evaluate(mission, whole.plan);
   if (!whole.evaluation.feasible) whole.status = SolveStatus::kInfeasible;
@@ -164,7 +214,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   std::snprintf(head, sizeof head, "resumed at slot %d (t = %g s) with the %s plan (old plan: %.6g bits/Hz%s); ",
                 kept + 1, kept * mission.slot_s, out.chosen.c_str(), out.old_plan.secrecy_rate_bits_per_hz,
                 out.old_plan.feasible ? "" : ", infeasible now");
-  whole.message = head + best.message;
+  whole.message = head + std::string(relabel ? "time limit reached; " : "") + best.message;
   if (!whole.evaluation.feasible && best.success())
     whole.message += "; the slots flown already break " + whole.evaluation.violations.worst() + " in this scenario";
   whole.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
