@@ -370,10 +370,21 @@ std::vector<Plan> obstacle_free_start_plans(const Scenario& scenario, const Init
     }
     std::optional<Plan> plan = path_plan(scenario, path.waypoints);
     if (!plan) {
-      if (plans.empty())
-        failure = "initial path: the " + format_number(path.length_m) + " m path with " +
-                  std::to_string(path.waypoints.size()) +
-                  " corners does not fit the slots (each corner must be a slot); shorten slot_s";
+      if (plans.empty()) {
+        // The advice matches the cause: too long for the horizon, or (with an acceleration limit)
+        // too slow through its corners, where shorter slots do not help; else too many corners.
+        const std::string head = "initial path: the " + format_number(path.length_m) + " m path with " +
+                                 std::to_string(path.waypoints.size()) + " corners ";
+        const double reach_m = scenario.moves() * scenario.step_m();
+        if (path.length_m > reach_m)
+          failure = head + "is longer than the " + format_number(reach_m) +
+                    " m the UAV can fly in horizon_s at max_speed_mps; lengthen horizon_s or raise max_speed_mps";
+        else if (scenario.max_accel_mps2)
+          failure = head + "cannot be flown in horizon_s under max_accel_mps2 " + format_number(*scenario.max_accel_mps2) +
+                    " (the UAV slows down at each corner); raise max_accel_mps2 or lengthen horizon_s";
+        else
+          failure = head + "does not fit the slots (each corner must be a slot); shorten slot_s";
+      }
       break;
     }
     if (plans.empty() && first_path) *first_path = path.waypoints;
