@@ -155,10 +155,11 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET cli_tests)
     target_link_libraries(cli_tests GTest::gtest_main)
-    add_dependencies(cli_tests relay_plan)
+    add_dependencies(cli_tests relay_plan relay_bench)
     target_compile_definitions(cli_tests PRIVATE
       UAV_RELAY_PLANNER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-      RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>")
+      RELAY_PLAN_BINARY="$<TARGET_FILE:relay_plan>"
+      RELAY_BENCH_BINARY="$<TARGET_FILE:relay_bench>")
   endif()
 
   # relay_fly's command line: outputs and the flag-naming exit 2, in child processes.

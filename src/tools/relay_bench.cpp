@@ -10,6 +10,7 @@
 // under a battery budget, max_energy_j = F x the unconstrained plan's propulsion energy, on a row
 // of its own whose status gives its wall time over the unconstrained one's.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -19,17 +20,34 @@
 #include <thread>
 #include <vector>
 
+#include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
 
 using namespace uav_relay_planner;
 
 namespace {
 
+// A whole integer in [lo, hi], or a usage error naming the option (atoi read "abc" as 0 slots,
+// which the scenario then refused as "slot_s ... got inf").
+int parse_int(const std::string& option, const std::string& text, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
+    std::fprintf(stderr, "relay_bench: error: %s: must be an integer in [%ld, %ld] (got '%s')\n", option.c_str(), lo, hi,
+                 text.c_str());
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
+
+// "N,N,...": each N the number of slots, in [2, kMaxSlots] (validate_scene's range).
 std::vector<int> parse_sizes(const std::string& list) {
   std::vector<int> sizes;
   std::stringstream in(list);
   std::string item;
-  while (std::getline(in, item, ',')) sizes.push_back(std::atoi(item.c_str()));
+  while (std::getline(in, item, ',')) sizes.push_back(parse_int("--sizes", item, 2, kMaxSlots));
+  if (sizes.empty() || list.back() == ',') parse_int("--sizes", "", 2, kMaxSlots);  // "" or "100,"
   return sizes;
 }
 
@@ -45,8 +63,8 @@ int main(int argc, char** argv) {
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
     else if (arg == "--sizes" && i + 1 < argc) sizes_list = argv[++i];
     else if (arg == "--free") free_ends = true;
-    else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (arg == "--concurrent" && i + 1 < argc) concurrent = std::clamp(std::atoi(argv[++i]), 1, 64);
+    else if (arg == "--repeat" && i + 1 < argc) repeat = parse_int("--repeat", argv[++i], 1, 1000);
+    else if (arg == "--concurrent" && i + 1 < argc) concurrent = parse_int("--concurrent", argv[++i], 1, 64);
     else if (arg == "--budget-fraction" && i + 1 < argc) budget_fraction = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C] "
@@ -58,6 +76,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "relay_bench: error: --budget-fraction: must be a number in (0, 10] (got %g)\n", budget_fraction);
     return 2;
   }
+  const std::vector<int> sizes = parse_sizes(sizes_list);  // before any solve
   try {
     const PlanMode mode = parse_plan_mode(mode_name);
     // The fastest of `repeat` plans of `scenario`: its result, wall and CPU time.
@@ -81,7 +100,7 @@ int main(int argc, char** argv) {
     std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |%s\n",
                 batch ? " concurrent wall [s] | ratio | same result |" : "");
     std::printf("|---|---|---|---|---|---|---|---|---|%s\n", batch ? "---|---|---|" : "");
-    for (int slots : parse_sizes(sizes_list)) {
+    for (int slots : sizes) {
       Scenario scenario;
       scenario.slot_s = scenario.horizon_s / slots;
       if (free_ends) { scenario.start.reset(); scenario.end.reset(); }
