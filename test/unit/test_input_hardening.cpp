@@ -62,7 +62,8 @@ TEST(BoundedRead, PlanCsvAndScenarioFilesUseIt) {
   uav_relay_planner_test::TempDir tmp;
   const std::string dir_plan = (tmp.path() / "plan.csv").string();
   std::filesystem::create_directory(dir_plan);
-  EXPECT_NE(error_of([&] { read_plan_csv_file(dir_plan); }).find("plan.csv: is a directory; the plan.csv must be a regular file"),
+  // ASSERT: before the fix the cases below block (FIFO) or grow to the memory limit (/dev/zero).
+  ASSERT_NE(error_of([&] { read_plan_csv_file(dir_plan); }).find("plan.csv: is a directory; the plan.csv must be a regular file"),
             std::string::npos);
   const std::string fifo = (tmp.path() / "fifo.csv").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
