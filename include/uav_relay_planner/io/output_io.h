@@ -62,12 +62,18 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
 // and swapped with DIR in one renameat2(RENAME_EXCHANGE), so a reader sees the old set or the new
 // one, never a mix, and files of an earlier run that this one does not write are gone with the
 // old set. A failure leaves DIR as it was. DIR may hold only files of these names (it is replaced
-// whole): anything else is refused. Throws OutputError.
+// whole): anything else is refused, and so is the current directory or one holding it. An existing
+// DIR keeps its mode (setgid and sticky bits too), owner and group: the new directory is given
+// them before the swap; when it cannot be (another owner and we are not root, or DIR carries
+// extended attributes such as ACLs) the files are renamed into DIR one by one instead (each file
+// whole, the set not atomic). Throws OutputError.
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
                    const std::string& mode_name, const JsonFields& extra_summary = {});
 
 // The checks write_outputs() makes before writing (DIR is absent, or a directory holding only
-// output files), for callers that want to refuse a bad DIR before a long solve. Throws OutputError.
+// output files; not the current directory; not a dangling symlink), and a real write probe (a
+// staging directory made and removed beside DIR, or the nearest existing ancestor writable), for
+// callers that want to refuse a bad DIR before a long solve. Throws OutputError.
 void check_output_directory(const std::string& dir);
 
 }  // namespace uav_relay_planner
