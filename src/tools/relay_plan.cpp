@@ -53,8 +53,8 @@ void on_sigint_evaluate(int) {
   (void)ignored;
   ::_exit(kExitInterrupted);
 }
-// Monte Carlo draws of --evaluate: each costs a whole evaluation (0.12 s at N = 20000 with 16
-// uncertain eves), so 1e5 is hours there and seconds at the paper's N.
+// Monte Carlo draws of --evaluate: each costs a whole evaluation (about 0.08 s at N = 20000 with
+// 16 uncertain eves, README "Limits"), so 1e5 is about 2 h there and 2 s at the paper's N = 200.
 constexpr long long kMaxSamples = 100000;
 
 // The mode list and help come from the mode table (modes/mode_table.h).
@@ -74,7 +74,8 @@ std::string usage() {
          "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
          "\n"
          "  --config FILE   scenario YAML (see config/paper.yaml)\n"
-         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created)\n"
+         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created;\n"
+         "                  an existing DIR keeps its mode, owner and group; not the current directory)\n"
          "  --mode MODE     one of\n" +
          modes +
          "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
