@@ -11,6 +11,7 @@
 // of its own whose status gives its wall time over the unconstrained one's. --replan times an
 // anytime replan's stages instead (replan_benchmark.h; sizes default 50,200).
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -21,17 +22,34 @@
 #include <vector>
 
 #include "replan_benchmark.h"
+#include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
 
 using namespace uav_relay_planner;
 
 namespace {
 
+// A whole integer in [lo, hi], or a usage error naming the option (atoi read "abc" as 0 slots,
+// which the scenario then refused as "slot_s ... got inf").
+int parse_int(const std::string& option, const std::string& text, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
+    std::fprintf(stderr, "relay_bench: error: %s: must be an integer in [%ld, %ld] (got '%s')\n", option.c_str(), lo, hi,
+                 text.c_str());
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
+
+// "N,N,...": each N the number of slots, in [2, kMaxSlots] (validate_scene's range).
 std::vector<int> parse_sizes(const std::string& list) {
   std::vector<int> sizes;
   std::stringstream in(list);
   std::string item;
-  while (std::getline(in, item, ',')) sizes.push_back(std::atoi(item.c_str()));
+  while (std::getline(in, item, ',')) sizes.push_back(parse_int("--sizes", item, 2, kMaxSlots));
+  if (sizes.empty() || list.back() == ',') parse_int("--sizes", "", 2, kMaxSlots);  // "" or "100,"
   return sizes;
 }
 
@@ -49,8 +67,8 @@ int main(int argc, char** argv) {
     else if (arg == "--sizes" && i + 1 < argc) sizes_list = argv[++i];
     else if (arg == "--free") free_ends = true;
     else if (arg == "--replan") replan_bench = true;
-    else if (arg == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (arg == "--concurrent" && i + 1 < argc) concurrent = std::clamp(std::atoi(argv[++i]), 1, 64);
+    else if (arg == "--repeat" && i + 1 < argc) repeat = parse_int("--repeat", argv[++i], 1, 1000);
+    else if (arg == "--concurrent" && i + 1 < argc) concurrent = parse_int("--concurrent", argv[++i], 1, 64);
     else if (arg == "--budget-fraction" && i + 1 < argc) budget_fraction = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: relay_bench [--mode %s] [--sizes N,N,...] [--free] [--repeat K] [--concurrent C] "
@@ -62,8 +80,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "relay_bench: error: --budget-fraction: must be a number in (0, 10] (got %g)\n", budget_fraction);
     return 2;
   }
+  const std::vector<int> sizes = parse_sizes(sizes_list);  // before any solve
+  const std::vector<int> replan_sizes = sizes_list == "100,200,400,800,1600,3200" ? std::vector<int>{50, 200} : sizes;
   try {
-    if (replan_bench) return bench::replan_benchmark(parse_sizes(sizes_list == "100,200,400,800,1600,3200" ? "50,200" : sizes_list), repeat);
+    if (replan_bench) return bench::replan_benchmark(replan_sizes, repeat);
     const PlanMode mode = parse_plan_mode(mode_name);
     // The fastest of `repeat` plans of `scenario`: its result, wall and CPU time.
     struct Timed {
@@ -86,7 +106,7 @@ int main(int argc, char** argv) {
     std::printf("| N | slot_s | mode | wall time [s] | cpu [s] | outer it. | Ipopt it. | avg secrecy [bps/Hz] | status |%s\n",
                 batch ? " concurrent wall [s] | ratio | same result |" : "");
     std::printf("|---|---|---|---|---|---|---|---|---|%s\n", batch ? "---|---|---|" : "");
-    for (int slots : parse_sizes(sizes_list)) {
+    for (int slots : sizes) {
       Scenario scenario;
       scenario.slot_s = scenario.horizon_s / slots;
       if (free_ends) { scenario.start.reset(); scenario.end.reset(); }
