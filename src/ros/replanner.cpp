@@ -532,6 +532,13 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
                               format_number(settings_.lead_time_s) + ")";
       } else if (published_rate && !(rate > *published_rate + 1e-9 * std::abs(*published_rate))) {
         outcome = "no better";
+      } else if (!still_running(running->header.stamp)) {
+        // A new mission was published meanwhile: this replan belongs to the one it replaced.
+        outcome = "dropped: a new mission runs now";
+        if (!published_rate) stage_res.message = "the mission was replaced by a new one while it was replanned";
+        stages_said += (stages_said.empty() ? "" : "; ") + stage.name + " (" + outcome + ")";
+        if (!published_rate) res = std::move(stage_res);
+        break;
       } else {
         stage_res.success = true;
         publish_(stage_res.plan);
@@ -562,6 +569,11 @@ std::vector<Replanner::AnytimeStage> Replanner::anytime_stages(PlanMode mode, co
   AnytimeStage first{"first (ao, 1 outer iteration)", PlanMode::kAlternating, options};
   first.options.max_outer_iterations = 1;  // one power and one trajectory step from the warm plan
   return {first, AnytimeStage{to_string(mode), mode, options}};
+}
+
+bool Replanner::still_running(const ros::Time& mission_stamp) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return running_ && running_->header.stamp == mission_stamp;
 }
 
 bool Replanner::newer_trigger_waiting() {

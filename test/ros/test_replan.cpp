@@ -125,7 +125,27 @@ TEST(Replan, EveMovesTowardTheRemainingPathAtHalfTime) {
     ros::WallDuration(0.01).sleep();
   }
   ASSERT_TRUE(replanned) << "no replanned mission was published";
-  const urp::RelayPlan& fresh = *replanned;
+  // Anytime (issue 21): a first plan for the splice, then better ones for the same splice while it
+  // is ahead. Wait until relay_sim is past the splice: the last one published is what it flies.
+  while (flown_s() < replanned->valid_from_s + 1.0 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  std::vector<urp::RelayPlan> stages;
+  for (const auto& p : plans.get())
+    if (is_replan(p) && p.header.stamp == old.header.stamp) stages.push_back(p);
+  ASSERT_FALSE(stages.empty());
+  EXPECT_EQ(stages.front().plan_stage, "first");
+  for (size_t k = 1; k < stages.size(); ++k) {
+    EXPECT_EQ(stages[k].plan_stage, "improved");
+    EXPECT_EQ(stages[k].valid_from_s, stages[0].valid_from_s) << "an improved plan is for the same splice";
+    EXPECT_GT(stages[k].avg_guaranteed_secrecy_rate_bps_hz, stages[k - 1].avg_guaranteed_secrecy_rate_bps_hz)
+        << "a later plan for a splice must be better than the one before";
+  }
+  for (const auto& p : stages) {
+    const urp::Evaluation e = urp::evaluate(rb::scenario_from_msg(p), rb::plan_from_msg(p));
+    EXPECT_TRUE(e.feasible) << p.plan_stage << ": " << e.violations.worst();
+  }
+  std::printf("[ anytime ] %zu plan(s) for the splice: first %.6f bps/Hz, last (%s) %.6f bps/Hz\n", stages.size(),
+              stages.front().avg_secrecy_rate_bps_hz, stages.back().plan_stage.c_str(), stages.back().avg_secrecy_rate_bps_hz);
+  const urp::RelayPlan fresh = stages.back();
   EXPECT_EQ(fresh.header.stamp, old.header.stamp) << "a replan continues the same mission";
 
   // The message's own scenario has the new Eve; re-evaluate both plans on it.
@@ -283,14 +303,17 @@ TEST(Replan, ABurstOfEstimatesCoalescesAndTheNewestWins) {
   EXPECT_TRUE(planned_for_newest) << "the mission's last replan is for Eve at (" << got.back().eves[0].x << ", "
                                   << got.back().eves[0].y << "), not the newest estimate (" << newest.x << ", "
                                   << newest.y << ")";
-  // 1 s of burst, ~replan_min_interval_s 0.5: about 3 replans (the first at once, one per interval).
-  EXPECT_LE(got.size(), 5u) << got.size() << " replans for one 1 s burst: estimates were not coalesced";
+  // 1 s of burst, ~replan_min_interval_s 0.5: about 3 replans (the first at once, one per interval),
+  // each publishing a first plan and maybe an improved one (anytime).
+  size_t firsts = 0;
+  for (const auto& p : got) firsts += p.plan_stage == "first";
+  EXPECT_LE(firsts, 5u) << firsts << " replans for one 1 s burst: estimates were not coalesced";
   for (const auto& p : got) {
     const urp::Evaluation ev = urp::evaluate(rb::scenario_from_msg(p), rb::plan_from_msg(p));
     EXPECT_TRUE(ev.feasible) << ev.violations.worst();
   }
-  std::printf("[ burst ] %d estimates at 50 Hz: %zu replans, the last for the newest estimate: %s\n", burst, got.size(),
-              planned_for_newest ? "yes" : "no");
+  std::printf("[ burst ] %d estimates at 50 Hz: %zu replans (%zu plans published), the last for the newest estimate: %s\n",
+              burst, firsts, got.size(), planned_for_newest ? "yes" : "no");
 }
 
 }  // namespace

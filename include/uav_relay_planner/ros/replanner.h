@@ -196,6 +196,8 @@ class Replanner {
   static std::vector<AnytimeStage> anytime_stages(PlanMode mode, const PlannerOptions& options);
   // A newer ~eves estimate waits in the worker's queue (the rest of a replan is then moot).
   bool newer_trigger_waiting();
+  // The mission stamped `mission_stamp` is still the running one (no new mission replaced it).
+  bool still_running(const ros::Time& mission_stamp) const;
   Replan::Response replan(std::optional<EveSet> eves, const char* via);
   // A segment from the vehicle's actual state in `state` (resume.h), published when it is in time.
   Replan::Response replan_from_vehicle(const RelayState& state, const char* via);
