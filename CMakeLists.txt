@@ -209,6 +209,12 @@ install(TARGETS uav_relay_planner_core uav_relay_planner_ros
 install(TARGETS ${UAV_RELAY_EXECUTABLES}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+# relay_sweep (issue 22: sweep specs, run here, on GNU parallel or as a Slurm array): a Python 3
+# program beside relay_plan, so `rosrun uav_relay_planner relay_sweep` works from the devel and
+# the install space and finds relay_plan next to itself.
+catkin_install_python(PROGRAMS scripts/relay_sweep
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )

@@ -38,6 +38,9 @@
   <exec_depend>roslaunch</exec_depend>
   <!-- demo.launch rviz:=true starts it (scripts/setup does not install it: the demo and tests are headless). -->
   <exec_depend>rviz</exec_depend>
+  <!-- relay_sweep (scripts/relay_sweep): the spec is YAML, the figures matplotlib; parallel runs it on many hosts. -->
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
