@@ -5,6 +5,9 @@ array on a one-node cluster (scripts/slurm_local) matches the local run, or is s
 reason when Slurm cannot be installed here.
 
     RELAY_PLAN=<devel>/relay_plan /usr/bin/python3 test/sweep/test_runners.py [--junit FILE]
+
+SWEEP_SLURM_LOCAL=PATH runs another script in place of scripts/slurm_local (e.g. one that exits
+77 after "slurm_local: SKIP: <reason>", to see the skipped case in the JUnit XML).
 """
 
 import csv
@@ -270,7 +273,8 @@ class Runners(unittest.TestCase):
         sweep("collect", d, "--no-figures")
         self.assert_same_results(d)
         # the real thing: scripts/slurm_local (skipped with its reason when Slurm is not here)
-        r = subprocess.run(["timeout", "-k", "10", "200", "bash", os.path.join(REPO, "scripts", "slurm_local"),
+        slurm_local = os.environ.get("SWEEP_SLURM_LOCAL", os.path.join(REPO, "scripts", "slurm_local"))
+        r = subprocess.run(["timeout", "-k", "10", "200", "bash", slurm_local,
                             "--compare", self.local, "--relay-plan", RELAY_PLAN],
                            capture_output=True, text=True, stdin=subprocess.DEVNULL)
         sys.stdout.write(r.stdout + r.stderr)
