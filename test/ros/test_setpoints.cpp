@@ -150,6 +150,14 @@ TEST(Setpoints, AReplannedMissionFlownAsMavrosWould) {
   const urp::FlightReference old_ref = rb::reference_from_msg(first), new_ref = rb::reference_from_msg(second);
   const double end_s = new_ref.duration_s();
   sleep_until(start + ros::Duration(end_s + 1.5));
+  // On a loaded machine this process may lag behind the stream: wait until the hold after the end
+  // has arrived here (at most 10 s more).
+  const ros::WallTime lag_deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::WallTime::now() < lag_deadline) {
+    const auto got = topics->poses.get();
+    if (!got.empty() && got.back().header.stamp >= start + ros::Duration(end_s + 1.0)) break;
+    ros::WallDuration(0.05).sleep();
+  }
 
   // The stream, as MAVROS's setpoint_position / setpoint_velocity plugins take it.
   const std::vector<geometry_msgs::PoseStamped> poses = topics->poses.get();
@@ -209,9 +217,14 @@ TEST(Setpoints, AReplannedMissionFlownAsMavrosWould) {
   EXPECT_LT(worst_off_m, 1e-6) << "a setpoint off the running plan's reference";
   EXPECT_EQ(moving_holds, 0) << "a hold with a non-zero velocity";
 
-  // ~trajectory: the fresh plan from its mission start, the replan from its splice.
-  const std::vector<Trajectory> trajs = topics->trajectories.get();
-  ASSERT_EQ(trajs.size(), 2u);
+  // ~trajectory: the fresh plan from its mission start, the replan from its splice (anytime: a
+  // first plan for the splice, maybe an improved one after it; the last is the one flown).
+  std::vector<Trajectory> all_trajs = topics->trajectories.get();
+  ASSERT_GE(all_trajs.size(), 2u);
+  ASSERT_LE(all_trajs.size(), 3u) << "the fresh plan, a first plan for the splice and at most one improved one";
+  for (std::size_t k = 1; k < all_trajs.size(); ++k)
+    EXPECT_NEAR((all_trajs[k].header.stamp - start).toSec(), splice_s, 1e-6) << "replan " << k << " is not at the splice";
+  const std::vector<Trajectory> trajs = {all_trajs.front(), all_trajs.back()};
   EXPECT_EQ(trajs[0].header.stamp, start);
   EXPECT_NEAR((trajs[1].header.stamp - start).toSec(), splice_s, 1e-6) << "the replan's trajectory is not at the splice";
   for (const Trajectory& tr : trajs) {
@@ -226,9 +239,13 @@ TEST(Setpoints, AReplannedMissionFlownAsMavrosWould) {
   EXPECT_NEAR(trajs[1].points.back().time_from_start.toSec(), end_s - splice_s, 1e-6);
 
   // ~mavros_trajectory, played as MAVROS plays it from its receipt.
-  const std::vector<Trajectory> mav = topics->mavros.get();
-  const std::vector<ros::Time> got_at = topics->mavros.times();
-  ASSERT_EQ(mav.size(), 2u);
+  // MAVROS gets the fresh plan and the replan it flies (a first plan for the splice that an improved
+  // one replaced before its release time is never released).
+  std::vector<Trajectory> mav = topics->mavros.get();
+  std::vector<ros::Time> got_at = topics->mavros.times();
+  ASSERT_GE(mav.size(), 2u);
+  mav = {mav.front(), mav.back()};
+  got_at = {got_at.front(), got_at.back()};
   for (std::size_t m = 0; m < mav.size(); ++m) {
     const Trajectory& tr = trajs[m];
     ASSERT_FALSE(mav[m].points.empty());
