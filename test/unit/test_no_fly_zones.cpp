@@ -356,7 +356,8 @@ TEST(NoFlyPlanning, RandomZoneFieldsGiveClearPlansNoBetterThanWithoutZones) {
 }
 
 // The paper scenario with config/paper_obstacles.yaml's zones: the AO plan goes around them, is
-// below the open-airspace AO rate, and the trajectory and joint modes keep out as well.
+// below the open-airspace AO rate, and the trajectory and joint modes keep out as well (joint
+// below the open-airspace joint rate).
 TEST(NoFlyPlanning, PaperObstaclesConfigIsPlannedAroundInEveryTrajectoryMode) {
   urp::Scenario s;
   urp::PlannerOptions o;
@@ -366,6 +367,9 @@ TEST(NoFlyPlanning, PaperObstaclesConfigIsPlannedAroundInEveryTrajectoryMode) {
   urp::Scenario open = s;
   open.no_fly_zones.clear();
   const urp::SolveResult free_ao = urp::plan_relay(open, o, urp::PlanMode::kAlternating);
+  // The joint NLP's open-airspace plan is its own yardstick: in trust regions (issue 21) the joint
+  // step with the zones gains more than AO does without them (2.1724 against 2.17085).
+  const urp::SolveResult free_joint = urp::plan_relay(open, o, urp::PlanMode::kJoint);
   for (urp::PlanMode mode : {urp::PlanMode::kAlternating, urp::PlanMode::kTrajectory, urp::PlanMode::kJoint}) {
     const urp::SolveResult r = urp::plan_relay(s, o, mode);
     ASSERT_TRUE(r.success()) << urp::to_string(mode) << ": " << describe(r);
@@ -373,8 +377,9 @@ TEST(NoFlyPlanning, PaperObstaclesConfigIsPlannedAroundInEveryTrajectoryMode) {
     EXPECT_EQ(sampled_incursion(s, r.plan), 0.0) << urp::to_string(mode);
     EXPECT_GT(r.evaluation.avg_secrecy_rate_bps_hz, 0.5) << urp::to_string(mode) << ": " << describe(r);
     if (mode != urp::PlanMode::kTrajectory) {
-      EXPECT_LT(r.evaluation.avg_secrecy_rate_bps_hz, free_ao.evaluation.avg_secrecy_rate_bps_hz)
-          << urp::to_string(mode) << " with zones beat open-airspace AO: " << describe(r);
+      const urp::SolveResult& open_plan = mode == urp::PlanMode::kJoint ? free_joint : free_ao;
+      EXPECT_LT(r.evaluation.avg_secrecy_rate_bps_hz, open_plan.evaluation.avg_secrecy_rate_bps_hz)
+          << urp::to_string(mode) << " with zones beat the same mode in open airspace: " << describe(r);
     }
   }
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -172,6 +174,49 @@ TEST(JointNlp, OnThePapersScenarioGainsOverTheAoPlanItStartsFrom) {
   EXPECT_NEAR(ao_rate, 2.1616, 1e-4) << "AO's plan on paper.yaml";
   EXPECT_GE(joint.evaluation.avg_secrecy_rate_bps_hz, 1.01 * ao_rate) << joint.message;
   EXPECT_TRUE(evaluate(s, joint.plan).feasible) << evaluate(s, joint.plan).violations.worst();
+}
+
+// Issue 21 item 4: a joint solve that does not wander. The paper configs with their eve and Bob
+// moved by up to 1e-12 relative (10 seeds each): the joint result stays within 1e-6 of the
+// unperturbed rate and the joint step's Ipopt iterations within 2x their median. Over the whole
+// plane Ipopt's path was chaotic: on paper.yaml (1e-9 relative) the iterations went 700 to 3200
+// and one in six ended at the AO plan's rate (2.1616 for 2.2146); in trust regions
+// (plan_search.cpp) it converges the same way each time.
+TEST(JointNlp, TinyInputPerturbationsChangeNeitherTheRateNorTheWork) {
+  for (const char* config : {"paper", "paper_free", "paper_obstacles"}) {
+    Scenario base;
+    PlannerOptions o;
+    load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/" + config + ".yaml", base, o);
+    auto joint_iterations = [](const SolveResult& r) {
+      int n = 0;
+      for (const IterateRecord& row : r.history)
+        if (row.stage == "joint") n += row.ipopt_iterations;
+      return n;
+    };
+    const SolveResult reference = plan_relay(base, o, PlanMode::kJoint);
+    ASSERT_TRUE(reference.success()) << config << ": " << reference.message;
+    const double rate = reference.evaluation.avg_secrecy_rate_bps_hz;
+    std::vector<int> iterations;
+    std::mt19937 rng(2112);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int seed = 0; seed < 10; ++seed) {
+      Scenario s = base;
+      for (Vec3& eve : s.eves) eve = eve.cwiseProduct(Vec3(1.0 + 1e-12 * u(rng), 1.0 + 1e-12 * u(rng), 1.0));
+      s.bob.x() *= 1.0 + 1e-12 * u(rng);
+      const SolveResult r = plan_relay(s, o, PlanMode::kJoint);
+      ASSERT_TRUE(r.success()) << config << " seed " << seed << ": " << r.message;
+      EXPECT_NEAR(r.evaluation.avg_secrecy_rate_bps_hz, rate, 1e-6) << config << " seed " << seed << ": " << r.message;
+      iterations.push_back(joint_iterations(r));
+    }
+    std::vector<int> sorted = iterations;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = 0.5 * (sorted[4] + sorted[5]);
+    for (size_t k = 0; k < iterations.size(); ++k)
+      EXPECT_LE(iterations[k], 2.0 * median) << config << " seed " << k << ": the joint step took " << iterations[k]
+                                             << " Ipopt iterations, median " << median;
+    std::printf("[ joint ] %s: rate %.6f, joint-step Ipopt iterations %d..%d (median %.0f)\n", config, rate, sorted.front(),
+                sorted.back(), median);
+  }
 }
 
 // Fig. 3 on 2 s slots: at every T, AO >= static and ferry, joint >= AO; the static relay beats

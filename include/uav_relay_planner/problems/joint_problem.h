@@ -17,7 +17,8 @@ namespace uav_relay_planner {
 
 class JointProblem {
  public:
-  JointProblem(const Scenario& scenario, const Plan& start);
+  // trust_radius_m > 0: every position stays within that distance (per axis) of the start's.
+  JointProblem(const Scenario& scenario, const Plan& start, double trust_radius_m = 0.0);
   const nlp::Problem& problem() const { return problem_; }
   Plan to_plan(const std::vector<double>& x) const;
 

@@ -37,9 +37,18 @@ nlp::Term eve_rate_term(int x, int y, int u, double weight, const Scenario& s, s
 
 }  // namespace
 
-JointProblem::JointProblem(const Scenario& scenario, const Plan& start)
+JointProblem::JointProblem(const Scenario& scenario, const Plan& start, double trust_radius_m)
     : scenario_(scenario), start_(start), slots_(start.slots()) {
   positions_ = PositionSet::add(problem_, scenario_, start_);
+  if (trust_radius_m > 0.0) {
+    const double r = trust_radius_m / kMetresPerUnit;
+    for (int n = 0; n < slots_; ++n) {
+      for (const int i : {positions_.x(n), positions_.y(n)}) {
+        const double at = problem_.start()[i];
+        problem_.set_variable(i, std::max(problem_.lower()[i], at - r), std::min(problem_.upper()[i], at + r), at);
+      }
+    }
+  }
   source_ = PowerSet::add(problem_, scenario_, start_, PowerSet::Transmitter::kSource);
   relay_ = PowerSet::add(problem_, scenario_, start_, PowerSet::Transmitter::kRelay);
   add_family_rows(RowContext{Subproblem::kJoint, scenario_, start_, problem_, &positions_, &source_, &relay_});

@@ -1,6 +1,8 @@
 #include "uav_relay_planner/search/plan_search.h"
 
 #include <algorithm>
+#include <cstring>
+#include <optional>
 #include <cmath>
 #include <limits>
 
@@ -67,6 +69,57 @@ Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::I
   if (c.nlp.usable()) warm = c.nlp.solution;
   c.plan = sub.to_plan(c.nlp.solution.x);
   return c;
+}
+
+// The joint NLP in trust regions (issue 21 item 4). Solved over the whole plane from an AO plan,
+// the nonconvex problem is chaotic: on config/paper.yaml inputs perturbed by 1e-12 took 700 to
+// 3200 Ipopt iterations and some wandered to the iteration cap, ending at the AO plan's rate.
+// Each solve here keeps every position within `radius` of the plan it starts from, so Ipopt meets
+// a small, nearly convex piece of the problem and converges in a few hundred iterations every
+// time; the radius doubles (up to 200 m) while the solution ends on the box (the optimum lies
+// farther) and is quartered when a solve brings no gain or stops at its 300-iteration cap. A solution inside its box is a local optimum of the whole
+// problem: the box constrains nothing there. `value_of` makes a candidate feasible and rates it
+// (nullopt: infeasible).
+constexpr double kJointTrustRadius_m = 50.0;
+constexpr double kJointMaxTrustRadius_m = 800.0;
+constexpr double kJointMinTrustRadius_m = 1.0;
+constexpr int kJointTrustSolves = 16;
+constexpr int kJointBoxIterations = 400;  // one box solve's cap: a box that wanders is shrunk
+
+template <typename ValueOf>
+Candidate solve_joint_in_trust_regions(const Scenario& scenario, const Plan& start, const nlp::IpoptOptions& options,
+                                       double factor, nlp::NlpIterate& warm, double gain_tolerance,
+                                       const ValueOf& value_of) {
+  double radius = kJointTrustRadius_m;
+  Plan at = start;
+  std::optional<double> at_value = value_of(at);
+  std::optional<Candidate> best;
+  Candidate last;
+  int iterations = 0;
+  // The solves share the one solve's iteration cap, so a poor start costs no more than before.
+  for (int k = 0; k < kJointTrustSolves && radius >= kJointMinTrustRadius_m && iterations < options.max_iterations; ++k) {
+    nlp::IpoptOptions box_options = options;
+    box_options.max_iterations = std::min(kJointBoxIterations, options.max_iterations - iterations);
+    last = solve_subproblem<JointProblem>(scenario, at, box_options, -1.0, factor, warm, radius);
+    iterations += last.nlp.iterations;
+    if (last.nlp.status == nlp::NlpStatus::kStopped) break;
+    const std::optional<double> v = value_of(last.plan);
+    const double needed = at_value ? *at_value + gain_tolerance * std::max(std::abs(*at_value), 1e-9) : -kInf;
+    if (!v || !(*v > needed)) {
+      radius /= 4.0;
+      continue;
+    }
+    double moved = 0.0;
+    for (int n = 0; n < at.slots(); ++n) moved = std::max(moved, (last.plan.position(n) - at.position(n)).lpNorm<Eigen::Infinity>());
+    at = last.plan;
+    at_value = v;
+    best = last;
+    if (moved < 0.999 * radius) break;  // inside its box: the box was not binding
+    radius = std::min(2.0 * radius, kJointMaxTrustRadius_m);
+  }
+  Candidate out = best ? *best : last;
+  out.nlp.iterations = iterations;
+  return out;
 }
 
 int stage_index(Stage stage) { return stage == Stage::kPower ? 0 : stage == Stage::kTrajectory ? 1 : 2; }
@@ -174,6 +227,21 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     joint_options.mu_strategy = "adaptive";
     joint_options.mu_oracle = mu_oracle;
     joint_options.max_iterations = 3 * options.max_iterations;
+    if (std::strcmp(mu_oracle, "probing") != 0) {  // the first attempt; the retry below solves it whole
+      auto value_of = [this](Plan& candidate) -> std::optional<double> {
+        make_joint_candidate_feasible(candidate);
+        try {
+          const Evaluation e = evaluate(scenario_, candidate);
+          if (!e.feasible) return std::nullopt;
+          return value(e);
+        } catch (const InputError&) {
+          return std::nullopt;
+        }
+      };
+      Candidate joint = solve_joint_in_trust_regions(scenario_, plan_, joint_options, factor, warm_[2],
+                                                     options_.relative_tolerance * 1e-2, value_of);
+      return joint;
+    }
     Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, joint_options, -1.0, factor, warm_[2]);
     make_joint_candidate_feasible(joint.plan);
     return joint;
@@ -189,13 +257,10 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     accepted = accept(c.plan, candidate_eval);
   }
   if (!accepted && stage == Stage::kJoint && c.nlp.status != nlp::NlpStatus::kStopped && !out_of_time()) {
-    // The nonconvex solve from an AO plan is chaotic: on config/paper.yaml it followed the same
-    // iterates as before issue 14's log1p rates up to iteration 84, where last-bit differences
-    // sent it wandering to the 1500-iteration cap (2.2146 -> the AO plan's 2.1616). A second
-    // attempt with the other barrier oracle (Mehrotra probing) converges there and on
-    // paper_free.yaml (which had failed the same way). Probing alone converges on all three
-    // configs but takes 1259 of its 1500 iterations on paper.yaml, so it is the fallback and the
-    // first attempt's results stand wherever it converges.
+    // The nonconvex solve from an AO plan is chaotic over the whole plane (solve_joint_in_trust_regions
+    // says why the first attempt uses trust regions). Should those bring no gain, a second attempt
+    // solves the whole problem once with the other barrier oracle (Mehrotra probing), which before
+    // the trust regions converged on all three paper configs where quality-function had wandered.
     result_.ipopt_iterations += c.nlp.iterations;
     c = solve(kRetryFactor, -1.0, "probing");
     accepted = accept(c.plan, candidate_eval);
