@@ -71,10 +71,22 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   const RunClock clock(options);
   const ModeInfo& info = mode_info(mode);
   const bool robust = scenario.has_eve_uncertainty() && !info.ignores_endpoints;  // not static / ferry
-  SolveResult result = robust ? plan_robust(scenario, options, info, progress, clock)
-                              : plan_mode(scenario, options, info, progress, clock);
+  // Every iterate reported names who computed it (best's members name themselves).
+  ProgressCallback named;
+  if (progress) {
+    named = [&progress, mode](const IterateRecord& rec) {
+      if (!rec.member.empty()) return progress(rec);
+      IterateRecord row = rec;
+      row.member = to_string(mode);
+      return progress(row);
+    };
+  }
+  const ProgressCallback& progress_named = named;
+  SolveResult result = robust ? plan_robust(scenario, options, info, progress_named, clock)
+                              : plan_mode(scenario, options, info, progress_named, clock);
   if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !clock.should_stop())
-    result = plan_energy_efficient(scenario_for_mode(scenario, mode), clock.remaining(options), mode, result, progress);
+    result = plan_energy_efficient(scenario_for_mode(scenario, mode), clock.remaining(options), mode, result,
+                                   progress_named);
   result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
   return result;
 }

@@ -339,6 +339,7 @@ PlanIterate to_msg(const IterateRecord& rec) {
   m.outer = rec.outer;
   m.inner = rec.inner;
   m.stage = rec.stage;
+  m.member = rec.member;
   m.secrecy_rate_bits_per_hz = rec.secrecy_rate_bits_per_hz;
   m.avg_secrecy_rate_bps_hz = rec.avg_secrecy_rate_bps_hz;
   m.max_violation = rec.max_violation;
