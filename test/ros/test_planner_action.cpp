@@ -34,6 +34,20 @@ urp::PlanRelayGoal paper_goal(double slot_s) {
   return g;
 }
 
+// A goal that solves for a long time (N = 5000, up to 90 s), sent and seen started (its first
+// feedback); false if it did not start within 60 s.
+bool start_long_goal(Client& client, std::atomic<int>& feedbacks) {
+  if (!client.waitForServer(ros::Duration(60.0))) return false;
+  urp::PlanRelayGoal goal = paper_goal(0.02);
+  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
+  goal.request.overrides.push_back("solver.time_limit_s: 90");
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&feedbacks](const urp::PlanRelayFeedbackConstPtr&) { ++feedbacks; });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (feedbacks < 1 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+  return feedbacks >= 1;
+}
+
 struct Feedbacks {
   std::mutex mutex;
   std::vector<urp::PlanRelayFeedback> received;
@@ -164,16 +178,8 @@ TEST(PlannerAction, GoalWithNoFlyZonesSucceedsClearOfThem) {
 // for the running solve (145 s in the adversarial run) and the goal ended SUCCEEDED.
 TEST(PlannerAction, CancelActsAtOnceWhileServiceCallsWait) {
   Client client(kAction, true);
-  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   std::atomic<int> feedbacks{0};
-  urp::PlanRelayGoal goal = paper_goal(0.02);  // N = 5000
-  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
-  goal.request.overrides.push_back("solver.time_limit_s: 90");
-  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                  [&](const urp::PlanRelayFeedbackConstPtr&) { ++feedbacks; });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (feedbacks < 1 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
-  ASSERT_GE(feedbacks, 1) << "the goal did not start within 60 s";
+  ASSERT_TRUE(start_long_goal(client, feedbacks)) << "the goal did not start within 60 s";
 
   // Five calls at once, more than the node's 4 threads: they wait for the solver behind the goal.
   std::vector<std::future<urp::PlanRelay::Response>> calls;
@@ -215,16 +221,8 @@ TEST(PlannerAction, ReplanCallsCountTowardTheWaitingBound) {
   ASSERT_TRUE(mission.response.success) << mission.response.message;
 
   Client client(kAction, true);
-  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
   std::atomic<int> feedbacks{0};
-  urp::PlanRelayGoal goal = paper_goal(0.02);  // N = 5000: solving for a long time
-  goal.request.overrides.push_back("solver.max_outer_iterations: 1000");
-  goal.request.overrides.push_back("solver.time_limit_s: 90");
-  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                  [&](const urp::PlanRelayFeedbackConstPtr&) { ++feedbacks; });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (feedbacks < 1 && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
-  ASSERT_GE(feedbacks, 1) << "the goal did not start within 60 s";
+  ASSERT_TRUE(start_long_goal(client, feedbacks)) << "the goal did not start within 60 s";
 
   struct Answer {
     bool busy = false;
