@@ -15,7 +15,7 @@ constexpr double kFeasibilityTolerance = 1e-6;
 
 // The worst violation of every constraint family (families/registry.h), in registry order. Each
 // is scaled by its family's natural size (ConstraintFamily::scale(): V for the geometric families,
-// N P for the budgets, P for non-negativity, max(kCausalityScaleFloor_bits_per_hz, relay reception in bits/Hz) for causality,
+// N P for the budgets, P for non-negativity, max(kCausalityScaleFloor_bits_per_hz, relay reception so far in bits/Hz) for causality,
 // families/family.h) so one tolerance fits all.
 class Violations {
  public:

@@ -167,6 +167,18 @@ TEST(FreeEndpointZones, SeededFarAndNearZonesAlwaysGiveAPlan) {
   }
 }
 
+// Issue 20, item 10: one zone of radius 12 km around (1000, 0) covers Alice, Bob and the whole
+// default line; the clear-point search stopped at 400 rings of V dt = 25 m ("no clear point near
+// the default start"), though hovering outside the zone is a feasible plan.
+TEST(FreeEndpointZones, AZoneBiggerThanTheRingSearchStillGivesAHoverPlan) {
+  urp::Scenario s = paper_free(100.0, 0.5);
+  s.no_fly_zones = {NoFlyZone::cylinder(Vec2(1000, 0), 12000.0)};
+  const urp::SolveResult r = urp::plan_relay(s, urp::PlannerOptions{}, PlanMode::kAlternating);
+  ASSERT_TRUE(r.success()) << describe(r);
+  EXPECT_TRUE(urp::evaluate(s, r.plan).feasible) << describe(r);
+  EXPECT_GE(avg(r), 0.0) << describe(r);
+}
+
 // A wall across the whole Alice-Bob gap with T = 20 s: no obstacle-free path fits, but the free
 // endpoints still allow hovering at a clear point.
 TEST(FreeEndpointZones, NoPathFitsButHoveringIsStillAPlan) {

@@ -59,6 +59,34 @@ TEST(Evaluator, ThreeSlotRatesMatchHandValues) {
   EXPECT_EQ(ev.max_violation, 0.0);
 }
 
+// Issue 20, item 9: the causality excess is scaled by what the relay has received so far, not by
+// the whole mission's reception. The relay hovers midway, receives 1 bit/Hz in slots 0 and 1 and
+// 10 in slots 2..8, and forwards 1 bit/Hz in slot 1 and 1 + 1e-5 in slot 2: 1e-5 over the 2 bits
+// received by then (scaled 5e-6, infeasible), though only 1.4e-7 of the mission's 72 bits.
+TEST(Evaluator, CausalityExcessIsScaledByTheReceptionSoFar) {
+  Scenario s = three_slot_scenario();
+  s.eves = {Vec3(0, 5000, 0)};  // far: her causality chain stays slack
+  s.horizon_s = 10;
+  s.ref_snr_db = 60;
+  s.source_power_dbm = s.relay_power_dbm = 40;
+  const double d2 = 50.0 * 50.0 + 10.0 * 10.0, g0 = s.ref_snr();
+  auto power_for = [&](double rate_bps_hz) { return std::expm1(rate_bps_hz * std::log(2.0)) * d2 / g0; };
+  Plan p;
+  p.x_m.assign(10, 50.0);
+  p.y_m.assign(10, 0.0);
+  p.source_power_w.assign(10, power_for(10.0));
+  p.source_power_w[0] = p.source_power_w[1] = power_for(1.0);
+  p.source_power_w[9] = 0.0;
+  p.relay_power_w.assign(10, 0.0);
+  p.relay_power_w[1] = power_for(1.0);
+  p.relay_power_w[2] = power_for(1.0 + 1e-5);
+  const Evaluation ev = evaluate(s, p);
+  EXPECT_NEAR(ev.violations.at("causality_bob"), 1e-5 / 2.0, 1e-9);
+  EXPECT_FALSE(ev.feasible) << "worst: " << ev.violations.worst() << " = " << ev.max_violation;
+  p.relay_power_w[2] = power_for(1.0 + 1e-7);  // 5e-8 of the reception so far: within the tolerance
+  EXPECT_TRUE(evaluate(s, p).feasible);
+}
+
 TEST(Evaluator, ViolationsAreScaledByTheirConstraint) {
   const Scenario s = three_slot_scenario();
   Plan p = three_slot_plan();
@@ -66,7 +94,7 @@ TEST(Evaluator, ViolationsAreScaledByTheirConstraint) {
   Evaluation ev = evaluate(s, p);
   EXPECT_FALSE(ev.feasible);
   EXPECT_NEAR(ev.violations.at("causality_bob"), (1.0 + std::log2(3.0) - 2.0) / 2.0, 1e-12)
-      << "scaled by max(1, total reception = 2 bits)";
+      << "scaled by the reception so far (2 bits)";
   EXPECT_EQ(ev.violations.worst(), "causality_bob");
 
   Scenario slow = s;

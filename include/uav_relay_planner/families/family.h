@@ -19,9 +19,10 @@
 
 namespace uav_relay_planner {
 
-// Causality is scaled by max(kCausalityScaleFloor_bits_per_hz, total relay reception): what the
-// relay forwards to Bob (and leaks to any eve) may exceed, at any slot, what it has received so
-// far by at most kFeasibilityTolerance * max(1e-6, received) bits/Hz, i.e. a relative 1e-6, and
+// Causality at slot n is scaled by max(kCausalityScaleFloor_bits_per_hz, relay reception before
+// slot n): what the relay forwards to Bob (and leaks to any eve) may exceed, at any slot, what it
+// has received so far by at most kFeasibilityTolerance * max(1e-6, received so far) bits/Hz, i.e. a
+// relative 1e-6 of the reception so far (not of the whole mission's), and
 // never more than 1e-12 bits/Hz when the relay received (almost) nothing. So a feasible plan's
 // secrecy never exceeds the relay's reception beyond that.
 constexpr double kCausalityScaleFloor_bits_per_hz = 1e-6;

@@ -46,7 +46,7 @@ std::string RelationReport::failures() const {
   char line[160];
   for (const Relation& r : relations) {
     if (r.holds) continue;
-    std::snprintf(line, sizeof line, "%s%s: %.6g < %.6g", out.empty() ? "" : "; ", r.name.c_str(), r.result, r.bound);
+    std::snprintf(line, sizeof line, "%s%s: %.10g < %.10g", out.empty() ? "" : "; ", r.name.c_str(), r.result, r.bound);
     out += line;
   }
   return out;

@@ -142,11 +142,20 @@ double path_length_m(const std::vector<Vec2>& path) {
   return length;
 }
 
-// A free endpoint that falls in a zone is moved to the nearest clear point on rings around it.
+// A free endpoint that falls in a zone is moved to the nearest clear point on rings around it. The
+// rings are spaced so the last one lies beyond every zone (inflated by the clearance): however big
+// the zones, some ring point is clear of them (issue 20, item 10: a 12 km zone outran 400 rings of
+// V dt = 25 m), unless the flight area excludes it.
 std::optional<Vec2> nearest_clear_point(const Airspace& airspace, const Vec2& p, double step_m) {
   if (airspace.point_clear(p)) return p;
-  const double ring = std::max(step_m, 1.0);
-  for (int k = 1; k <= 400; ++k) {
+  const Scenario& scenario = airspace.scenario;
+  constexpr int kRings = 400;
+  double reach_m = 0.0;  // past this distance from p no zone remains
+  for (const NoFlyZone& zone : scenario.no_fly_zones)
+    reach_m = std::max(reach_m, (zone_center(zone) - p).norm() + bounding_radius_m(zone) + scenario.clearance_m);
+  reach_m += 2.0 * kKeepOutMargin_m + 1.0;
+  const double ring = std::max({step_m, 1.0, reach_m / kRings});
+  for (int k = 1; k <= kRings; ++k) {
     for (int j = 0; j < 32; ++j) {
       const double angle = 2.0 * M_PI * j / 32.0;
       const Vec2 q = p + k * ring * Vec2(std::cos(angle), std::sin(angle));
