@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <atomic>
 #include <future>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,42 @@ TEST(PlannerAction, FeedbackForEveryIterate) {
         << "no feedback for outer iteration " << outer;
   }
   EXPECT_GE(max_outer, 2);
+}
+
+// Issue 20: in best mode the feedback mixes the portfolio's members (2.1587, 0.4359, 2.2, ...), so
+// each feedback names its member and stage: the ones that ran (ao, the continuation's rungs, joint,
+// the exact improvements) appear by name, and a mode's own goal names the mode.
+TEST(PlannerAction, BestModeFeedbackNamesItsMemberAndStage) {
+  Client client(kAction, true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
+  Feedbacks fbs;
+  urp::PlanRelayGoal goal = paper_goal(4.0);
+  goal.request.mode = urp::PlanRequest::MODE_BEST;
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
+  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  ASSERT_TRUE(client.getResult() && client.getResult()->success) << client.getResult()->message;
+  ros::Duration(0.5).sleep();
+  std::set<std::string> members;
+  for (const auto& f : fbs.copy()) {
+    EXPECT_FALSE(f.iterate.member.empty()) << "a feedback without its member (stage " << f.iterate.stage << ")";
+    EXPECT_FALSE(f.iterate.stage.empty());
+    members.insert(f.iterate.member);
+  }
+  std::string seen;
+  for (const auto& m : members) seen += m + "; ";
+  for (const char* expected : {"ao", "joint"})
+    EXPECT_EQ(members.count(expected), 1u) << "no feedback named " << expected << " (seen: " << seen << ")";
+  EXPECT_TRUE(std::any_of(members.begin(), members.end(), [](const std::string& m) { return m.rfind("continuation (", 0) == 0; }))
+      << "no continuation rung named (seen: " << seen << ")";
+
+  Feedbacks ao;
+  goal.request.mode = urp::PlanRequest::MODE_AO;
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&](const urp::PlanRelayFeedbackConstPtr& fb) { ao.add(fb); });
+  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  ros::Duration(0.5).sleep();
+  for (const auto& f : ao.copy()) EXPECT_EQ(f.iterate.member, "ao");
 }
 
 // Cancelling stops the solve and returns the best feasible plan so far.

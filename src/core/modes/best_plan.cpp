@@ -12,6 +12,7 @@
 #include "uav_relay_planner/model/channel.h"
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/model/eve_disk.h"
+#include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/modes/multi_start.h"
 #include "uav_relay_planner/modes/strategies.h"
@@ -174,6 +175,17 @@ Plan raised(Plan plan, double db) {
   return plan;
 }
 
+// Progress rows named by the member that computes them (the action feedback says whose rate it is;
+// a member inside another, e.g. AO on the coarse mesh, is "coarse mesh: ao").
+ProgressCallback as_member(const ProgressCallback& progress, const std::string& member) {
+  if (!progress) return progress;
+  return [progress, member](const IterateRecord& rec) {
+    IterateRecord row = rec;
+    row.member = row.member.empty() ? member : member + ": " + row.member;
+    return progress(row);
+  };
+}
+
 // The exact improvements on the portfolio's best: silence the overheard relay slots, then re-solve
 // the powers at that trajectory with those slots kept silent.
 void improve_exactly(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
@@ -184,7 +196,7 @@ void improve_exactly(const Scenario& scenario, Portfolio& portfolio, const Progr
   mask.relay_may_send = overheard_slots(scenario, base);
   mask.relay_may_send.flip();
   const PlannerOptions o = portfolio.remaining();
-  PlanSearch search(scenario, o, progress);
+  PlanSearch search(scenario, o, as_member(progress, "power re-solve"));
   search.set_power_mask(mask);
   search.start(portfolio.best().plan);
   const StepOutcome outcome = search.run_stage(Stage::kPower, 1, o.max_inner_iterations);
@@ -194,7 +206,7 @@ void improve_exactly(const Scenario& scenario, Portfolio& portfolio, const Progr
 // One joint NLP step from the portfolio's best (PlanSearch keeps the start if it is not better).
 void joint_step(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
   if (!portfolio.have() || portfolio.stopped()) return;
-  PlanSearch search(scenario, portfolio.remaining(), progress);
+  PlanSearch search(scenario, portfolio.remaining(), as_member(progress, "joint"));
   search.start(portfolio.best().plan);
   search.step(Stage::kJoint, 1, 1);
   portfolio.offer("joint", search.finish(SolveStatus::kConverged, "joint NLP from the best plan"));
@@ -219,8 +231,9 @@ void continuation(const Scenario& scenario, Portfolio& portfolio, const Progress
   for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
     if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
-    SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, progress)
-                            : ao_from_starts(rung, portfolio.remaining(), progress);
+    const ProgressCallback named = as_member(progress, "continuation (" + format_number(rung.ref_snr_db) + " dB)");
+    SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, named)
+                            : ao_from_starts(rung, portfolio.remaining(), named);
     if (k == 0) {
       if (carried) portfolio.offer_plan("carried", *carried);
       portfolio.offer("continuation", std::move(r));
@@ -234,8 +247,9 @@ void continuation(const Scenario& scenario, Portfolio& portfolio, const Progress
 
 void baselines(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
   if (scenario.start || scenario.end || portfolio.stopped()) return;
-  portfolio.offer("static", plan_static(scenario, portfolio.remaining(), progress));
-  if (!portfolio.stopped()) portfolio.offer("ferry", plan_ferry(scenario, portfolio.remaining(), progress));
+  portfolio.offer("static", plan_static(scenario, portfolio.remaining(), as_member(progress, "static")));
+  if (!portfolio.stopped())
+    portfolio.offer("ferry", plan_ferry(scenario, portfolio.remaining(), as_member(progress, "ferry")));
 }
 
 // The coarse mesh's scenario: kCoarseSlots slots over the same horizon.
@@ -260,22 +274,25 @@ void mesh_continuation(const Scenario& scenario, Portfolio& portfolio, const Pro
   const std::optional<Scenario> coarse = coarse_scenario(scenario);
   if (!coarse || portfolio.stopped()) return;
   Portfolio coarse_portfolio(*coarse, portfolio.remaining());
-  portfolio_on_mesh(*coarse, coarse_portfolio, progress, nullptr);
+  portfolio_on_mesh(*coarse, coarse_portfolio, as_member(progress, "coarse mesh"), nullptr);
   const SolveResult coarse_best = coarse_portfolio.finish();
   portfolio.note(coarse_best);
   if (!coarse_best.success()) return;
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
   if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);
   portfolio.offer_plan("interpolated", fine);
-  if (!portfolio.stopped()) portfolio.offer("mesh", polish(scenario, portfolio.remaining(), fine, progress));
+  if (!portfolio.stopped())
+    portfolio.offer("mesh", polish(scenario, portfolio.remaining(), fine, as_member(progress, "mesh")));
 }
 
 // The whole portfolio on `scenario`'s own slots (the coarse mesh first above kMeshSlots).
 void portfolio_on_mesh(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress,
                        const Plan* initial) {
-  portfolio.offer("ao", ao_from_starts(scenario, portfolio.remaining(), progress));
+  portfolio.offer("ao", ao_from_starts(scenario, portfolio.remaining(), as_member(progress, "ao")));
   if (portfolio.have()) portfolio.offer_plan("silent", silent(portfolio.best().plan));
-  if (initial && !portfolio.stopped()) portfolio.offer("ao from the given plan", polish(scenario, portfolio.remaining(), *initial, progress));
+  if (initial && !portfolio.stopped())
+    portfolio.offer("ao from the given plan",
+                    polish(scenario, portfolio.remaining(), *initial, as_member(progress, "ao from the given plan")));
   baselines(scenario, portfolio, progress);
   if (scenario.slots() > kMeshSlots) {
     mesh_continuation(scenario, portfolio, progress);
