@@ -27,7 +27,7 @@ struct IterateRecord {
   int inner = 0;           // inner iteration within the stage
   std::string stage;       // "initial", "power", "trajectory", ...
   std::string member;      // who computed it: the mode ("ao", "joint", ...) or, in best, the
-                           // portfolio member ("ao", "static", "continuation", ...); progress only
+                           // portfolio member ("ao", "static", "continuation", ...)
   double secrecy_rate_bits_per_hz = 0.0;
   double avg_secrecy_rate_bps_hz = 0.0;
   double max_violation = 0.0;

@@ -88,6 +88,8 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
     result = plan_energy_efficient(scenario_for_mode(scenario, mode), clock.remaining(options), mode, result,
                                    progress_named);
   result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
+  for (IterateRecord& row : result.history)
+    if (row.member.empty()) row.member = to_string(mode);
   return result;
 }
 

@@ -111,12 +111,16 @@ class Portfolio {
     if (history_.empty() && !r.history.empty()) {
       history_ = r.history;
       iterate_plans_ = r.iterate_plans;
-      for (IterateRecord& row : history_) row.elapsed_s = std::min(row.elapsed_s, elapsed_s());
+      for (IterateRecord& row : history_) {
+        row.elapsed_s = std::min(row.elapsed_s, elapsed_s());
+        if (row.member.empty()) row.member = name;
+      }
       return;
     }
     IterateRecord row;
     row.outer = history_.empty() ? 0 : history_.back().outer + 1;
     row.stage = name;
+    row.member = name;
     row.secrecy_rate_bits_per_hz = r.evaluation.secrecy_rate_bits_per_hz;
     row.avg_secrecy_rate_bps_hz = r.evaluation.avg_secrecy_rate_bps_hz;
     row.max_violation = r.evaluation.max_violation;
