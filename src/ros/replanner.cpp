@@ -67,6 +67,13 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
   return s;
 }
 
+EveSet eves_of(const RelayPlan& plan) {
+  EveSet set;
+  for (const auto& p : plan.eves) set.eves.push_back(to_vec3(p));
+  set.radius_m = plan.eve_uncertainty_radius_m;
+  return set;
+}
+
 double largest_eve_move_m(const EveSet& running, const EveSet& estimate) {
   if (running.eves.size() != estimate.eves.size()) return std::numeric_limits<double>::infinity();
   auto radius = [](const EveSet& e, size_t k) { return k < e.radius_m.size() ? e.radius_m[k] : 0.0; };
@@ -282,8 +289,7 @@ void Replanner::run_trigger(const TriggerQueue::Trigger& trigger) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!running_) return;
-    for (const auto& p : running_->eves) running.eves.push_back(to_vec3(p));
-    running.radius_m = running_->eve_uncertainty_radius_m;
+    running = eves_of(*running_);
   }
   const double moved = largest_eve_move_m(running, *trigger.eves);
   if (moved <= settings_.distance_m) {
@@ -444,8 +450,7 @@ void Replanner::on_eves(const EveEstimates& msg) {
                                 "mission; send it after ~plan_relay)");
         return;
       }
-      for (const auto& p : running_->eves) running.eves.push_back(to_vec3(p));
-      running.radius_m = running_->eve_uncertainty_radius_m;
+      running = eves_of(*running_);
     }
     if (largest_eve_move_m(running, eves) <= settings_.distance_m) return;
     int replaced = 0;

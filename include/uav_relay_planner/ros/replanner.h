@@ -71,6 +71,9 @@ struct EveSet {
   std::vector<double> radius_m;
 };
 
+// The eves a plan was planned for (as the message carries them, already validated).
+EveSet eves_of(const RelayPlan& plan);
+
 // Largest horizontal move of an eve, or change of its radius, between the running eves and an
 // estimate [m]; infinite when their numbers differ (a new or lost eve always replans).
 double largest_eve_move_m(const EveSet& running, const EveSet& estimate);
