@@ -63,6 +63,13 @@ struct Feedbacks {
   }
 };
 
+// Sends `goal` with its feedback collected in `fbs`; true when its result came within 120 s.
+bool run_goal(Client& client, const urp::PlanRelayGoal& goal, Feedbacks& fbs) {
+  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                  [&fbs](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
+  return client.waitForResult(ros::Duration(120.0));
+}
+
 }  // namespace
 
 // One feedback per iterate of the history (so at least one per AO iteration), in order. Mode ao:
@@ -74,9 +81,7 @@ TEST(PlannerAction, FeedbackForEveryIterate) {
   Feedbacks fbs;
   urp::PlanRelayGoal goal = paper_goal(4.0);
   goal.request.mode = urp::PlanRequest::MODE_AO;
-  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                  [&](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
-  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  ASSERT_TRUE(run_goal(client, goal, fbs));
   EXPECT_EQ(client.getState(), SimpleClientGoalState::SUCCEEDED);
   const auto result = client.getResult();
   ASSERT_TRUE(result);
@@ -110,9 +115,7 @@ TEST(PlannerAction, BestModeFeedbackNamesItsMemberAndStage) {
   Feedbacks fbs;
   urp::PlanRelayGoal goal = paper_goal(4.0);
   goal.request.mode = urp::PlanRequest::MODE_BEST;
-  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                  [&](const urp::PlanRelayFeedbackConstPtr& fb) { fbs.add(fb); });
-  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  ASSERT_TRUE(run_goal(client, goal, fbs));
   ASSERT_TRUE(client.getResult() && client.getResult()->success) << client.getResult()->message;
   ros::Duration(0.5).sleep();
   std::set<std::string> members;
@@ -130,9 +133,7 @@ TEST(PlannerAction, BestModeFeedbackNamesItsMemberAndStage) {
 
   Feedbacks ao;
   goal.request.mode = urp::PlanRequest::MODE_AO;
-  client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                  [&](const urp::PlanRelayFeedbackConstPtr& fb) { ao.add(fb); });
-  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0)));
+  ASSERT_TRUE(run_goal(client, goal, ao));
   ros::Duration(0.5).sleep();
   for (const auto& f : ao.copy()) EXPECT_EQ(f.iterate.member, "ao");
 }
