@@ -62,7 +62,7 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
   // The baselines plan their own route and ignore the start: from a mission under way they would
   // jump away from where the UAV is.
   if (scenario.initial_state && mode_info(mode).ignores_endpoints)
-    throw InputError("mode: " + to_string(mode) +
+    throw InputError("mode", "" + to_string(mode) +
                      " ignores the start, so it cannot plan a mission under way (initial_state); use ao, trajectory, "
                      "power, joint or best");
   validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
@@ -99,7 +99,7 @@ SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& opti
   validate(options);
   const ModeInfo& info = mode_info(mode);
   if (!info.plan_from && !info.takes_initial_plan())
-    throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
+    throw InputError("mode", "" + to_string(mode) + " plans its own trajectory and takes no initial plan");
   const RunClock clock(options);
   SolveResult result = info.plan_from ? info.plan_from(scenario, options, progress, &initial)
                                       : improve_plan(scenario, options, info.improve, initial, progress);

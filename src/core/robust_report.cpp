@@ -28,10 +28,10 @@ double percentile(const std::vector<double>& sorted, double p) {
 }  // namespace
 
 void validate(const RobustReportOptions& o) {
-  if (o.monte_carlo_samples < 1) throw InputError("monte_carlo_samples: must be an integer >= 1");
-  if (o.rings < 1) throw InputError("rings: must be an integer >= 1");
-  if (o.ring_points < 1) throw InputError("ring_points: must be an integer >= 1");
-  if (o.refine_steps < 0) throw InputError("refine_steps: must be an integer >= 0");
+  if (o.monte_carlo_samples < 1) throw InputError("monte_carlo_samples", "must be an integer >= 1");
+  if (o.rings < 1) throw InputError("rings", "must be an integer >= 1");
+  if (o.ring_points < 1) throw InputError("ring_points", "must be an integer >= 1");
+  if (o.refine_steps < 0) throw InputError("refine_steps", "must be an integer >= 0");
 }
 
 FixedWorstCase fixed_position_worst_case(const Scenario& s, const Plan& plan, const RobustReportOptions& o) {

@@ -33,7 +33,7 @@ NoFlyZone zone_from_msg(const KeepOutZone& m, const std::string& where) {
 
 std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, const std::string& field) {
   if (static_cast<int>(msgs.size()) > kMaxNoFlyZones) {
-    throw InputError(field + ": at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(msgs.size()) + ")");
+    throw InputError(field, "at most " + std::to_string(kMaxNoFlyZones) + " zones (got " + std::to_string(msgs.size()) + ")");
   }
   std::vector<NoFlyZone> zones;
   for (std::size_t i = 0; i < msgs.size(); ++i) zones.push_back(zone_from_msg(msgs[i], field + "[" + std::to_string(i) + "]"));
@@ -116,14 +116,14 @@ void check_mission_start(const PlanRequest& r, const ros::Time& now) {
 
 PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, const std::optional<Vec2>& current_xy) {
   if (!r.header.frame_id.empty() && r.header.frame_id != d.world_frame) {
-    throw InputError("header.frame_id: must be \"\" or the planner's world frame '" + d.world_frame + "' (got '" +
+    throw InputError("header.frame_id", "must be \"\" or the planner's world frame '" + d.world_frame + "' (got '" +
                      r.header.frame_id + "')");
   }
   std::vector<std::string> overrides = overrides_from_request(r.overrides);
   overrides.push_back("alice=" + yaml_point(r.alice));
   overrides.push_back("bob=" + yaml_point(r.bob));
   if (!r.eve_uncertainty_radius_m.empty() && r.eve_uncertainty_radius_m.size() != r.eves.size()) {
-    throw InputError("eve_uncertainty_radius_m: must be empty or have one radius per eve (got " +
+    throw InputError("eve_uncertainty_radius_m", "must be empty or have one radius per eve (got " +
                      std::to_string(r.eve_uncertainty_radius_m.size()) + " for " + std::to_string(r.eves.size()) +
                      " eves)");
   }
@@ -151,7 +151,7 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
     what = what.substr(6);
     for (const std::string& line : r.overrides) {
       const std::string key = trim(line.substr(0, line.find(':')));
-      if (what.rfind(key, 0) == 0) throw InputError("overrides: " + what);
+      if (what.rfind(key, 0) == 0) throw InputError("overrides", "" + what);
     }
     throw InputError(what);
   }
@@ -451,7 +451,7 @@ Scenario scenario_from_msg(const RelayPlan& m) {
 Plan plan_from_msg(const RelayPlan& m) {
   const std::size_t n = m.positions.size();
   if (m.source_power_w.size() != n || m.relay_power_w.size() != n) {
-    throw InputError("plan: positions, source_power_w and relay_power_w must have one entry per slot (got " +
+    throw InputError("plan", "positions, source_power_w and relay_power_w must have one entry per slot (got " +
                      std::to_string(n) + ", " + std::to_string(m.source_power_w.size()) + ", " +
                      std::to_string(m.relay_power_w.size()) + ")");
   }
@@ -469,7 +469,7 @@ Plan plan_from_msg(const RelayPlan& m) {
 
 FlightReference reference_from_msg(const RelayPlan& m) {
   const Plan plan = plan_from_msg(m);
-  if (plan.slots() == 0) throw InputError("plan: has no slots, so no flight reference");
+  if (plan.slots() == 0) throw InputError("plan", "has no slots, so no flight reference");
   return FlightReference(scenario_from_msg(m), plan);
 }
 

@@ -109,7 +109,7 @@ EveSet eves_from_msg(const std::vector<geometry_msgs::Point>& eves, const std::v
 
 EveSet eves_from_msg(const EveEstimates& msg, const std::string& world_frame) {
   if (!msg.header.frame_id.empty() && msg.header.frame_id != world_frame)
-    throw InputError("eves.header.frame_id: must be the world frame '" + world_frame + "' or empty (got '" +
+    throw InputError("eves.header.frame_id", "must be the world frame '" + world_frame + "' or empty (got '" +
                      msg.header.frame_id + "')");
   return eves_from_msg(msg.eves, msg.eve_uncertainty_radius_m, "eves");
 }
@@ -117,16 +117,16 @@ EveSet eves_from_msg(const EveEstimates& msg, const std::string& world_frame) {
 Vec2 odom_velocity_mps(const nav_msgs::Odometry& msg, const std::string& world_frame) {
   const auto& v = msg.twist.twist.linear;
   Eigen::Vector3d twist(v.x, v.y, v.z);
-  if (!twist.allFinite()) throw InputError("odom.twist.twist.linear: every component must be finite");
+  if (!twist.allFinite()) throw InputError("odom.twist.twist.linear", "every component must be finite");
   const std::string& child = msg.child_frame_id;
   if (child.empty() || child == world_frame) return twist.head<2>();
   if (!msg.header.frame_id.empty() && msg.header.frame_id != world_frame)
-    throw InputError("odom.header.frame_id: the pose must be in the world frame '" + world_frame + "' (got '" +
+    throw InputError("odom.header.frame_id", "the pose must be in the world frame '" + world_frame + "' (got '" +
                      msg.header.frame_id + "')");
   const auto& o = msg.pose.pose.orientation;
   Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
   if (!q.coeffs().allFinite() || q.norm() < 1e-6)
-    throw InputError("odom.pose.pose.orientation: must be a finite non-zero quaternion");
+    throw InputError("odom.pose.pose.orientation", "must be a finite non-zero quaternion");
   return (q.normalized() * twist).head<2>();
 }
 
@@ -413,13 +413,13 @@ bool Replanner::on_replan(Replan::Request& req, Replan::Response& res) {
     }
     if (req.from_vehicle) {
       if (!req.eves.empty() || !req.eve_uncertainty_radius_m.empty())
-        throw InputError("replan.eves: must be empty with from_vehicle (a segment keeps the running plan's eves)");
+        throw InputError("replan.eves", "must be empty with from_vehicle (a segment keeps the running plan's eves)");
       std::optional<RelayState> state;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         state = state_;
       }
-      if (!state) throw InputError("replan.from_vehicle: no relay_state heard yet (relay_sim's ~state, remapped to ~relay_state)");
+      if (!state) throw InputError("replan.from_vehicle", "no relay_state heard yet (relay_sim's ~state, remapped to ~relay_state)");
       res = replan_from_vehicle(*state, "service");
       return true;
     }
@@ -597,10 +597,10 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
   try {
     if (!running) throw InputError("no running mission: plan one first (~plan_relay)");
     if (st.mode != "vehicle")
-      throw InputError("relay_state.mode: a replan from the vehicle needs the vehicle's state (relay_sim ~mode vehicle; got '" +
+      throw InputError("relay_state.mode", "a replan from the vehicle needs the vehicle's state (relay_sim ~mode vehicle; got '" +
                        st.mode + "')");
     if (st.plan_stamp != running->header.stamp)
-      throw InputError("relay_state.plan_stamp: the vehicle flies another plan than the running one (a segment waiting "
+      throw InputError("relay_state.plan_stamp", "the vehicle flies another plan than the running one (a segment waiting "
                        "for its start, or a new mission); try again when it flies the running plan");
     const NodeDefaults defaults = defaults_();
     const Scenario mission = scenario_from_msg(*running);
@@ -618,7 +618,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     realized.delivered = st.plan_realized_delivered;
     realized.eve = st.plan_realized_eve_information;
     if (realized.eve.size() != mission.eves.size())
-      throw InputError("relay_state.plan_realized_eve_information: must have one entry per eve of the running plan (" +
+      throw InputError("relay_state.plan_realized_eve_information", "must have one entry per eve of the running plan (" +
                        std::to_string(mission.eves.size()) + ", got " + std::to_string(realized.eve.size()) + ")");
     const VehicleFix fix = predict_fix(mission, old, reference, kept, st.t_s, Vec2(st.position.x, st.position.y),
                                        Vec2(st.velocity_mps.x, st.velocity_mps.y), realized);

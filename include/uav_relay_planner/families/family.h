@@ -54,13 +54,6 @@ struct RowContext {
 // then the power families' (the order the rows have always had).
 enum class RowPhase { kNone, kPositions, kPowers };
 
-// An optional scalar scenario key a family declares (YAML key = name; null or omitted = off).
-struct ScenarioKey {
-  const char* name;
-  std::optional<double> Scenario::*field;
-  const char* help;
-};
-
 class ConstraintFamily {
  public:
   virtual ~ConstraintFamily() = default;
@@ -75,8 +68,8 @@ class ConstraintFamily {
   virtual const char* measure_name() const { return nullptr; }
   virtual RowPhase phase() const { return RowPhase::kNone; }
   virtual void add_rows(const RowContext& /*context*/) const {}
-  virtual std::vector<ScenarioKey> keys() const { return {}; }
-  // Throws InputError naming the key and the rule.
+  // Throws InputError naming the key and the rule (the family's keys, e.g. max_accel_mps2, are
+  // entries of the settings table, io/scenario_schema.cpp).
   virtual void validate(const Scenario& /*scenario*/) const {}
 };
 

@@ -129,15 +129,11 @@ class Accel final : public ConstraintFamily {
     }
   }
 
-  std::vector<ScenarioKey> keys() const override {
-    return {{"max_accel_mps2", &Scenario::max_accel_mps2, "acceleration limit [m/s^2], null = none"}};
-  }
-
   void validate(const Scenario& s) const override {
     if (!s.max_accel_mps2) return;
     const double a = *s.max_accel_mps2;
     if (!std::isfinite(a) || a <= 0.0)
-      throw InputError("max_accel_mps2: must be a finite number > 0 [m/s^2] or null for none (got " + format_number(a) +
+      throw InputError("max_accel_mps2", "must be a finite number > 0 [m/s^2] or null for none (got " + format_number(a) +
                        ")");
   }
 };

@@ -64,29 +64,24 @@ class Energy final : public ConstraintFamily {
     c.problem.add_row(std::move(bound.terms));
   }
 
-  std::vector<ScenarioKey> keys() const override {
-    return {{"max_energy_j", &Scenario::max_energy_j, "propulsion energy budget of the flown path [J], null = none"},
-            {"energy_reserve_j", &Scenario::energy_reserve_j, "part of max_energy_j kept unused [J], null = 0"}};
-  }
-
   void validate(const Scenario& s) const override {
     if (s.energy_reserve_j) {
       const double r = *s.energy_reserve_j;
       if (!s.max_energy_j)
-        throw InputError("energy_reserve_j: needs max_energy_j (a reserve of a budget; got a reserve of " +
+        throw InputError("energy_reserve_j", "needs max_energy_j (a reserve of a budget; got a reserve of " +
                          format_number(r) + " J and no budget)");
       if (!std::isfinite(r) || r < 0.0)
-        throw InputError("energy_reserve_j: must be a finite number >= 0 [J] or null for none (got " + format_number(r) + ")");
+        throw InputError("energy_reserve_j", "must be a finite number >= 0 [J] or null for none (got " + format_number(r) + ")");
     }
     if (!s.max_energy_j) return;
     const double e = *s.max_energy_j;
     if (!std::isfinite(e) || e <= 0.0)
-      throw InputError("max_energy_j: must be a finite number > 0 [J] or null for none (got " + format_number(e) + ")");
+      throw InputError("max_energy_j", "must be a finite number > 0 [J] or null for none (got " + format_number(e) + ")");
     if (s.energy_reserve_j && *s.energy_reserve_j >= e)
-      throw InputError("energy_reserve_j: must be below max_energy_j (got " + format_number(*s.energy_reserve_j) +
+      throw InputError("energy_reserve_j", "must be below max_energy_j (got " + format_number(*s.energy_reserve_j) +
                        " J of " + format_number(e) + " J)");
     if (s.vehicle.propulsion.kind != PropulsionKind::kRotaryWing)
-      throw InputError("max_energy_j: a budget is supported for vehicle.propulsion rotary_wing only (got " +
+      throw InputError("max_energy_j", "a budget is supported for vehicle.propulsion rotary_wing only (got " +
                        std::string(propulsion_name(s.vehicle.propulsion.kind)) +
                        "; the fixed wing's c2 / V term and its min_speed_mps need their own rows)");
     uav_relay_planner::validate(s.vehicle.propulsion);  // the floor below needs a valid model

@@ -73,7 +73,7 @@ class MinSpeed final : public ConstraintFamily {
     if (!fixed_wing(s)) return;
     const double v_min = s.vehicle.propulsion.fixed_wing.min_speed_mps;
     if (!(v_min < s.max_speed_mps))
-      throw InputError("vehicle.fixed_wing.min_speed_mps: must be below max_speed_mps for a fixed wing (got " +
+      throw InputError("vehicle.fixed_wing.min_speed_mps", "must be below max_speed_mps for a fixed wing (got " +
                        format_number(v_min) + " m/s and max_speed_mps " + format_number(s.max_speed_mps) + " m/s)");
     if (!s.max_accel_mps2) return;
     // Under an acceleration limit the first move from a fixed start is at most (|v0| + A dt) dt and
@@ -82,12 +82,12 @@ class MinSpeed final : public ConstraintFamily {
     const double dv = *s.max_accel_mps2 * s.slot_s;
     const double v0 = s.start_velocity_mps().norm();
     if (s.start && v0 + dv < v_min)
-      throw InputError("vehicle.fixed_wing.min_speed_mps: a fixed wing cannot leave the fixed start at " + format_number(v0) +
+      throw InputError("vehicle.fixed_wing.min_speed_mps", "a fixed wing cannot leave the fixed start at " + format_number(v0) +
                        " m/s (vehicle.start_velocity_mps) under max_accel_mps2: its first move reaches at most " +
                        format_number(v0 + dv) + " m/s (start speed + max_accel_mps2 * slot_s), below the " +
                        format_number(v_min) + " m/s minimum; give it a start velocity or free the start");
     if (s.end && s.vehicle.end_at_rest && dv < v_min)
-      throw InputError("vehicle.end_at_rest: a fixed wing cannot stop at the fixed end under max_accel_mps2: its last move "
+      throw InputError("vehicle.end_at_rest", "a fixed wing cannot stop at the fixed end under max_accel_mps2: its last move "
                        "reaches at most " + format_number(dv) + " m/s (max_accel_mps2 * slot_s), below "
                        "vehicle.fixed_wing.min_speed_mps " + format_number(v_min) + " m/s; set vehicle.end_at_rest: false");
   }

@@ -22,7 +22,7 @@ void validate(const ClosedLoopOptions& o) {
   require("lead_time_s", o.lead_time_s, std::isfinite(o.lead_time_s) && o.lead_time_s >= 0.0, ">= 0");
   require("holdoff_s", o.holdoff_s, std::isfinite(o.holdoff_s) && o.holdoff_s >= 0.0, ">= 0");
   if (o.mode == PlanMode::kStatic || o.mode == PlanMode::kFerry)
-    throw InputError("closed_loop.mode: " + to_string(o.mode) + " ignores the start, so it cannot plan a segment");
+    throw InputError("closed_loop.mode", "" + to_string(o.mode) + " ignores the start, so it cannot plan a segment");
   validate(o.planner);
 }
 
@@ -63,8 +63,8 @@ ClosedLoopFlight fly_closed_loop(const Scenario& scenario, const Plan& plan, con
   validate(options.tracking);
   validate(options.wind);
   validate(loop);
-  if (!options.start_offset_m.allFinite()) throw InputError("start_offset_m: must be finite");
-  if (!std::isfinite(options.upset_at_s) || !options.upset_m.allFinite()) throw InputError("upset: must be finite");
+  if (!options.start_offset_m.allFinite()) throw InputError("start_offset_m", "must be finite");
+  if (!std::isfinite(options.upset_at_s) || !options.upset_m.allFinite()) throw InputError("upset", "must be finite");
   const Evaluation planned = evaluate(scenario, plan);  // InputError on a plan of another shape
 
   ClosedLoopFlight out;

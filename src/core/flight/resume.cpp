@@ -41,12 +41,12 @@ InformationSoFar planned_information_at(const Scenario& mission, const Plan& pla
 }
 
 int slots_over_at(const Scenario& mission, const FlightReference& reference, double splice_s, const std::string& field) {
-  if (!std::isfinite(splice_s)) throw InputError(field + ": must be a finite number of seconds (got " + format_number(splice_s) + ")");
+  if (!std::isfinite(splice_s)) throw InputError(field, "must be a finite number of seconds (got " + format_number(splice_s) + ")");
   const int slots = mission.slots();
   const double first_s = reference.slot_window_start_s(0);
   const double kept = std::ceil((splice_s - first_s) / mission.slot_s - 1e-9);
   if (kept < 1.0 || kept > slots - 3) {
-    throw InputError(field + ": a segment must start after at least one slot and leave at least two, i.e. lie in [" +
+    throw InputError(field, "a segment must start after at least one slot and leave at least two, i.e. lie in [" +
                      format_number(first_s) + ", " + format_number(reference.slot_window_start_s(slots - 3)) +
                      "] s on the flight clock for N = " + std::to_string(slots) + " slots of " +
                      format_number(mission.slot_s) + " s (got " + format_number(splice_s) + ")");
@@ -71,7 +71,7 @@ InitialState carried_state(const Scenario& mission, const Plan& plan, int kept, 
     const InformationSoFar& r = *fix.realized;
     const InformationSoFar& p = *fix.planned;
     if (r.eve.size() != mission.eves.size() || p.eve.size() != mission.eves.size())
-      throw InputError("fix: realized and planned information need one entry per eve (" +
+      throw InputError("fix", "realized and planned information need one entry per eve (" +
                        std::to_string(mission.eves.size()) + ")");
     const double received = std::max(0.0, st.relay_received_bits_per_hz + (r.received - p.received));
     const double delivered_shift = r.delivered - p.delivered;
@@ -103,7 +103,7 @@ VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightRe
 
 Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix) {
   if (!fix.position_m.allFinite() || !fix.velocity_mps.allFinite())
-    throw InputError("fix: the vehicle's position and velocity must be finite");
+    throw InputError("fix", "the vehicle's position and velocity must be finite");
   Scenario segment = mission;
   segment.initial_state = carried_state(mission, plan, kept, fix);
   segment.horizon_s = (mission.slots() - kept - 1) * mission.slot_s;
@@ -156,7 +156,7 @@ ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, 
                                  const PlannerOptions& options, PlanMode mode, const ProgressCallback& progress) {
   validate(mission);
   if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
-    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
+    throw InputError("mode", "" + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
   const auto began = std::chrono::steady_clock::now();
   ResumeResult out;
   out.segment = segment_scenario(mission, old_plan, kept, fix);

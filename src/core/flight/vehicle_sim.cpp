@@ -14,7 +14,7 @@ namespace uav_relay_planner {
 namespace {
 
 void require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok) throw InputError(field + ": " + rule + " (got " + format_number(value) + ")");
+  if (!ok) throw InputError(field, rule + " (got " + format_number(value) + ")");
 }
 
 // |v| clipped to limit, direction kept.
@@ -93,8 +93,8 @@ void VehicleSim::set_reference(const FlightReference& reference, double referenc
 }
 
 const VehicleState& VehicleSim::step(double dt_s, double t_mission_s) {
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) throw InputError("step: dt_s must be > 0 (got " + format_number(dt_s) + ")");
-  if (!std::isfinite(t_mission_s)) throw InputError("step: t_mission_s must be finite");
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) throw InputError("step", "dt_s must be > 0 (got " + format_number(dt_s) + ")");
+  if (!std::isfinite(t_mission_s)) throw InputError("step", "t_mission_s must be finite");
   state_.t_s = t_mission_s;
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s * tracking_.step_hz - 1e-9)));
   const double h = dt_s / substeps;
@@ -321,8 +321,8 @@ void apply_upset(const FlightOptions& options, double t0_s, double h_s, VehicleS
 FlightResult fly(const Scenario& scenario, const Plan& plan, const FlightOptions& options) {
   validate(options.tracking);
   validate(options.wind);
-  if (!options.start_offset_m.allFinite()) throw InputError("start_offset_m: must be finite");
-  if (!std::isfinite(options.upset_at_s) || !options.upset_m.allFinite()) throw InputError("upset: must be finite");
+  if (!options.start_offset_m.allFinite()) throw InputError("start_offset_m", "must be finite");
+  if (!std::isfinite(options.upset_at_s) || !options.upset_m.allFinite()) throw InputError("upset", "must be finite");
   const Evaluation planned = evaluate(scenario, plan);  // InputError on a plan of another shape
   const FlightReference reference(scenario, plan);
 

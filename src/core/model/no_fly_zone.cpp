@@ -85,7 +85,7 @@ double radius_about(const NoFlyZone& zone, const Vec2& center) {
   return r;
 }
 
-[[noreturn]] void fail(const std::string& field, const std::string& rule) { throw InputError(field + ": " + rule); }
+[[noreturn]] void fail(const std::string& field, const std::string& rule) { throw InputError(field, rule); }
 
 }  // namespace
 

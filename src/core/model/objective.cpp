@@ -15,7 +15,7 @@ const char* objective_name(Objective objective) {
 Objective parse_objective(const std::string& name, const std::string& field) {
   for (Objective o : {Objective::kSecrecyRate, Objective::kSecrecyEnergyEfficiency})
     if (name == objective_name(o)) return o;
-  throw InputError(field + ": must be secrecy_rate or secrecy_energy_efficiency (got '" + name + "')");
+  throw InputError(field, "must be secrecy_rate or secrecy_energy_efficiency (got '" + name + "')");
 }
 
 }  // namespace uav_relay_planner

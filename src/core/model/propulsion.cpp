@@ -18,7 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 void require_in(const std::string& field, double v, double lo, double hi, const std::string& unit, bool open_low) {
   const bool ok = std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
   if (!ok)
-    throw InputError(field + ": must be a finite number in " + std::string(open_low ? "(" : "[") + format_number(lo) +
+    throw InputError(field, "must be a finite number in " + std::string(open_low ? "(" : "[") + format_number(lo) +
                      ", " + format_number(hi) + "]" + (unit.empty() ? "" : " " + unit) + " (got " + format_number(v) +
                      ")");
 }
@@ -66,7 +66,7 @@ const char* propulsion_name(PropulsionKind kind) {
 PropulsionKind parse_propulsion(const std::string& name, const std::string& field) {
   if (name == "rotary_wing") return PropulsionKind::kRotaryWing;
   if (name == "fixed_wing") return PropulsionKind::kFixedWing;
-  throw InputError(field + ": must be rotary_wing or fixed_wing (got '" + name + "')");
+  throw InputError(field, "must be rotary_wing or fixed_wing (got '" + name + "')");
 }
 
 double RotaryWingParams::tip_speed_mps() const { return blade_angular_velocity_radps * rotor_radius_m; }

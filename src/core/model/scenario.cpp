@@ -20,7 +20,7 @@ std::string vec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "
 std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
 
 [[noreturn]] void fail(const std::string& field, const std::string& rule) {
-  throw InputError(field + ": " + rule);
+  throw InputError(field, rule);
 }
 
 void require_positive(const std::string& field, double v) {

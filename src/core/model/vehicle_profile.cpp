@@ -15,7 +15,7 @@ constexpr double kMaxClimbRate_mps = 1000.0;
 constexpr double kMaxSetpointRate_hz = 10000.0;
 constexpr double kMaxStartSpeed_mps = 1000.0;
 
-[[noreturn]] void fail(const std::string& field, const std::string& rule) { throw InputError("vehicle." + field + ": " + rule); }
+[[noreturn]] void fail(const std::string& field, const std::string& rule) { throw InputError("vehicle." + field, rule); }
 
 void require_in(const std::string& field, double v, double lo, double hi, const std::string& unit, bool open_low) {
   const bool ok = std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi;
@@ -39,7 +39,7 @@ YawPolicy parse_yaw_policy(const std::string& name, const std::string& field) {
   if (name == "motion") return YawPolicy::kMotion;
   if (name == "fixed") return YawPolicy::kFixed;
   if (name == "face_bob") return YawPolicy::kFaceBob;
-  throw InputError(field + ": must be motion, fixed or face_bob (got '" + name + "')");
+  throw InputError(field, "must be motion, fixed or face_bob (got '" + name + "')");
 }
 
 void validate(const VehicleProfile& v) {

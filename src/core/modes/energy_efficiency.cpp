@@ -93,7 +93,7 @@ DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const Plan
 
 void validate_objective_mode(Objective objective, PlanMode mode) {
   if (objective == Objective::kSecrecyEnergyEfficiency && mode == PlanMode::kFerry)
-    throw InputError("objective: secrecy_energy_efficiency is not defined for mode ferry (its route and speeds are "
+    throw InputError("objective", "secrecy_energy_efficiency is not defined for mode ferry (its route and speeds are "
                      "the baseline's definition); use best, ao, joint, trajectory, power or static");
 }
 

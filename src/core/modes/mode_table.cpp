@@ -37,7 +37,7 @@ const std::vector<ModeInfo>& mode_table() {
 const ModeInfo& mode_info(PlanMode mode) {
   for (const ModeInfo& m : mode_table())
     if (m.mode == mode) return m;
-  throw InputError("mode: no table entry for plan mode " + std::to_string(static_cast<int>(mode)));
+  throw InputError("mode", "no table entry for plan mode " + std::to_string(static_cast<int>(mode)));
 }
 
 PlanMode default_plan_mode() {
@@ -61,7 +61,7 @@ std::string mode_names(const std::string& separator) {
 PlanMode parse_plan_mode(const std::string& name) {
   for (const ModeInfo& m : mode_table())
     if (name == m.name) return m.mode;
-  throw InputError("mode: unknown plan mode '" + name + "' (valid: " + mode_names(", ") + ")");
+  throw InputError("mode", "unknown plan mode '" + name + "' (valid: " + mode_names(", ") + ")");
 }
 
 std::string mode_table_markdown() {

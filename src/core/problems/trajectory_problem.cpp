@@ -54,7 +54,7 @@ TrajectoryProblem::TrajectoryProblem(const Scenario& scenario, const Plan& curre
 // rate - price E. Its constant (the blade-profile hover term) is dropped like the rates'.
 void TrajectoryProblem::add_energy_price(double price) {
   if (scenario_.vehicle.propulsion.kind != PropulsionKind::kRotaryWing)
-    throw InputError("objective: secrecy_energy_efficiency needs vehicle.propulsion rotary_wing (got " +
+    throw InputError("objective", "secrecy_energy_efficiency needs vehicle.propulsion rotary_wing (got " +
                      std::string(propulsion_name(scenario_.vehicle.propulsion.kind)) + ")");
   const EnergyBound bound = add_energy_bound(problem_, scenario_, current_, positions_, 1.0, "objective.energy");
   for (nlp::Term term : bound.terms.terms) {

@@ -13,11 +13,11 @@ namespace uav_relay_planner {
 
 int kept_slots_at(const Scenario& mission, double at_s, const std::string& field) {
   const int slots = mission.slots();
-  if (!std::isfinite(at_s)) throw InputError(field + ": must be a finite number of seconds (got " + format_number(at_s) + ")");
+  if (!std::isfinite(at_s)) throw InputError(field, "must be a finite number of seconds (got " + format_number(at_s) + ")");
   const double flown = std::floor(at_s / mission.slot_s + 1e-9);
   if (flown < 1.0 || flown > slots - 2) {
     // The slots that end at or before at_s are kept: any time below (N - 1) * slot_s keeps N - 2.
-    throw InputError(field + ": must keep at least one flown slot and leave at least two to plan, i.e. lie in [" +
+    throw InputError(field, "must keep at least one flown slot and leave at least two to plan, i.e. lie in [" +
                      format_number(mission.slot_s) + ", " + format_number((slots - 1) * mission.slot_s) +
                      ") s for N = " + std::to_string(slots) + " slots of " + format_number(mission.slot_s) +
                      " s (got " + format_number(at_s) + ")");
@@ -28,7 +28,7 @@ int kept_slots_at(const Scenario& mission, double at_s, const std::string& field
 InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
   const Evaluation ev = evaluate(mission, plan);  // checks the shape
   if (kept < 1 || kept > plan.slots() - 2)
-    throw InputError("kept: must be in [1, N - 2] (got " + std::to_string(kept) + " of N = " + std::to_string(plan.slots()) + ")");
+    throw InputError("kept", "must be in [1, N - 2] (got " + std::to_string(kept) + " of N = " + std::to_string(plan.slots()) + ")");
   // A mission that is itself a resumed segment (resume.h) carries its own start state on.
   InitialState st;
   if (mission.initial_state) {
@@ -161,7 +161,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
                     PlanMode mode, const ProgressCallback& progress, const std::optional<Vec2>& velocity_mps) {
   validate(mission);
   if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
-    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
+    throw InputError("mode", "" + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
   const auto began = std::chrono::steady_clock::now();
   ReplanResult out;
   out.kept_slots = kept;

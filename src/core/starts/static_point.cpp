@@ -81,7 +81,7 @@ StaticPoint find_static_point(const Scenario& s) {
   const int nx = checked_count(std::ceil((hi.x() - lo.x()) / h), kCoarseCells + 1) + 1;
   const int ny = checked_count(std::ceil((hi.y() - lo.y()) / h), kCoarseCells + 1) + 1;
   if (nx < 1 || ny < 1)
-    throw InputError("static: the hover grid over the ground nodes has no finite cell size (coordinates out of range)");
+    throw InputError("static", "the hover grid over the ground nodes has no finite cell size (coordinates out of range)");
   std::vector<double> grid(size_t(nx) * ny);
   auto at = [&](int i, int j) { return Vec2(lo.x() + i * h, lo.y() + j * h); };
   for (int i = 0; i < nx; ++i)
