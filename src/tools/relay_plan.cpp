@@ -27,6 +27,7 @@
 #include "uav_relay_planner/io/output_io.h"
 #include "uav_relay_planner/io/plan_csv.h"
 #include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/io/scenario_schema.h"
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/model/propulsion.h"
 #include "uav_relay_planner/model/scenario.h"
@@ -66,7 +67,7 @@ std::string usage() {
          "                  [--set key=value ...] [--starts K] [--quiet] [--save-iterates]\n"
          "                  [--resume OLD_OUT_DIR --at T_S]\n"
          "       relay_plan --evaluate PLAN_DIR --config FILE.yaml [--samples K] [--seed S] [--set ...]\n"
-         "       relay_plan --list-modes\n"
+         "       relay_plan --list-modes | --list-keys\n"
          "\n"
          "Plans the UAV relay's trajectory and power for maximum secrecy rate. With --evaluate it plans\n"
          "nothing: it re-evaluates PLAN_DIR/plan.csv against the scenario of FILE.yaml (other eves,\n"
@@ -74,8 +75,10 @@ std::string usage() {
          "eves that stay at one point, a Monte Carlo summary and every constraint.\n"
          "\n"
          "  --config FILE   scenario YAML (see config/paper.yaml)\n"
-         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json (DIR is created;\n"
-         "                  an existing DIR keeps its mode, owner and group; not the current directory)\n"
+         "  --out DIR       write DIR/plan.csv, DIR/history.csv, DIR/summary.json and DIR/scenario.yaml\n"
+         "                  (every key of the scenario planned: --config DIR/scenario.yaml plans it\n"
+         "                  again). DIR is created; an existing DIR keeps its mode, owner and group;\n"
+         "                  not the current directory\n"
          "  --mode MODE     one of\n" +
          modes +
          "  --set KEY=VAL   override a YAML key; KEY may be dotted (solver.max_outer_iterations=5),\n"
@@ -92,6 +95,8 @@ std::string usage() {
          "  --samples K     Monte Carlo draws for --evaluate (default 1000, at most 100000)\n"
          "  --seed S        Monte Carlo seed for --evaluate (default 1)\n"
          "  --list-modes    print the mode table (Markdown, as in the README) and exit\n"
+         "  --list-keys     print every scenario key: type, unit, default, rule (Markdown, as in the\n"
+         "                  README) and exit\n"
          "  -h, --help      this help\n"
          "\n"
          "Exit status: 0 feasible plan, 1 no feasible plan, 2 bad input, 3 other error,\n"
@@ -142,6 +147,9 @@ Args parse_args(int argc, char** argv) {
       std::exit(0);
     } else if (arg == "--list-modes" && !has_inline) {
       std::cout << urp::mode_table_markdown();
+      std::exit(0);
+    } else if (arg == "--list-keys" && !has_inline) {
+      std::cout << urp::schema_markdown();
       std::exit(0);
     } else if (arg == "--config") {
       a.config = take();
@@ -400,7 +408,8 @@ int run(int argc, char** argv) {
   }
   const std::string mode_name = urp::to_string(mode);
   if (!args.out.empty())
-    urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name, resume_fields);
+    urp::write_outputs(args.out, urp::scenario_for_mode(scenario, mode), result, mode_name, resume_fields,
+                       urp::to_yaml(scenario, options));
   print_summary(urp::scenario_for_mode(scenario, mode), result, mode_name, args.out);
   return result.success() ? 0 : 1;
 }

@@ -98,7 +98,7 @@ TEST(RelayPlanCli, SigintMidSolveExits130AndLeavesTheConvergedPlan) {
   const CliRun good = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--quiet"});
   ASSERT_EQ(good.exit_code, 0) << good.err;
   const auto before = snapshot(out);
-  ASSERT_EQ(before.size(), 4u);  // plan, history, summary, reference
+  ASSERT_EQ(before.size(), 5u);  // plan, history, summary, reference, scenario
 
   // N = 3200 solves for several seconds; the first AO iterate exists after about a second.
   const CliRun cut = relay_plan({"--config", source_path("config/paper.yaml"), "--out", out, "--mode", "ao", "--set", "slot_s=0.03125"}, 1.5);
@@ -411,4 +411,24 @@ TEST(RelayPlanCli, AnAccelLimitedPathThatDoesNotFitGetsAdviceThatHelps) {
   EXPECT_NE(summary.find("under max_accel_mps2 1 (the UAV slows down at each corner); raise max_accel_mps2 or lengthen horizon_s"),
             std::string::npos) << summary;
   EXPECT_EQ(summary.find("shorten slot_s"), std::string::npos) << summary;
+}
+
+// A plan's directory carries its whole scenario: DIR/scenario.yaml, given back as --config with no
+// --set at all, plans the same plan again (byte for byte), overrides of several kinds included.
+TEST(RelayPlanCli, ScenarioYamlOfAPlanPlansItAgain) {
+  TempDir tmp;
+  const std::string first = (tmp.path() / "first").string(), again = (tmp.path() / "again").string();
+  const CliRun a = relay_plan({"--config", source_path("config/paper_obstacles.yaml"), "--out", first, "--quiet", "--mode", "ao",
+                               "--set", "slot_s=2", "--set", "max_accel_mps2=8", "--set", "solver.max_outer_iterations=4",
+                               "--set", "clearance_m=20", "--set", "eves=[{position: [1000, 100, 0], uncertainty_radius_m: 30}]",
+                               "--set", "vehicle.yaw_policy=face_bob", "--set", "initial_path.seed=9"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const std::string yaml = read_text(fs::path(first) / "scenario.yaml");
+  for (const char* key : {"max_accel_mps2: 8", "max_outer_iterations: 4", "clearance_m: 20", "uncertainty_radius_m: 30",
+                          "yaw_policy: face_bob", "seed: 9", "slot_s: 2"})
+    EXPECT_NE(yaml.find(key), std::string::npos) << "scenario.yaml lacks '" << key << "':\n" << yaml;
+  const CliRun b = relay_plan({"--config", first + "/scenario.yaml", "--out", again, "--quiet", "--mode", "ao"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(read_text(fs::path(again) / "plan.csv"), read_text(fs::path(first) / "plan.csv"));
+  EXPECT_EQ(read_text(fs::path(again) / "scenario.yaml"), yaml);
 }

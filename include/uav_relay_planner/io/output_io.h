@@ -67,8 +67,11 @@ std::string format_summary_json(const Scenario& scenario, const SolveResult& res
 // them before the swap; when it cannot be (another owner and we are not root, or DIR carries
 // extended attributes such as ACLs) the files are renamed into DIR one by one instead (each file
 // whole, the set not atomic). Throws OutputError.
+// `scenario_yaml` (to_yaml() of what was planned, io/scenario_schema.h), when given, is written as
+// DIR/scenario.yaml: `relay_plan --config DIR/scenario.yaml` plans the same scenario again.
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name, const JsonFields& extra_summary = {});
+                   const std::string& mode_name, const JsonFields& extra_summary = {},
+                   const std::string& scenario_yaml = {});
 
 // The checks write_outputs() makes before writing (DIR is absent, or a directory holding only
 // output files; not the current directory; not a dangling symlink), and a real write probe (a

@@ -221,7 +221,7 @@ namespace {
 // Every name write_outputs() may write; a directory holding anything else is not replaced.
 // flown.csv and flight.json are relay_fly's (a flight of the plan; stale once the plan is replaced).
 const char* const kOutputNames[] = {"plan.csv",      "history.csv", "summary.json", "iterates.csv",
-                                    "reference.csv", "flown.csv",   "flight.json"};
+                                    "reference.csv", "flown.csv",   "flight.json",  "scenario.yaml"};
 
 bool is_output_name(const std::string& name) {
   for (const char* n : kOutputNames)
@@ -368,7 +368,7 @@ void check_output_directory(const std::string& dir) {
 }
 
 void write_outputs(const std::string& dir, const Scenario& scenario, const SolveResult& result,
-                   const std::string& mode_name, const JsonFields& extra_summary) {
+                   const std::string& mode_name, const JsonFields& extra_summary, const std::string& scenario_yaml) {
   // Format everything first: a throw here writes nothing.
   std::vector<std::pair<std::string, std::string>> files = {
       {"plan.csv", format_plan_csv(scenario, result)},
@@ -377,6 +377,7 @@ void write_outputs(const std::string& dir, const Scenario& scenario, const Solve
   };
   if (!result.iterate_plans.empty()) files.emplace_back("iterates.csv", format_iterates_csv(scenario, result));
   if (has_reference(scenario, result)) files.emplace_back("reference.csv", format_reference_csv(scenario, result));
+  if (!scenario_yaml.empty()) files.emplace_back("scenario.yaml", scenario_yaml);
 
   const fs::path root = target_directory(dir);
   check_replaceable(root);

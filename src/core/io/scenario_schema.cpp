@@ -602,7 +602,10 @@ std::vector<const SchemaKey*> schema_children(const std::string& parent) {
 }
 
 std::string schema_markdown() {
-  const Settings defaults;
+  // An optional group's keys show the defaults they have once the group is given.
+  Settings defaults;
+  for (const SchemaKey& k : scenario_schema())
+    if (k.kind == KeyKind::kOptionalGroup) k.set_present(defaults, true);
   std::string out = "| key | type | unit | default | rule | what it is |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const SchemaKey& k : scenario_schema()) {
     std::string def = k.default_text;
