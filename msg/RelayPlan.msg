@@ -26,19 +26,14 @@ string plan_stage                  # "" = a fresh plan; a replan of a running mi
 time continues                     # a segment (a closed-loop replan from the vehicle's actual state,
                                    # flight/resume.h): the stamp of the plan it takes over from, at
                                    # this plan's own stamp; zero = none
-# Where the horizon starts in a mission under way (model/initial_state.h): a segment, or a plan
-# from ENDPOINT_CURRENT under an acceleration limit. false = from rest with empty buffers.
-bool has_initial_state
-float64 initial_elapsed_s          # mission time flown before this plan's stamp [s]
-float64 initial_relay_received     # information so far, in the core's unit (sums of per-slot
-float64 initial_relay_buffer       # rates, bits/s/Hz; times slot_s for bits/Hz): received by the
-float64[] initial_eve_information  # relay, held by it for Bob, and heard by each eve
-float64 initial_source_energy_j    # transmit energy spent so far [J]
-float64 initial_relay_energy_j
-float64 initial_propulsion_energy_j  # propulsion energy used so far [J] (a battery budget counts it)
 string mode                        # the mode that planned it (PlanRequest's MODE_*); modes: best | ao | trajectory | power | static | ferry | joint
 
-# The scenario.
+# The scenario it was planned for, whole: every key (to_yaml(), io/scenario_schema.h), solver and
+# OMPL settings and, for a segment of a mission under way, its initial_state included. It loads as
+# a scenario file (`relay_plan --config`); ros_bridge::scenario_from_msg() reads it, and a replan
+# of this plan keeps every key and setting in it. The fields below repeat the geometry (for rviz
+# and quick reading); scenario_yaml is what counts.
+string scenario_yaml
 geometry_msgs/Point alice          # source [m]
 geometry_msgs/Point bob            # legitimate receiver [m]
 geometry_msgs/Point[] eves         # eavesdroppers [m]
@@ -51,48 +46,13 @@ bool fixed_start                   # the UAV's initial point is fixed at start (
 geometry_msgs/Point start
 bool fixed_end                     # the UAV's final point is fixed at end (x, y)
 geometry_msgs/Point end
-float64 source_power_dbm           # average power budgets [dBm]
-float64 relay_power_dbm
-float64 ref_snr_db                 # beta0 / sigma^2 at 1 m with power in W [dB]
-float64 bandwidth_hz               # only to report secrecy bits; 0 = none
-KeepOutZone[] no_fly_zones           # airspace the plan keeps out of
+KeepOutZone[] no_fly_zones         # airspace the plan keeps out of
 float64 clearance_m                # margin kept from every zone [m]
 bool has_flight_area               # the plan stays inside flight_area_min .. flight_area_max
 geometry_msgs/Point flight_area_min
 geometry_msgs/Point flight_area_max
-float64 max_accel_mps2             # the acceleration limit it was planned with [m/s^2]; 0 = none
-bool has_energy_budget             # planned under a battery budget (families/energy.cpp): the
-float64 max_energy_j               # flown path's propulsion energy at most max_energy_j -
-float64 energy_reserve_j           # energy_reserve_j [J] over the whole mission
-string objective                   # what it maximises: secrecy_rate | secrecy_energy_efficiency
-
-# The vehicle profile it was planned for (the scenario's `vehicle:` block, vehicle_profile.h), so a
-# consumer can rebuild the flight reference (ros_bridge::reference_from_msg).
-geometry_msgs/Vector3 start_velocity_mps  # velocity at a fixed start [m/s] (x, y; z unused, 0): the
-                                   # UAV's for a plan from ENDPOINT_CURRENT, else the profile's
-bool end_at_rest                   # the reference comes to rest at a fixed end
-float64 max_yaw_rate_radps         # yaw-rate limit of the reference [rad/s]
-float64 max_climb_rate_mps         # vertical speed of a climb to altitude_m [m/s]
-string yaw_policy                  # motion | fixed | face_bob
-float64 yaw_hold_speed_mps         # below it the motion policy holds its heading [m/s]
-float64 fixed_yaw_rad              # the fixed policy's heading [rad], ENU (0 = +x)
-float64 setpoint_rate_hz           # the rate ~trajectory and the setpoints are sampled at [Hz]
-bool has_start_altitude            # the UAV starts at start_altitude_m, not altitude_m (a climb first)
-float64 start_altitude_m           # its height at the start [m] (when has_start_altitude)
-# Its propulsion model (vehicle.propulsion, model/propulsion.h): only the kind's parameters are used.
-string propulsion                  # rotary_wing | fixed_wing
-float64 rotary_wing_weight_n                       # W [N]
-float64 rotary_wing_air_density_kg_m3              # rho [kg/m^3]
-float64 rotary_wing_rotor_radius_m                 # R [m]
-float64 rotary_wing_rotor_disc_area_m2             # A [m^2]
-float64 rotary_wing_blade_angular_velocity_radps   # Omega [rad/s]
-float64 rotary_wing_rotor_solidity                 # s
-float64 rotary_wing_fuselage_drag_ratio            # d0
-float64 rotary_wing_profile_drag_coefficient       # delta
-float64 rotary_wing_induced_power_correction       # k
-float64 fixed_wing_c1_kg_per_m                     # P = c1 V^3 + c2 / V
-float64 fixed_wing_c2_kg_m3_per_s4
-float64 fixed_wing_min_speed_mps                   # stall speed: slower moves cannot be flown [m/s]
+bool has_bandwidth                 # a bandwidth was given (to report bits; relay_sim's bit counts)
+float64 bandwidth_hz               # [Hz], when has_bandwidth
 
 # The schedule, one entry per slot.
 geometry_msgs/Point[] positions    # UAV position [m] (z = altitude_m)

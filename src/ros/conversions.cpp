@@ -7,6 +7,7 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/flight/reference.h"
 #include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/io/scenario_schema.h"
 #include "uav_relay_planner/model/format.h"
 
 namespace uav_relay_planner {
@@ -119,9 +120,13 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
     throw InputError("header.frame_id", "must be \"\" or the planner's world frame '" + d.world_frame + "' (got '" +
                      r.header.frame_id + "')");
   }
-  std::vector<std::string> overrides = overrides_from_request(r.overrides);
-  overrides.push_back("alice=" + yaml_point(r.alice));
-  overrides.push_back("bob=" + yaml_point(r.bob));
+  // Each line's errors name it (overrides[i]); the request fields' name their field alone.
+  std::vector<Override> overrides;
+  const std::vector<std::string> lines = overrides_from_request(r.overrides);
+  for (std::size_t i = 0; i < lines.size(); ++i) overrides.push_back({lines[i], "overrides[" + std::to_string(i) + "]"});
+  auto field = [&overrides](const std::string& key_eq_value) { overrides.push_back({key_eq_value, ""}); };
+  field("alice=" + yaml_point(r.alice));
+  field("bob=" + yaml_point(r.bob));
   if (!r.eve_uncertainty_radius_m.empty() && r.eve_uncertainty_radius_m.size() != r.eves.size()) {
     throw InputError("eve_uncertainty_radius_m", "must be empty or have one radius per eve (got " +
                      std::to_string(r.eve_uncertainty_radius_m.size()) + " for " + std::to_string(r.eves.size()) +
@@ -136,25 +141,13 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
       eves += "{position: " + yaml_point(r.eves[k]) + ", uncertainty_radius_m: " + yaml_double(r.eve_uncertainty_radius_m[k]) + "}";
     }
   }
-  overrides.push_back(eves + "]");
-  overrides.push_back(endpoint_override("start", r.start, r.start_point, d.scenario.start, current_xy));
-  overrides.push_back(endpoint_override("end", r.end, r.end_point, d.scenario.end, current_xy));
-  overrides.push_back("solver.verbose=false");  // the node logs through rosconsole, not stderr
+  field(eves + "]");
+  field(endpoint_override("start", r.start, r.start_point, d.scenario.start, current_xy));
+  field(endpoint_override("end", r.end, r.end_point, d.scenario.end, current_xy));
+  field("solver.verbose=false");  // the node logs through rosconsole, not stderr
 
   PlanInput in;
-  try {
-    load_scenario_string(d.scenario_yaml, in.scenario, in.options, overrides);  // validate_scene, validate(options)
-  } catch (const InputError& e) {
-    // The core speaks of the CLI's --set; here a line came from `overrides` or is a request field.
-    std::string what = e.what();
-    if (what.rfind("--set ", 0) != 0) throw;
-    what = what.substr(6);
-    for (const std::string& line : r.overrides) {
-      const std::string key = trim(line.substr(0, line.find(':')));
-      if (what.rfind(key, 0) == 0) throw InputError("overrides", "" + what);
-    }
-    throw InputError(what);
-  }
+  load_scenario_string(d.scenario_yaml, in.scenario, in.options, overrides);  // validate_scene, validate(options)
   in.mode = parse_plan_mode(r.mode.empty() ? d.mode : r.mode);
   validate(scenario_for_mode(in.scenario, in.mode));  // where fixed endpoints lie (static and ferry ignore them)
   return in;
@@ -209,14 +202,16 @@ geometry_msgs::Point to_point(const Vec3& v) { return to_point(v.x(), v.y(), v.z
 
 Vec3 to_vec3(const geometry_msgs::Point& p) { return Vec3(p.x, p.y, p.z); }
 
-RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, const std::string& frame_id,
-                      const ros::Time& stamp, const ros::Time& planned_at) {
+RelayPlan to_plan_msg(const Scenario& s, const PlannerOptions& options, const SolveResult& r, PlanMode mode,
+                      const std::string& frame_id, const ros::Time& stamp, const ros::Time& planned_at) {
   RelayPlan m;
   m.header.frame_id = frame_id;
   m.header.stamp = stamp;
   m.planned_at = planned_at;
   m.mode = to_string(mode);
+  m.scenario_yaml = to_yaml(s, options);
 
+  // The geometry again, for rviz and a quick read (scenario_yaml is what counts).
   m.alice = to_point(s.alice);
   m.bob = to_point(s.bob);
   for (const auto& e : s.eves) m.eves.push_back(to_point(e));
@@ -229,10 +224,6 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   if (s.start) m.start = to_point(s.start->x(), s.start->y(), s.altitude_m);
   m.fixed_end = s.end.has_value();
   if (s.end) m.end = to_point(s.end->x(), s.end->y(), s.altitude_m);
-  m.source_power_dbm = s.source_power_dbm;
-  m.relay_power_dbm = s.relay_power_dbm;
-  m.ref_snr_db = s.ref_snr_db;
-  m.bandwidth_hz = s.bandwidth_hz.value_or(0.0);
   m.no_fly_zones = zones_to_msg(s.no_fly_zones);
   m.clearance_m = s.clearance_m;
   m.has_flight_area = s.flight_area.has_value();
@@ -240,52 +231,8 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
     m.flight_area_min = to_point(s.flight_area->min_m.x(), s.flight_area->min_m.y(), 0.0);
     m.flight_area_max = to_point(s.flight_area->max_m.x(), s.flight_area->max_m.y(), 0.0);
   }
-
-  m.has_initial_state = s.initial_state.has_value();
-  if (s.initial_state) {
-    const InitialState& st = *s.initial_state;
-    m.initial_elapsed_s = st.elapsed_s;
-    m.initial_relay_received = st.relay_received_bits_per_hz;
-    m.initial_relay_buffer = st.relay_buffer_bits_per_hz;
-    m.initial_eve_information = st.eve_information_bits_per_hz;
-    m.initial_source_energy_j = st.source_energy_j;
-    m.initial_relay_energy_j = st.relay_energy_j;
-    m.initial_propulsion_energy_j = st.propulsion_energy_j;
-  }
-  m.has_energy_budget = s.max_energy_j.has_value();
-  m.max_energy_j = s.max_energy_j.value_or(0.0);
-  m.energy_reserve_j = s.energy_reserve_j.value_or(0.0);
-  m.objective = objective_name(s.objective);
-
-  const VehicleProfile& v = s.vehicle;
-  // The velocity it really starts with (a plan from ENDPOINT_CURRENT: the UAV's, in initial_state),
-  // so the message alone rebuilds the plan's accel rows and reference.
-  const Vec2 start_velocity_mps = s.start_velocity_mps();
-  m.start_velocity_mps.x = start_velocity_mps.x();
-  m.start_velocity_mps.y = start_velocity_mps.y();
-  m.end_at_rest = v.end_at_rest;
-  m.max_yaw_rate_radps = v.max_yaw_rate_radps;
-  m.max_climb_rate_mps = v.max_climb_rate_mps;
-  m.yaw_policy = yaw_policy_name(v.yaw_policy);
-  m.yaw_hold_speed_mps = v.yaw_hold_speed_mps;
-  m.fixed_yaw_rad = v.fixed_yaw_rad;
-  m.setpoint_rate_hz = v.setpoint_rate_hz;
-  m.has_start_altitude = v.start_altitude_m.has_value();
-  m.start_altitude_m = v.start_altitude_m.value_or(0.0);
-  const PropulsionModel& pm = v.propulsion;
-  m.propulsion = propulsion_name(pm.kind);
-  m.rotary_wing_weight_n = pm.rotary_wing.weight_n;
-  m.rotary_wing_air_density_kg_m3 = pm.rotary_wing.air_density_kg_m3;
-  m.rotary_wing_rotor_radius_m = pm.rotary_wing.rotor_radius_m;
-  m.rotary_wing_rotor_disc_area_m2 = pm.rotary_wing.rotor_disc_area_m2;
-  m.rotary_wing_blade_angular_velocity_radps = pm.rotary_wing.blade_angular_velocity_radps;
-  m.rotary_wing_rotor_solidity = pm.rotary_wing.rotor_solidity;
-  m.rotary_wing_fuselage_drag_ratio = pm.rotary_wing.fuselage_drag_ratio;
-  m.rotary_wing_profile_drag_coefficient = pm.rotary_wing.profile_drag_coefficient;
-  m.rotary_wing_induced_power_correction = pm.rotary_wing.induced_power_correction;
-  m.fixed_wing_c1_kg_per_m = pm.fixed_wing.c1_kg_per_m;
-  m.fixed_wing_c2_kg_m3_per_s4 = pm.fixed_wing.c2_kg_m3_per_s4;
-  m.fixed_wing_min_speed_mps = pm.fixed_wing.min_speed_mps;
+  m.has_bandwidth = s.bandwidth_hz.has_value();
+  m.bandwidth_hz = s.bandwidth_hz.value_or(0.0);
 
   const Plan& plan = r.plan;
   const int n = plan.slots();
@@ -305,13 +252,12 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
   m.feasible = e.feasible;
   m.max_violation = e.max_violation;
   m.no_fly_violation_m = e.no_fly_violation_m;
-  m.max_accel_mps2 = s.max_accel_mps2.value_or(0.0);
   m.worst_accel_mps2 = e.measures.empty() ? 0.0 : e.measures[family_index("accel")];
   m.worst_constraint = e.max_violation > 0.0 ? e.violations.worst() : "";
   m.propulsion_energy_j = e.propulsion_energy_j;
   m.mean_propulsion_power_w = e.mean_propulsion_power_w;
   m.peak_propulsion_power_w = e.peak_propulsion_power_w;
-  m.hover_power_w = pm.hover_power_w();
+  m.hover_power_w = s.vehicle.propulsion.hover_power_w();
   m.secrecy_bits_per_hz_per_joule = e.secrecy_bits_per_hz_per_joule;
   m.move_propulsion_power_w = e.move_power_w;
   m.propulsion_note = e.propulsion_note;
@@ -332,6 +278,11 @@ RelayPlan to_plan_msg(const Scenario& s, const SolveResult& r, PlanMode mode, co
     m.reference_secrecy_ratio = rr.secrecy_ratio;
   }
   return m;
+}
+
+RelayPlan to_plan_msg(const Scenario& scenario, const SolveResult& result, PlanMode mode, const std::string& frame_id,
+                      const ros::Time& stamp, const ros::Time& planned_at) {
+  return to_plan_msg(scenario, PlannerOptions{}, result, mode, frame_id, stamp, planned_at);
 }
 
 PlanIterate to_msg(const IterateRecord& rec) {
@@ -356,97 +307,19 @@ std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history) {
   return out;
 }
 
-Scenario scenario_from_msg(const RelayPlan& m) {
-  Scenario s;
-  s.alice = to_vec3(m.alice);
-  s.bob = to_vec3(m.bob);
-  s.eves.clear();
-  for (const auto& e : m.eves) s.eves.push_back(to_vec3(e));
-  s.eve_uncertainty_m = m.eve_uncertainty_radius_m;
-  s.altitude_m = m.altitude_m;
-  s.horizon_s = m.horizon_s;
-  s.slot_s = m.slot_s;
-  s.max_speed_mps = m.max_speed_mps;
-  s.start.reset();
-  if (m.fixed_start) s.start = Vec2(m.start.x, m.start.y);
-  s.end.reset();
-  if (m.fixed_end) s.end = Vec2(m.end.x, m.end.y);
-  s.source_power_dbm = m.source_power_dbm;
-  s.relay_power_dbm = m.relay_power_dbm;
-  s.ref_snr_db = m.ref_snr_db;
-  s.bandwidth_hz.reset();
-  if (m.bandwidth_hz > 0.0) s.bandwidth_hz = m.bandwidth_hz;
-  s.no_fly_zones = zones_from_msg(m.no_fly_zones, "plan.no_fly_zones");
-  s.clearance_m = m.clearance_m;
-  s.flight_area.reset();
-  if (m.has_flight_area)
-    s.flight_area = FlightArea{Vec2(m.flight_area_min.x, m.flight_area_min.y), Vec2(m.flight_area_max.x, m.flight_area_max.y)};
-  s.max_accel_mps2.reset();
-  if (m.max_accel_mps2 > 0.0) s.max_accel_mps2 = m.max_accel_mps2;
-  s.max_energy_j.reset();
-  s.energy_reserve_j.reset();
-  if (m.has_energy_budget) {
-    s.max_energy_j = m.max_energy_j;
-    if (m.energy_reserve_j > 0.0) s.energy_reserve_j = m.energy_reserve_j;
-  }
-  // A message from before the objective field has an empty one: the default.
-  s.objective = m.objective.empty() ? Objective::kSecrecyRate : parse_objective(m.objective, "plan.objective");
-  VehicleProfile& v = s.vehicle;
-  v.start_velocity_mps = Vec2(m.start_velocity_mps.x, m.start_velocity_mps.y);
-  v.end_at_rest = m.end_at_rest;
-  v.max_yaw_rate_radps = m.max_yaw_rate_radps;
-  v.max_climb_rate_mps = m.max_climb_rate_mps;
-  v.yaw_policy = parse_yaw_policy(m.yaw_policy, "plan.yaw_policy");
-  v.yaw_hold_speed_mps = m.yaw_hold_speed_mps;
-  v.fixed_yaw_rad = m.fixed_yaw_rad;
-  v.setpoint_rate_hz = m.setpoint_rate_hz;
-  v.start_altitude_m.reset();
-  if (m.has_start_altitude) v.start_altitude_m = m.start_altitude_m;
-  // A message from before the propulsion fields has an empty name: the default model.
-  v.propulsion = PropulsionModel{};
-  if (!m.propulsion.empty()) {
-    v.propulsion.kind = parse_propulsion(m.propulsion, "plan.propulsion");
-    RotaryWingParams& rw = v.propulsion.rotary_wing;
-    rw.weight_n = m.rotary_wing_weight_n;
-    rw.air_density_kg_m3 = m.rotary_wing_air_density_kg_m3;
-    rw.rotor_radius_m = m.rotary_wing_rotor_radius_m;
-    rw.rotor_disc_area_m2 = m.rotary_wing_rotor_disc_area_m2;
-    rw.blade_angular_velocity_radps = m.rotary_wing_blade_angular_velocity_radps;
-    rw.rotor_solidity = m.rotary_wing_rotor_solidity;
-    rw.fuselage_drag_ratio = m.rotary_wing_fuselage_drag_ratio;
-    rw.profile_drag_coefficient = m.rotary_wing_profile_drag_coefficient;
-    rw.induced_power_correction = m.rotary_wing_induced_power_correction;
-    FixedWingParams& fw = v.propulsion.fixed_wing;
-    fw.c1_kg_per_m = m.fixed_wing_c1_kg_per_m;
-    fw.c2_kg_m3_per_s4 = m.fixed_wing_c2_kg_m3_per_s4;
-    fw.min_speed_mps = m.fixed_wing_min_speed_mps;
-  }
+Mission mission_from_msg(const RelayPlan& m) {
+  if (m.scenario_yaml.empty())
+    throw InputError("plan.scenario_yaml", "is empty: a plan carries the scenario it was planned for (from a planner before it?)");
+  Mission mission;
   try {
-    validate(v);
+    load_scenario_string(m.scenario_yaml, mission.scenario, mission.options);
   } catch (const InputError& e) {
-    const std::string what = e.what();  // "vehicle.<field>: ...": the message has no vehicle block
-    throw InputError("plan." + (what.rfind("vehicle.", 0) == 0 ? what.substr(8) : what));
+    throw e.from("plan.scenario_yaml");  // "plan.scenario_yaml: vehicle.yaw_policy: ..."
   }
-  s.initial_state.reset();
-  if (m.has_initial_state) {
-    InitialState st;
-    st.elapsed_s = m.initial_elapsed_s;
-    st.velocity_mps = v.start_velocity_mps;
-    st.relay_received_bits_per_hz = m.initial_relay_received;
-    st.relay_buffer_bits_per_hz = m.initial_relay_buffer;
-    st.eve_information_bits_per_hz = m.initial_eve_information;
-    st.source_energy_j = m.initial_source_energy_j;
-    st.relay_energy_j = m.initial_relay_energy_j;
-    st.propulsion_energy_j = m.initial_propulsion_energy_j;
-    s.initial_state = st;
-    try {
-      validate_initial_state(s);
-    } catch (const InputError& e) {
-      throw InputError(std::string("plan.") + e.what());  // "plan.initial_state.<field>: ..."
-    }
-  }
-  return s;
+  return mission;
 }
+
+Scenario scenario_from_msg(const RelayPlan& m) { return mission_from_msg(m).scenario; }
 
 Plan plan_from_msg(const RelayPlan& m) {
   const std::size_t n = m.positions.size();
@@ -467,11 +340,13 @@ Plan plan_from_msg(const RelayPlan& m) {
   return p;
 }
 
-FlightReference reference_from_msg(const RelayPlan& m) {
+FlightReference reference_from_msg(const RelayPlan& m, const Scenario& scenario) {
   const Plan plan = plan_from_msg(m);
   if (plan.slots() == 0) throw InputError("plan", "has no slots, so no flight reference");
-  return FlightReference(scenario_from_msg(m), plan);
+  return FlightReference(scenario, plan);
 }
+
+FlightReference reference_from_msg(const RelayPlan& m) { return reference_from_msg(m, scenario_from_msg(m)); }
 
 }  // namespace ros_bridge
 }  // namespace uav_relay_planner

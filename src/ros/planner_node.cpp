@@ -188,7 +188,8 @@ class PlannerNode {
     const ros::Time mission_start = !request.mission_start.isZero() ? request.mission_start
                     : !request.header.stamp.isZero() ? request.header.stamp
                                                      : ros::Time::now();
-    out.plan = rb::to_plan_msg(urp::scenario_for_mode(in.scenario, in.mode), r, in.mode, frame, mission_start, planned_at);
+    out.plan = rb::to_plan_msg(urp::scenario_for_mode(in.scenario, in.mode), in.options, r, in.mode, frame, mission_start,
+                               planned_at);
     out.history = rb::to_msg(r.history);
     ROS_INFO("plan (%s): mode %s, N %d, avg secrecy rate %.6f bps/Hz, %s, status %s, %.3f s", via,
              urp::to_string(in.mode).c_str(), in.scenario.slots(), r.evaluation.avg_secrecy_rate_bps_hz,

@@ -303,9 +303,16 @@ void Replanner::run_trigger(const TriggerQueue::Trigger& trigger) {
 }
 
 void Replanner::set_running(const RelayPlan& plan) {
+  std::optional<Mission> mission;
+  try {
+    mission = mission_from_msg(plan);  // once, as core types: every replan starts from them
+  } catch (const InputError& e) {
+    ROS_ERROR_STREAM("replan: the published plan's scenario does not load, so it cannot be replanned: " << e.what());
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   estimate_.on_plan(running_, plan);  // a new mission drops the last one's estimate
   running_ = plan;
+  running_mission_ = std::move(mission);
 }
 
 void Replanner::on_state(const RelayState& msg) {
@@ -387,13 +394,15 @@ std::optional<Vec2> Replanner::measured_velocity_mps(double max_speed_mps) const
 std::optional<Vec2> Replanner::current_velocity_mps(double max_speed_mps) const {
   if (std::optional<Vec2> measured = measured_velocity_mps(max_speed_mps)) return measured;
   std::optional<RelayPlan> running;
+  std::optional<Mission> running_mission;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     running = running_;
+    running_mission = running_mission_;
   }
-  if (!running) return std::nullopt;
+  if (!running || !running_mission) return std::nullopt;
   try {
-    const Scenario mission = scenario_from_msg(*running);
+    const Scenario& mission = running_mission->scenario;
     const double flown_slots = std::floor(mission_time_now_s(*running) / mission.slot_s);
     if (!(flown_slots >= 1.0 && flown_slots <= mission.slots() - 2.0)) return std::nullopt;  // not flying it
     return state_after(mission, plan_from_msg(*running), static_cast<int>(flown_slots)).velocity_mps;
@@ -473,15 +482,18 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
   std::lock_guard<std::mutex> one_at_a_time(replan_mutex_);
   Replan::Response res;
   std::optional<RelayPlan> running;
+  std::optional<Mission> running_mission;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     running = running_;
+    running_mission = running_mission_;
     if (!eves) eves = estimate_.of(running_);  // only the running mission's own estimate
   }
   try {
-    if (!running) throw InputError("no running mission: plan one first (~plan_relay)");
-    const NodeDefaults defaults = defaults_();  // re-read per replan, as per request
-    Scenario mission = scenario_from_msg(*running);
+    if (!running || !running_mission) throw InputError("no running mission: plan one first (~plan_relay)");
+    // The running mission whole: every key and solver setting its request set (not the node's).
+    Scenario mission = running_mission->scenario;
+    const PlannerOptions& options = running_mission->options;
     if (eves) {
       mission.eves = eves->eves;
       mission.eve_uncertainty_m = eves->radius_m;
@@ -504,7 +516,7 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
     // is better for the same splice and still ahead of it (anytime_stages).
     std::optional<double> published_rate;  // the guaranteed rate last published for this splice
     std::string stages_said;
-    for (const AnytimeStage& stage : anytime_stages(mode, defaults.options)) {
+    for (const AnytimeStage& stage : anytime_stages(mode, options)) {
       if (published_rate && newer_trigger_waiting()) {
         stages_said += "; " + stage.name + " skipped (a newer estimate is waiting)";
         break;
@@ -517,7 +529,7 @@ Replan::Response Replanner::replan(std::optional<EveSet> eves, const char* via) 
       stage_res.old_plan_avg_secrecy_rate_bps_hz = r.old_plan.avg_secrecy_rate_bps_hz;
       stage_res.old_plan_avg_guaranteed_secrecy_rate_bps_hz = r.old_plan.avg_guaranteed_secrecy_rate_bps_hz;
       stage_res.old_plan_feasible = r.old_plan.feasible;
-      stage_res.plan = to_plan_msg(mission, r.mission, mode, running->header.frame_id, running->header.stamp);
+      stage_res.plan = to_plan_msg(mission, options, r.mission, mode, running->header.frame_id, running->header.stamp);
       // The switch: where both plans are at the last kept slot's waypoint (replay.h), so no jump.
       stage_res.plan.valid_from_s = slot_time(stage_res.plan, kept - 1) + climb_s;
       stage_res.plan.plan_stage = published_rate ? "improved" : "first";
@@ -590,20 +602,22 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
   std::lock_guard<std::mutex> one_at_a_time(replan_mutex_);
   Replan::Response res;
   std::optional<RelayPlan> running;
+  std::optional<Mission> running_mission;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     running = running_;
+    running_mission = running_mission_;
   }
   try {
-    if (!running) throw InputError("no running mission: plan one first (~plan_relay)");
+    if (!running || !running_mission) throw InputError("no running mission: plan one first (~plan_relay)");
     if (st.mode != "vehicle")
       throw InputError("relay_state.mode", "a replan from the vehicle needs the vehicle's state (relay_sim ~mode vehicle; got '" +
                        st.mode + "')");
     if (st.plan_stamp != running->header.stamp)
       throw InputError("relay_state.plan_stamp", "the vehicle flies another plan than the running one (a segment waiting "
                        "for its start, or a new mission); try again when it flies the running plan");
-    const NodeDefaults defaults = defaults_();
-    const Scenario mission = scenario_from_msg(*running);
+    const Scenario& mission = running_mission->scenario;
+    const PlannerOptions& options = running_mission->options;
     const Plan old = plan_from_msg(*running);
     const FlightReference reference(mission, old);
     const std::string& as_replan = settings_.mode.empty() ? running->mode : settings_.mode;
@@ -623,7 +637,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     const VehicleFix fix = predict_fix(mission, old, reference, kept, st.t_s, Vec2(st.position.x, st.position.y),
                                        Vec2(st.velocity_mps.x, st.velocity_mps.y), realized);
     std::unique_lock<SolverSlots> turn(solver_);
-    const ResumeResult r = resume_from_vehicle(mission, old, kept, fix, defaults.options, mode);
+    const ResumeResult r = resume_from_vehicle(mission, old, kept, fix, options, mode);
     turn.unlock();
     const double start_s = segment_start_s(reference, kept);
     const Evaluation old_eval = evaluate(mission, old);
@@ -632,7 +646,7 @@ Replan::Response Replanner::replan_from_vehicle(const RelayState& st, const char
     res.old_plan_feasible = old_eval.feasible;
     res.resumed_at_slot = r.kept_slots + 1;
     res.splice_time_s = start_s;
-    res.plan = to_plan_msg(r.segment, r.plan, mode, running->header.frame_id,
+    res.plan = to_plan_msg(r.segment, options, r.plan, mode, running->header.frame_id,
                            running->header.stamp + ros::Duration(start_s / scale));
     res.plan.continues = running->header.stamp;
     res.plan.plan_stage = "segment";

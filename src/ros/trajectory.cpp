@@ -55,8 +55,8 @@ nav_msgs::Path to_path_msg(const RelayPlan& m) {
 SampledPlan sample_plan(const RelayPlan& plan) {
   SampledPlan s;
   s.plan = plan;
-  s.reference = reference_from_msg(plan);
   s.scenario = scenario_from_msg(plan);
+  s.reference = reference_from_msg(plan, s.scenario);
   s.samples = sample_reference(s.scenario, s.reference);
   // A replan flies from its splice on; the tolerance absorbs K * slot_s vs k * period rounding.
   const double from_s = plan.valid_from_s - 1e-9;

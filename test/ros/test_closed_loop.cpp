@@ -94,14 +94,16 @@ TEST(ClosedLoop, AVehicleInWindGetsTheRestPlannedFromWhereItIs) {
   }
   ASSERT_TRUE(segment) << "no segment from the vehicle was published";
   EXPECT_TRUE(segment->feasible) << segment->worst_constraint;
-  EXPECT_TRUE(segment->has_initial_state);
+  const urp::Scenario segment_scenario = rb::scenario_from_msg(*segment);
+  ASSERT_TRUE(segment_scenario.initial_state) << "a segment carries the mission's state in:\n" << segment->scenario_yaml;
+  const urp::InitialState& carried = *segment_scenario.initial_state;
   EXPECT_TRUE(segment->fixed_start && segment->fixed_end);
   EXPECT_GT(segment->header.stamp, first.header.stamp);
   const double offset_s = (segment->header.stamp - first.header.stamp).toSec();  // time_scale 1
   const int kept = static_cast<int>(first.positions.size() - segment->positions.size()) - 1;
-  EXPECT_NEAR(segment->initial_elapsed_s, (kept + 1) * first.slot_s, 1e-9);
-  EXPECT_GT(segment->initial_relay_received, 0.0);
-  EXPECT_EQ(segment->initial_eve_information.size(), first.eves.size());
+  EXPECT_NEAR(carried.elapsed_s, (kept + 1) * first.slot_s, 1e-9);
+  EXPECT_GT(carried.relay_received_bits_per_hz, 0.0);
+  EXPECT_EQ(carried.eve_information_bits_per_hz.size(), first.eves.size());
   EXPECT_NEAR(segment->end.x, first.end.x, 1e-9) << "the segment ends where the mission does";
 
   const std::vector<urp::RelayState> got = states.get();

@@ -352,7 +352,7 @@ TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
     EXPECT_LE(first_move, res.plan.max_speed_mps * res.plan.slot_s * (1 + 1e-6))
         << "the first slot is one move from the UAV";
     expect_passes_evaluator(res.plan);
-    EXPECT_FALSE(res.plan.has_start_altitude) << "at altitude: no climb";
+    EXPECT_FALSE(rb::scenario_from_msg(res.plan).vehicle.start_altitude_m) << "at altitude: no climb";
   }
 
   // Issue 17: from 20 m up, the reference climbs to the plan's 100 m first (not silently dropped),
@@ -361,8 +361,9 @@ TEST(PlannerService, StartCurrentUsesTheUavPoseFromTf) {
   ros::Duration(0.5).sleep();
   const urp::PlanRelay::Response low = call(req);
   ASSERT_TRUE(low.success) << low.message;
-  EXPECT_TRUE(low.plan.has_start_altitude);
-  EXPECT_DOUBLE_EQ(low.plan.start_altitude_m, 20.0);
+  const std::optional<double> start_altitude_m = rb::scenario_from_msg(low.plan).vehicle.start_altitude_m;
+  ASSERT_TRUE(start_altitude_m);
+  EXPECT_DOUBLE_EQ(*start_altitude_m, 20.0);
   const urp::FlightReference ref = rb::reference_from_msg(low.plan);
   EXPECT_GT(ref.climb_s(), 0.0);
   EXPECT_NEAR(ref.position(0.0).z(), 20.0, 1e-9);

@@ -295,6 +295,7 @@ TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
   }
   ASSERT_GE(got.size(), 50u);
   ASSERT_TRUE(got.back().finished) << "the flight did not end in 30 s";
+  const double ref_snr = rb::scenario_from_msg(res.plan).ref_snr();
   for (const auto& s : got) {
     ASSERT_EQ(s.mode, "vehicle");
     const urp::Vec3 ref = reference.position(s.t_s);
@@ -307,7 +308,7 @@ TEST(RelayVehicle, TracksTheFlightReferenceInStillAirAndPublishesOdometry) {
     // On the reference, the rates from the actual position are the slot's powers at the curve.
     const double d2_bob = std::pow(s.position.x - res.plan.bob.x, 2) + std::pow(s.position.y - res.plan.bob.y, 2) +
                           std::pow(s.position.z - res.plan.bob.z, 2);
-    EXPECT_NEAR(s.realized_rate_bob, std::log2(1.0 + s.relay_power_w * std::pow(10.0, res.plan.ref_snr_db / 10.0) / d2_bob),
+    EXPECT_NEAR(s.realized_rate_bob, std::log2(1.0 + s.relay_power_w * ref_snr / d2_bob),
                 1e-9) << "t = " << s.t_s;
   }
   const urp::RelayState& last = got.back();

@@ -20,6 +20,7 @@
 #include "uav_relay_planner/RelayState.h"
 #include "uav_relay_planner/Replan.h"
 #include "uav_relay_planner/evaluator.h"
+#include "uav_relay_planner/io/scenario_schema.h"
 #include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/replay.h"
 
@@ -324,4 +325,42 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();
+}
+
+// Issue 19 item 2: a replan keeps the running mission whole. A plan with overrides on several kinds
+// of key (solver settings, a zone and its clearance, the acceleration limit, an uncertainty
+// radius, an OMPL seed), replanned: the replan's scenario and solver settings are the request's,
+// key by key (before, the node rebuilt the mission from message fields and its own defaults).
+TEST(Replan, AReplanKeepsEveryKeyAndSolverSettingTheRequestSet) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
+  ASSERT_TRUE(client.waitForExistence(ros::Duration(60.0)));
+  urp::PlanRelay srv;
+  urp::PlanRequest& req = srv.request.request;
+  req.alice = rb::to_point(0, 0, 0);
+  req.bob = rb::to_point(2000, 0, 0);
+  req.eves = {rb::to_point(1000, 100, 0)};
+  req.eve_uncertainty_radius_m = {25.0};
+  req.mode = urp::PlanRequest::MODE_AO;
+  req.overrides = {"solver.max_outer_iterations: 7", "solver.relative_tolerance: 0.002", "solver.ipopt_tolerance: 1e-7",
+                   "no_fly_zones: [{center: [700, -420], radius_m: 60}]", "clearance_m: 5", "max_accel_mps2: 30",
+                   "initial_path.seed: 4", "bandwidth_hz: 2e7"};
+  ASSERT_TRUE(client.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const rb::Mission planned = rb::mission_from_msg(srv.response.plan);
+  ASSERT_EQ(planned.options.max_outer_iterations, 7) << "the request's solver setting is in the plan";
+
+  const urp::Replan::Response r = call_replan({});
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_EQ(r.plan.header.stamp, srv.response.plan.header.stamp) << "a replan of the same mission";
+  const rb::Mission replanned = rb::mission_from_msg(r.plan);
+  std::string diff;
+  EXPECT_TRUE(urp::same_settings({planned.scenario, planned.options}, {replanned.scenario, replanned.options}, &diff))
+      << "a key or solver setting was lost on replan: " << diff;
+  ASSERT_TRUE(replanned.scenario.max_accel_mps2);
+  EXPECT_EQ(*replanned.scenario.max_accel_mps2, 30.0);
+  EXPECT_EQ(replanned.scenario.eve_uncertainty_m, std::vector<double>{25.0});
+  EXPECT_EQ(replanned.options.initial_path.seed, 4u);
+  const urp::Evaluation e = urp::evaluate(replanned.scenario, rb::plan_from_msg(r.plan));
+  EXPECT_TRUE(e.feasible) << "the replanned mission under the kept keys: " << e.violations.worst();
 }

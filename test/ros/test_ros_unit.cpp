@@ -16,6 +16,7 @@
 #include "uav_relay_planner/ros/replay.h"
 #include "uav_relay_planner/ros/trajectory.h"
 #include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/io/scenario_schema.h"
 
 namespace urp = uav_relay_planner;
 namespace rb = uav_relay_planner::ros_bridge;
@@ -256,8 +257,13 @@ TEST(Conversions, EveryV2RequestFieldRoundTrips) {
   urp::SolveResult res;
   res.plan = urp::hover_plan(s.slots(), urp::Vec2(1000, 0));
   res.evaluation = urp::evaluate(s, res.plan);
-  const urp::RelayPlan m = rb::to_plan_msg(s, res, in.mode, "map", ros::Time(3, 0), ros::Time(2, 0));
-  const urp::Scenario back = rb::scenario_from_msg(m);
+  const urp::RelayPlan m = rb::to_plan_msg(s, in.options, res, in.mode, "map", ros::Time(3, 0), ros::Time(2, 0));
+  const rb::Mission mission = rb::mission_from_msg(m);
+  const urp::Scenario& back = mission.scenario;
+  std::string diff;
+  EXPECT_TRUE(urp::same_settings({s, in.options}, {back, mission.options}, &diff))
+      << "the plan carries the job whole, solver settings included: " << diff;
+  EXPECT_EQ(mission.options.starts, 3);
   EXPECT_EQ(back.source_power_dbm, 0.0);
   EXPECT_EQ(back.clearance_m, 0.0);
   EXPECT_EQ(back.no_fly_zones.size(), 2u);
@@ -490,13 +496,19 @@ urp::RelayPlan small_plan() {
   p.alice = rb::to_point(0, 0, 0);
   p.bob = rb::to_point(50, 0, 0);
   p.eves = {rb::to_point(20, 10, 0)};
-  // The vehicle profile (vehicle_profile.h defaults, sampled at 10 Hz).
-  p.end_at_rest = true;
-  p.max_yaw_rate_radps = 1.0;
-  p.max_climb_rate_mps = 3.0;
-  p.yaw_policy = "motion";
-  p.yaw_hold_speed_mps = 0.5;
-  p.setpoint_rate_hz = 10.0;
+  // The scenario it carries: the same geometry, the vehicle profile's defaults sampled at 10 Hz.
+  urp::Scenario s;
+  s.alice = urp::Vec3(0, 0, 0);
+  s.bob = urp::Vec3(50, 0, 0);
+  s.eves = {urp::Vec3(20, 10, 0)};
+  s.slot_s = 2.0;
+  s.horizon_s = 6.0;
+  s.altitude_m = 100;
+  s.max_speed_mps = 10;
+  s.start = urp::Vec2(0, 0);
+  s.end = urp::Vec2(40, -20);
+  s.vehicle.setpoint_rate_hz = 10.0;
+  p.scenario_yaml = urp::to_yaml(s, urp::PlannerOptions{});
   return p;
 }
 
@@ -547,7 +559,7 @@ TEST(Trajectory, IsTheReferenceSampledAtTheSetpointRate) {
       EXPECT_NEAR(pt.accelerations[0].linear.x, ref.accel(t).x(), 1e-9);
     }
     EXPECT_LE(std::hypot(pt.velocities[0].linear.x, pt.velocities[0].linear.y), p.max_speed_mps + 1e-9);
-    EXPECT_LE(std::abs(pt.velocities[0].angular.z), p.max_yaw_rate_radps + 1e-9);
+    EXPECT_LE(std::abs(pt.velocities[0].angular.z), rb::scenario_from_msg(p).vehicle.max_yaw_rate_radps + 1e-9);
     // Every move here is (10, -5): the motion policy heads that way from the start.
     const double yaw = 2.0 * std::atan2(pt.transforms[0].rotation.z, pt.transforms[0].rotation.w);
     EXPECT_NEAR(yaw, std::atan2(-5.0, 10.0), 1e-9) << "point " << k;
@@ -629,13 +641,12 @@ TEST(Conversions, BudgetObjectiveAndCarriedStateRoundTripThroughThePlan) {
   st.relay_energy_j = 0.05;
   st.propulsion_energy_j = 3100.0;
   s.initial_state = st;
-  s.horizon_s = 100.0;
   urp::SolveResult r;
   r.plan = urp::hover_plan(s.slots(), urp::Vec2(300, -100));
   r.evaluation = urp::evaluate(s, r.plan);
   const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kAlternating, "map", ros::Time(5, 0));
-  EXPECT_TRUE(m.has_energy_budget);
-  EXPECT_EQ(m.objective, "secrecy_energy_efficiency");
+  EXPECT_NE(m.scenario_yaml.find("max_energy_j: 30000"), std::string::npos) << m.scenario_yaml;
+  EXPECT_NE(m.scenario_yaml.find("objective: secrecy_energy_efficiency"), std::string::npos) << m.scenario_yaml;
   const urp::Scenario back = rb::scenario_from_msg(m);
   ASSERT_TRUE(back.max_energy_j && back.energy_reserve_j);
   EXPECT_EQ(*back.max_energy_j, 30000.0);
@@ -669,7 +680,8 @@ TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
   s.horizon_s = 10.0;
   s.start = urp::Vec2(0, 0);
   s.end = urp::Vec2(60, 0);
-  s.vehicle.start_velocity_mps = urp::Vec2(1.5, -0.5);
+  s.vehicle.start_velocity_mps = urp::Vec2(9.0, -0.5);  // a valid fixed wing: above its min speed,
+  s.vehicle.end_at_rest = false;                         // never at rest
   s.vehicle.yaw_policy = urp::YawPolicy::kFaceBob;
   s.vehicle.fixed_yaw_rad = 0.25;
   s.vehicle.setpoint_rate_hz = 25.0;
@@ -681,11 +693,11 @@ TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
   r.plan = urp::hover_plan(s.slots(), urp::Vec2(30, 0));
   r.evaluation = urp::evaluate(s, r.plan);
   const urp::RelayPlan m = rb::to_plan_msg(s, r, urp::PlanMode::kPower, "map", ros::Time(5, 0));
-  EXPECT_EQ(m.yaw_policy, "face_bob");
-  EXPECT_EQ(m.propulsion, "fixed_wing");
+  EXPECT_NE(m.scenario_yaml.find("yaw_policy: face_bob"), std::string::npos) << m.scenario_yaml;
+  EXPECT_NE(m.scenario_yaml.find("propulsion: fixed_wing"), std::string::npos) << m.scenario_yaml;
   EXPECT_EQ(m.move_propulsion_power_w.size(), static_cast<size_t>(s.moves()));
   EXPECT_NE(m.propulsion_note.find("fixed wing cannot hover"), std::string::npos) << m.propulsion_note;  // a hover plan
-  EXPECT_TRUE(m.has_start_altitude);
+  EXPECT_NE(m.scenario_yaml.find("start_altitude_m: 20"), std::string::npos) << m.scenario_yaml;
   const urp::Scenario back = rb::scenario_from_msg(m);
   EXPECT_TRUE(back.vehicle == s.vehicle);
   const urp::FlightReference a(s, r.plan), b = rb::reference_from_msg(m);
@@ -697,17 +709,24 @@ TEST(Conversions, VehicleProfileRoundTripsThroughThePlan) {
   EXPECT_DOUBLE_EQ(m.reference_worst_accel_mps2, a.worst_accel_mps2());
   EXPECT_GT(m.reference_secrecy_ratio, 0.0);
 
-  urp::RelayPlan bad = m;
-  bad.yaw_policy = "spin";
+  auto with = [&m](const std::string& from, const std::string& to) {
+    urp::RelayPlan bad = m;
+    const auto at = bad.scenario_yaml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) bad.scenario_yaml.replace(at, from.size(), to);
+    return bad;
+  };
   try {
-    rb::scenario_from_msg(bad);
+    rb::scenario_from_msg(with("yaw_policy: face_bob", "yaw_policy: spin"));
     ADD_FAILURE() << "an unknown yaw policy was accepted";
   } catch (const urp::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("plan.yaw_policy"), std::string::npos) << e.what();
+    EXPECT_EQ(e.source(), "plan.scenario_yaml") << e.what();
+    EXPECT_EQ(e.field(), "vehicle.yaw_policy") << e.what();
   }
-  bad = m;
-  bad.setpoint_rate_hz = 0.0;
-  EXPECT_THROW(rb::reference_from_msg(bad), urp::InputError);
+  EXPECT_THROW(rb::reference_from_msg(with("setpoint_rate_hz: 25", "setpoint_rate_hz: 0")), urp::InputError);
+  urp::RelayPlan old = m;
+  old.scenario_yaml.clear();  // a plan from before scenario_yaml
+  EXPECT_THROW(rb::scenario_from_msg(old), urp::InputError);
 }
 
 TEST(Replay, FliesTheWaypointsOnTheMissionClock) {
@@ -746,6 +765,7 @@ TEST(Replay, RefusesNonFiniteNodes) {
 // equal the plan's sums times slot_s, and the buffer is what the relay received but not forwarded.
 TEST(Replay, AccumulatesBufferAndSecrecyBits) {
   urp::RelayPlan p = small_plan();
+  p.has_bandwidth = true;
   p.bandwidth_hz = 1e6;
   rb::Replay replay(2.0, false);  // 2 mission seconds per ROS second
   ASSERT_EQ(replay.offer(shared(p), ros::Time(100, 0)), "");

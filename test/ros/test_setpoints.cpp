@@ -131,8 +131,9 @@ TEST(Setpoints, AReplannedMissionFlownAsMavrosWould) {
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   const urp::RelayPlan first = srv.response.plan;
   ASSERT_EQ(first.header.stamp, req.mission_start);
-  ASSERT_EQ(first.yaw_policy, "motion");
-  ASSERT_EQ(first.setpoint_rate_hz, 50.0) << "config/quadrotor.yaml is planner.launch's default";
+  const urp::Scenario flown = rb::scenario_from_msg(first);
+  ASSERT_EQ(flown.vehicle.yaw_policy, urp::YawPolicy::kMotion);
+  ASSERT_EQ(flown.vehicle.setpoint_rate_hz, 50.0) << "config/quadrotor.yaml is planner.launch's default";
   const ros::Time start = first.header.stamp;
 
   // Replan at mission time 4 s: the splice comes ~replan_lead_time_s (3 s) later.
@@ -163,7 +164,7 @@ TEST(Setpoints, AReplannedMissionFlownAsMavrosWould) {
   const std::vector<geometry_msgs::PoseStamped> poses = topics->poses.get();
   const std::vector<geometry_msgs::TwistStamped> twists = topics->twists.get();
   ASSERT_GT(poses.size(), 100u);
-  const double period_s = 1.0 / first.setpoint_rate_hz;
+  const double period_s = 1.0 / flown.vehicle.setpoint_rate_hz;
   const double seen_s = (poses.back().header.stamp - poses.front().header.stamp).toSec();
   const double rate_hz = (poses.size() - 1) / seen_s;
   double worst_gap_s = 0.0, worst_excess_m = -1e9, worst_off_m = 0.0, changed_m = 0.0;

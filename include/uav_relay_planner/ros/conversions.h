@@ -66,8 +66,11 @@ geometry_msgs::Point to_point(const Vec3& v);
 geometry_msgs::Point to_point(double x, double y, double z);
 Vec3 to_vec3(const geometry_msgs::Point& p);
 
-// A solve result -> RelayPlan (scenario and vehicle profile, schedule, evaluation, status, the
-// flight reference's stats). stamp: the mission start; planned_at: when the solve began.
+// A solve result -> RelayPlan (the whole scenario and the solver settings as scenario_yaml, the
+// geometry, schedule, evaluation, status, the flight reference's stats). stamp: the mission start;
+// planned_at: when the solve began. Without `options`, the default ones are written.
+RelayPlan to_plan_msg(const Scenario& scenario, const PlannerOptions& options, const SolveResult& result, PlanMode mode,
+                      const std::string& frame_id, const ros::Time& stamp, const ros::Time& planned_at = ros::Time());
 RelayPlan to_plan_msg(const Scenario& scenario, const SolveResult& result, PlanMode mode,
                       const std::string& frame_id, const ros::Time& stamp, const ros::Time& planned_at = ros::Time());
 PlanIterate to_msg(const IterateRecord& record);
@@ -75,13 +78,19 @@ std::vector<PlanIterate> to_msg(const std::vector<IterateRecord>& history);
 
 // RelayPlan -> the core's types, e.g. to re-evaluate a received plan. Throws InputError when the
 // per-slot arrays disagree in length.
-// scenario_from_msg carries the vehicle profile too (yaw_policy by name; a profile that fails
-// validate(VehicleProfile) throws InputError naming plan.<field>).
-Scenario scenario_from_msg(const RelayPlan& plan);
+// The scenario and solver settings a plan was planned for: its scenario_yaml, loaded and validated
+// like a scenario file (an error's source is "plan.scenario_yaml", its field the key).
+struct Mission {
+  Scenario scenario;
+  PlannerOptions options;
+};
+Mission mission_from_msg(const RelayPlan& plan);
+Scenario scenario_from_msg(const RelayPlan& plan);  // mission_from_msg(plan).scenario
 Plan plan_from_msg(const RelayPlan& plan);
 // The plan's flight reference, as the planner built it (flight/reference.h): what relay_sim or a
 // flight stack tracks. Throws InputError for a plan without slots or with a bad profile.
 FlightReference reference_from_msg(const RelayPlan& plan);
+FlightReference reference_from_msg(const RelayPlan& plan, const Scenario& scenario);  // scenario_from_msg(plan), parsed once
 
 }  // namespace ros_bridge
 }  // namespace uav_relay_planner

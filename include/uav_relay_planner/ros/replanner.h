@@ -25,6 +25,7 @@
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/ros/call_admission.h"
+#include "uav_relay_planner/ros/conversions.h"
 #include "uav_relay_planner/ros/parameters.h"
 #include "uav_relay_planner/ros/solver_slots.h"
 
@@ -217,6 +218,7 @@ class Replanner {
   std::mutex replan_mutex_;   // one replan at a time
   mutable std::mutex mutex_;  // guards the members below
   std::optional<RelayPlan> running_;
+  std::optional<Mission> running_mission_;  // running_'s scenario and solver settings, as core types
   std::optional<RelayState> state_;
   MissionEstimate estimate_;
   std::optional<nav_msgs::Odometry> odom_;

@@ -252,7 +252,7 @@ class Replay {
     s.received_bits_per_hz = received_;
     s.buffer_bits_per_hz = received_ - forwarded_;
     s.secrecy_bits_per_hz = forwarded_ - leaked_;
-    const double bw = p.bandwidth_hz > 0.0 ? p.bandwidth_hz : 0.0;
+    const double bw = p.has_bandwidth ? p.bandwidth_hz : 0.0;
     s.buffer_bits = bw * s.buffer_bits_per_hz;
     s.secrecy_bits = bw * s.secrecy_bits_per_hz;
     return true;
