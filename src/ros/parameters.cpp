@@ -106,7 +106,7 @@ void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, Planner
   try {
     load_scenario_string(xmlrpc_to_yaml(tree), scenario, options);
   } catch (const InputError& e) {
-    throw InputError(prefix + e.what());
+    throw where.empty() ? e : e.from(where);  // "parameter /uav_relay_planner/scenario: slot_s: ..."
   }
 }
 
@@ -146,7 +146,7 @@ NodeDefaults load_node_defaults(const ros::NodeHandle& pnh, const std::string& s
   try {
     parse_plan_mode(d.mode);
   } catch (const InputError& e) {
-    throw InputError("parameter " + pnh.resolveName("mode") + ": " + e.what());
+    throw e.from("parameter " + pnh.resolveName("mode"));
   }
   return d;
 }

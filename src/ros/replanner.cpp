@@ -34,7 +34,7 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
     try {
       parse_plan_mode(s.mode);
     } catch (const InputError& e) {
-      throw InputError(pnh.resolveName("replan_mode") + ": " + e.what());
+      throw e.from(pnh.resolveName("replan_mode"));
     }
   }
   pnh.param<std::string>("closed_loop_mode", s.closed_loop_mode, s.closed_loop_mode);
@@ -44,7 +44,7 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
       if (m == PlanMode::kStatic || m == PlanMode::kFerry)
         throw InputError(to_string(m) + " ignores the start, so it cannot plan a segment");
     } catch (const InputError& e) {
-      throw InputError(pnh.resolveName("closed_loop_mode") + ": " + e.what());
+      throw e.from(pnh.resolveName("closed_loop_mode"));
     }
   }
   pnh.param<std::string>("odom_topic", s.odom_topic, s.odom_topic);

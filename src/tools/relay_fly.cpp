@@ -282,12 +282,8 @@ int run(int argc, char** argv) {
   try {
     urp::load_scenario_file(args.config, scenario, planner_options, args.overrides);
   } catch (const urp::InputError& e) {
-    const std::string what = e.what();
-    if (what.rfind("--set", 0) == 0) {
-      std::cerr << "relay_fly: error: " << what << "\n";
-    } else {
-      std::cerr << "relay_fly: error: --config: " << what << "\n";
-    }
+    // An error in an override names it (source "--set"); one in the file names the file.
+    std::cerr << "relay_fly: error: " << (e.source().rfind("--set", 0) == 0 ? "" : "--config: ") << e.what() << "\n";
     return 2;
   }
 

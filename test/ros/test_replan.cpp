@@ -45,7 +45,7 @@ struct Latest {
 
 bool is_replan(const urp::RelayPlan& p) { return p.status_message.find("resumed at slot") != std::string::npos; }
 
-urp::PlanRelay::Response plan_paper() {
+urp::PlanRelay::Response plan_paper(const std::vector<std::string>& overrides = {}, const std::vector<double>& radii_m = {}) {
   ros::NodeHandle nh;
   ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
   EXPECT_TRUE(client.waitForExistence(ros::Duration(60.0)));
@@ -54,6 +54,8 @@ urp::PlanRelay::Response plan_paper() {
   req.alice = rb::to_point(0, 0, 0);
   req.bob = rb::to_point(2000, 0, 0);
   req.eves = {rb::to_point(1000, 100, 0)};
+  req.eve_uncertainty_radius_m = radii_m;
+  req.overrides = overrides;
   req.mode = urp::PlanRequest::MODE_AO;  // a replan in the running plan's mode: AO takes well under the lead time
   EXPECT_TRUE(client.call(srv));
   return srv.response;
@@ -332,27 +334,18 @@ int main(int argc, char** argv) {
 // radius, an OMPL seed), replanned: the replan's scenario and solver settings are the request's,
 // key by key (before, the node rebuilt the mission from message fields and its own defaults).
 TEST(Replan, AReplanKeepsEveryKeyAndSolverSettingTheRequestSet) {
-  ros::NodeHandle nh;
-  ros::ServiceClient client = nh.serviceClient<urp::PlanRelay>("/uav_relay_planner/plan_relay");
-  ASSERT_TRUE(client.waitForExistence(ros::Duration(60.0)));
-  urp::PlanRelay srv;
-  urp::PlanRequest& req = srv.request.request;
-  req.alice = rb::to_point(0, 0, 0);
-  req.bob = rb::to_point(2000, 0, 0);
-  req.eves = {rb::to_point(1000, 100, 0)};
-  req.eve_uncertainty_radius_m = {25.0};
-  req.mode = urp::PlanRequest::MODE_AO;
-  req.overrides = {"solver.max_outer_iterations: 7", "solver.relative_tolerance: 0.002", "solver.ipopt_tolerance: 1e-7",
-                   "no_fly_zones: [{center: [700, -420], radius_m: 60}]", "clearance_m: 5", "max_accel_mps2: 30",
-                   "initial_path.seed: 4", "bandwidth_hz: 2e7"};
-  ASSERT_TRUE(client.call(srv));
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  const rb::Mission planned = rb::mission_from_msg(srv.response.plan);
+  const urp::PlanRelay::Response planned_res =
+      plan_paper({"solver.max_outer_iterations: 7", "solver.relative_tolerance: 0.002", "solver.ipopt_tolerance: 1e-7",
+                  "no_fly_zones: [{center: [700, -420], radius_m: 60}]", "clearance_m: 5", "max_accel_mps2: 30",
+                  "initial_path.seed: 4", "bandwidth_hz: 2e7"},
+                 {25.0});
+  ASSERT_TRUE(planned_res.success) << planned_res.message;
+  const rb::Mission planned = rb::mission_from_msg(planned_res.plan);
   ASSERT_EQ(planned.options.max_outer_iterations, 7) << "the request's solver setting is in the plan";
 
   const urp::Replan::Response r = call_replan({});
   ASSERT_TRUE(r.success) << r.message;
-  ASSERT_EQ(r.plan.header.stamp, srv.response.plan.header.stamp) << "a replan of the same mission";
+  ASSERT_EQ(r.plan.header.stamp, planned_res.plan.header.stamp) << "a replan of the same mission";
   const rb::Mission replanned = rb::mission_from_msg(r.plan);
   std::string diff;
   EXPECT_TRUE(urp::same_settings({planned.scenario, planned.options}, {replanned.scenario, replanned.options}, &diff))

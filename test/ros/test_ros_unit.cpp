@@ -183,6 +183,53 @@ TEST(Conversions, ARequestWithOnlyTheSceneGetsTheNodesScenario) {
 // Interface v2: every setting the core has can be sent, including the values v1 could not say
 // (0 dBm budgets, clearance 0, starts, initial_path, bandwidth, a free flight area), and each one
 // arrives in the planning job unchanged.
+// Issue 19: every key of the settings table travels in a request's `overrides` (written by the
+// table's own writer) and comes back whole in the plan's scenario_yaml: nothing is mirrored by hand,
+// so no key can be left out. A mission under way, a zone, the acceleration limit, a battery budget,
+// a fixed wing's parameters and every solver setting included.
+TEST(Conversions, EveryScenarioKeyTravelsInTheRequestAndBackInThePlan) {
+  urp::Settings want;
+  urp::load_scenario_file(std::string(UAV_RELAY_TEST_SOURCE_DIR) + "/config/paper_obstacles.yaml", want.scenario,
+                          want.options, {"max_accel_mps2=40", "max_energy_j=9e5", "energy_reserve_j=1000",
+                                         "vehicle.fixed_wing.c1_kg_per_m=0.002", "vehicle.yaw_policy=face_bob",
+                                         "bandwidth_hz=1e6", "solver.starts=2", "initial_path.seed=5",
+                                         "eves=[{position: [1000, 100, 0], uncertainty_radius_m: 20}]"});
+  urp::InitialState st;
+  st.elapsed_s = 10.0;
+  st.velocity_mps = urp::Vec2(1.0, 0.5);
+  st.relay_received_bits_per_hz = 30.0;
+  st.relay_buffer_bits_per_hz = 5.0;
+  st.eve_information_bits_per_hz = {3.0};
+  st.propulsion_energy_j = 2000.0;
+  want.scenario.initial_state = st;
+  want.options.verbose = false;  // the node logs through rosconsole: a request never turns it on
+  urp::PlanRequest r;
+  r.alice = rb::to_point(want.scenario.alice);
+  r.bob = rb::to_point(want.scenario.bob);
+  r.eves = {rb::to_point(want.scenario.eves[0])};
+  r.eve_uncertainty_radius_m = want.scenario.eve_uncertainty_m;
+  r.start = r.end = urp::PlanRequest::ENDPOINT_FIXED;
+  r.start_point = rb::to_point(want.scenario.start->x(), want.scenario.start->y(), 0.0);
+  r.end_point = rb::to_point(want.scenario.end->x(), want.scenario.end->y(), 0.0);
+  r.mode = urp::PlanRequest::MODE_AO;
+  int keys = 0;
+  for (const urp::SchemaKey& k : urp::scenario_schema()) {
+    const std::string top = k.path.substr(0, k.path.find('.'));
+    if (!k.write || top == "alice" || top == "bob" || top == "eves" || top == "start" || top == "end") continue;
+    r.overrides.push_back(k.path + ": " + k.write(want));
+    ++keys;
+  }
+  EXPECT_GT(keys, 60);
+  const rb::PlanInput in = rb::plan_input_from_request(r, paper_defaults());
+  std::string diff;
+  EXPECT_TRUE(urp::same_settings(want, {in.scenario, in.options}, &diff)) << "request -> job: " << diff;
+  urp::SolveResult res;
+  res.plan = urp::hover_plan(in.scenario.slots(), urp::Vec2(1000, -100));
+  res.evaluation = urp::evaluate(in.scenario, res.plan);
+  const rb::Mission back = rb::mission_from_msg(rb::to_plan_msg(in.scenario, in.options, res, in.mode, "map", ros::Time(1, 0)));
+  EXPECT_TRUE(urp::same_settings(want, {back.scenario, back.options}, &diff)) << "job -> plan -> mission: " << diff;
+}
+
 TEST(Conversions, EveryV2RequestFieldRoundTrips) {
   urp::PlanRequest r = basic_request();
   r.header.frame_id = "map";

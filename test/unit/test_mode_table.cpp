@@ -1,6 +1,8 @@
 // The mode table is the one list of modes: every other list is generated from it or checked here.
 #include <gtest/gtest.h>
 
+#include "../support/source_files.h"
+
 #include <fstream>
 #include <regex>
 #include <set>
@@ -12,16 +14,7 @@
 
 using namespace uav_relay_planner;
 
-namespace {
-
-std::string read_source(const std::string& rel) {
-  std::ifstream in(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/" + rel);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
+using uav_relay_planner_test::read_source;
 
 TEST(ModeTable, EveryModeHasOneEntryAndARunner) {
   std::set<std::string> names;

@@ -2,6 +2,8 @@
 // are the validators', and the README's key table is made from it.
 #include <gtest/gtest.h>
 
+#include "../support/source_files.h"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -18,14 +20,9 @@ using urp::KeyKind;
 using urp::SchemaKey;
 using urp::Settings;
 
-namespace {
+using uav_relay_planner_test::read_source;
 
-std::string read_source(const std::string& rel) {
-  std::ifstream in(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/" + rel);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace {
 
 bool is_group(const SchemaKey& k) { return k.kind == KeyKind::kGroup || k.kind == KeyKind::kOptionalGroup; }
 

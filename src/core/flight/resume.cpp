@@ -112,7 +112,7 @@ Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, c
   try {
     validate(segment);
   } catch (const InputError& e) {
-    throw InputError(std::string("the vehicle's state at the splice: ") + e.what());
+    throw e.from("the vehicle's state at the splice");
   }
   return segment;
 }

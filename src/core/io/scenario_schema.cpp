@@ -38,16 +38,23 @@ NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
 NumberRange positive() { return {0.0, kInf, true, true}; }
 NumberRange at_least(double lo) { return {lo, kInf, false, true}; }
 
-SchemaKey number(const std::string& path, Ref<double> ref, const std::string& unit, NumberRange range,
-                 const std::string& doc, const std::string& rule = "") {
+// The fields every key has; the builders below add its reader, writer and comparison.
+SchemaKey key(const std::string& path, KeyKind kind, const std::string& type, const std::string& unit,
+              std::optional<NumberRange> range, const std::string& doc, const std::string& rule) {
   SchemaKey k;
   k.path = path;
-  k.kind = KeyKind::kNumber;
-  k.type = "number";
+  k.kind = kind;
+  k.type = type;
   k.unit = unit;
   k.range = range;
   k.rule = rule;
   k.doc = doc;
+  return k;
+}
+
+SchemaKey number(const std::string& path, Ref<double> ref, const std::string& unit, NumberRange range,
+                 const std::string& doc, const std::string& rule = "") {
+  SchemaKey k = key(path, KeyKind::kNumber, "number", unit, range, doc, rule);
   k.read = [ref, path](const YAML::Node& n, Settings& s) { ref(s) = yaml_values::read_double(n, path); };
   k.write = [ref](const Settings& s) { return yaml_values::number(get(ref, s)); };
   k.equal = same(ref);
@@ -56,14 +63,7 @@ SchemaKey number(const std::string& path, Ref<double> ref, const std::string& un
 
 SchemaKey optional_number(const std::string& path, Ref<std::optional<double>> ref, const std::string& unit,
                           NumberRange range, const std::string& doc, const std::string& rule = "") {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kOptionalNumber;
-  k.type = "number or `null`";
-  k.unit = unit;
-  k.range = range;
-  k.rule = rule;
-  k.doc = doc;
+  SchemaKey k = key(path, KeyKind::kOptionalNumber, "number or `null`", unit, range, doc, rule);
   k.default_text = "none";
   k.read = [ref, path](const YAML::Node& n, Settings& s) {
     if (n.IsNull()) {
@@ -82,13 +82,7 @@ SchemaKey optional_number(const std::string& path, Ref<std::optional<double>> re
 
 SchemaKey integer(const std::string& path, Ref<int> ref, NumberRange range, const std::string& doc,
                   const std::string& rule = "") {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kInteger;
-  k.type = "integer";
-  k.range = range;
-  k.rule = rule;
-  k.doc = doc;
+  SchemaKey k = key(path, KeyKind::kInteger, "integer", "", range, doc, rule);
   k.read = [ref, path](const YAML::Node& n, Settings& s) { ref(s) = yaml_values::read_int(n, path); };
   k.write = [ref](const Settings& s) { return std::to_string(get(ref, s)); };
   k.equal = same(ref);
@@ -96,13 +90,7 @@ SchemaKey integer(const std::string& path, Ref<int> ref, NumberRange range, cons
 }
 
 SchemaKey seed(const std::string& path, Ref<unsigned> ref, const std::string& doc) {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kInteger;
-  k.type = "integer";
-  k.range = closed(0.0, 4294967295.0);
-  k.rule = "0 = random";
-  k.doc = doc;
+  SchemaKey k = key(path, KeyKind::kInteger, "integer", "", closed(0.0, 4294967295.0), doc, "0 = random");
   k.read = [ref, path](const YAML::Node& n, Settings& s) { ref(s) = yaml_values::read_seed(n, path); };
   k.write = [ref](const Settings& s) { return std::to_string(get(ref, s)); };
   k.equal = same(ref);
@@ -110,11 +98,7 @@ SchemaKey seed(const std::string& path, Ref<unsigned> ref, const std::string& do
 }
 
 SchemaKey boolean(const std::string& path, Ref<bool> ref, const std::string& doc) {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kBool;
-  k.type = "bool";
-  k.doc = doc;
+  SchemaKey k = key(path, KeyKind::kBool, "bool", "", std::nullopt, doc, "");
   k.read = [ref, path](const YAML::Node& n, Settings& s) { ref(s) = yaml_values::read_bool(n, path); };
   k.write = [ref](const Settings& s) { return std::string(get(ref, s) ? "true" : "false"); };
   k.equal = same(ref);
@@ -126,13 +110,9 @@ template <typename T>
 SchemaKey name(const std::string& path, Ref<T> ref, std::vector<std::string> names,
                std::function<T(const std::string&, const std::string&)> parse, std::function<std::string(const T&)> print,
                const std::string& doc, const std::string& rule = "") {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kName;
+  SchemaKey k = key(path, KeyKind::kName, "", "", std::nullopt, doc, rule);
   k.names = names;
   for (size_t i = 0; i < names.size(); ++i) k.type += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + ("`" + names[i] + "`");
-  k.rule = rule;
-  k.doc = doc;
   std::string choices;
   for (size_t i = 0; i < names.size(); ++i) choices += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
   k.read = [ref, path, parse, choices](const YAML::Node& n, Settings& s) {
@@ -147,12 +127,7 @@ SchemaKey name(const std::string& path, Ref<T> ref, std::vector<std::string> nam
 SchemaKey value(const std::string& path, const std::string& type, const std::string& rule, const std::string& doc,
                 std::function<void(const YAML::Node&, Settings&)> read, std::function<std::string(const Settings&)> write,
                 std::function<bool(const Settings&, const Settings&)> equal) {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kValue;
-  k.type = type;
-  k.rule = rule;
-  k.doc = doc;
+  SchemaKey k = key(path, KeyKind::kValue, type, "", std::nullopt, doc, rule);
   k.read = std::move(read);
   k.write = std::move(write);
   k.equal = std::move(equal);
@@ -186,13 +161,7 @@ SchemaKey endpoint(const std::string& path, Ref<std::optional<Vec2>> ref, const 
 }
 
 SchemaKey group(const std::string& path, const std::string& what, const std::string& doc) {
-  SchemaKey k;
-  k.path = path;
-  k.kind = KeyKind::kGroup;
-  k.type = "mapping";
-  k.rule = what;  // "must be a mapping of <what>"
-  k.doc = doc;
-  return k;
+  return key(path, KeyKind::kGroup, "mapping", "", std::nullopt, doc, what);  // "must be a mapping of <what>"
 }
 
 bool same_zone(const NoFlyZone& a, const NoFlyZone& b) {

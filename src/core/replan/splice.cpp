@@ -1,6 +1,7 @@
 // Replanning at a splice (splice.h).
 #include "uav_relay_planner/replan/splice.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -114,19 +115,17 @@ void validate_rest(const Scenario& mission, const Scenario& rest, int kept, bool
   try {
     validate(rest);
   } catch (const InputError& e) {
-    const std::string what = e.what();
     const std::string at = "the splice at t = " + format_number(kept * mission.slot_s) + " s (after slot " +
                            std::to_string(kept) + ")";
-    if (what.rfind("start: ", 0) == 0)
-      throw InputError(at + ": the UAV is at slot " + std::to_string(kept) + "'s point " + what.substr(7) +
-                       ", and the kept slots cannot change; splice earlier or move the zone");
+    if (e.field() == "start")
+      throw InputError(at, "the UAV is at slot " + std::to_string(kept) + "'s point " + e.rule() +
+                               ", and the kept slots cannot change; splice earlier or move the zone");
     const std::string prefix = "initial_state.";
-    if (what.rfind(prefix, 0) == 0) {
-      const size_t colon = what.find(": ");
-      std::string field = what.substr(prefix.size(), colon - prefix.size());
+    if (e.about("initial_state")) {
+      std::string field = e.field().substr(std::min(prefix.size(), e.field().size()));
       field = field.substr(0, field.find('['));
-      throw InputError(at + ": " + carried_from(field, kept, measured_velocity) + ": " + what.substr(colon + 2) +
-                       " (carried state " + what.substr(0, colon) + ")");
+      throw InputError(at, carried_from(field, kept, measured_velocity) + ": " + e.rule() + " (carried state " + e.field() +
+                               ")");
     }
     throw;
   }
