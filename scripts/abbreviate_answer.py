@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Abbreviate a `rosservice call` answer of ~plan_relay and put it into README.md between the
 readme_example markers (scripts/readme_example). Keeps the rosservice text of every scalar line,
-shows the first position, the first 3 values of each per-slot array, the first lines of
-scenario_yaml, and the first and last history rows."""
+shows the first position, the first 3 values of each per-slot array, and the first and last
+history rows."""
 import re
 import sys
 
@@ -14,12 +14,7 @@ def abbreviate(text):
     while i < len(lines):
         line = lines[i]
         m = re.match(r"^(\s*)(\w+): \[(.*)\]$", line)
-        text = re.match(r'^(\s*)scenario_yaml: "(.*)"$', line)
-        if text:  # the whole scenario as YAML, one escaped line: its first keys
-            keys = text.group(2).split("\\n")
-            shown = "\\n".join(keys[:4])
-            out.append(f'{text.group(1)}scenario_yaml: "{shown}\\n..."  # {len(keys) - 1} lines: every key')
-        elif m and m.group(3).strip():  # a per-slot array: the first 3 values
+        if m and m.group(3).strip():  # a per-slot array: the first 3 values
             values = [v.strip() for v in m.group(3).split(",")]
             shown = ", ".join(values[:3]) + (", ..." if len(values) > 3 else "")
             out.append(f"{m.group(1)}{m.group(2)}: [{shown}]  # {len(values)} values")
