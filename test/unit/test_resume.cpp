@@ -202,5 +202,28 @@ TEST(Resume, ASplicePastTheLastSegmentSlotsIsRefusedNamingTheField) {
 }
 
 
+// Issue 20 (leftover): an impossible vehicle state is reported as what it is made of (here the
+// vehicle's velocity), with the carried key only in brackets: a closed-loop user never wrote an
+// initial_state.
+TEST(Resume, AnImpossibleVehicleStateIsNamedForTheVehicleNotForAKey) {
+  PlannerOptions options;
+  const Scenario s = quadrotor(options);
+  const SolveResult old = plan_relay(s, options, PlanMode::kAlternating);
+  ASSERT_TRUE(old.success()) << old.message;
+  const FlightReference ref(s, old.plan);
+  const int kept = slots_over_at(s, ref, 30.0);
+  VehicleFix fix = predict_fix(s, old.plan, ref, kept, 30.0, ref.position(30.0).head<2>(), ref.velocity(30.0).head<2>(),
+                               planned_information_at(s, old.plan, ref, 30.0));
+  fix.velocity_mps = Vec2(4.0 * s.max_speed_mps, 0.0);  // faster than the vehicle can fly
+  try {
+    segment_scenario(s, old.plan, kept, fix);
+    ADD_FAILURE() << "a vehicle at four times its top speed was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "the vehicle's state at the splice") << e.what();
+    EXPECT_EQ(e.rule().rfind("the vehicle's velocity: speed", 0), 0u) << e.what();
+    EXPECT_NE(e.rule().find("(carried state initial_state.velocity_mps)"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace uav_relay_planner

@@ -101,6 +101,21 @@ VehicleFix predict_fix(const Scenario& mission, const Plan& plan, const FlightRe
   return fix;
 }
 
+namespace {
+
+// What an initial_state field of a segment is made of, for messages about the vehicle rather than
+// about keys the user never wrote.
+std::string segment_source(const std::string& field) {
+  if (field == "velocity_mps") return "the vehicle's velocity";
+  if (field == "flown_velocity_mps") return "the old plan's last kept move";
+  if (field == "source_energy_j" || field == "relay_energy_j") return "the old plan's kept slots' transmit energy";
+  if (field == "propulsion_energy_j") return "the old plan's kept moves";
+  if (field == "elapsed_s") return "the segment's start time";
+  return "the information realized so far (relay_state.plan_realized_*)";
+}
+
+}  // namespace
+
 Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, const VehicleFix& fix) {
   if (!fix.position_m.allFinite() || !fix.velocity_mps.allFinite())
     throw InputError("fix", "the vehicle's position and velocity must be finite");
@@ -112,7 +127,13 @@ Scenario segment_scenario(const Scenario& mission, const Plan& plan, int kept, c
   try {
     validate(segment);
   } catch (const InputError& e) {
-    throw e.from("the vehicle's state at the splice");
+    const std::string at = "the vehicle's state at the splice";
+    if (e.field() == "start") throw InputError(at, "the vehicle's position " + e.rule());
+    const std::string prefix = "initial_state.";
+    if (!e.about("initial_state")) throw e.from(at);
+    std::string field = e.field().substr(std::min(prefix.size(), e.field().size()));
+    field = field.substr(0, field.find('['));
+    throw InputError(at, segment_source(field) + ": " + e.rule() + " (carried state " + e.field() + ")");
   }
   return segment;
 }
