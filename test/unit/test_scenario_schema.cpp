@@ -345,3 +345,13 @@ TEST(ScenarioSchema, ShippedConfigsRoundTrip) {
     EXPECT_TRUE(urp::same_settings(s, load_back(urp::to_yaml(s)), &diff)) << name << ": " << diff;
   }
 }
+
+// The fuzzer's dictionary (test/fuzz/scenario_yaml.dict) names every key, so fuzz_scenario_yaml
+// reaches each one; a key added to the table and not there fails here.
+TEST(ScenarioSchema, FuzzDictionaryNamesEveryKey) {
+  const std::string dict = read_source("test/fuzz/scenario_yaml.dict");
+  ASSERT_FALSE(dict.empty());
+  for (const SchemaKey& k : urp::scenario_schema())
+    EXPECT_NE(dict.find("\"" + k.name() + "\""), std::string::npos)
+        << "test/fuzz/scenario_yaml.dict lacks \"" << k.name() << "\" (" << k.path << ")";
+}

@@ -69,7 +69,7 @@ class VehicleFlight {
     }
     scenario_ = scenario_from_msg(*plan);
     plan_core_ = plan_from_msg(*plan);
-    reference_ = reference_from_msg(*plan);
+    reference_ = reference_from_msg(*plan, scenario_);  // the scenario parsed once
     samples_ = sample_reference(scenario_, reference_);
     if (same_mission) {
       sim_->set_reference(reference_, 0.0);  // the vehicle and the wind fly on
