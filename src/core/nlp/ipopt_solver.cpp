@@ -167,8 +167,9 @@ std::string to_string(NlpStatus status) {
 
 // Debian's sequential MUMPS keeps global state: two solves at once in one process abort in
 // DMUMPS_LOAD_INIT. Only MUMPS solves take this lock. Solves with the package's own LDL^T run
-// concurrently: its state lives in the arrays Ipopt passes (sparse_ldl.cpp), and Ipopt 3.11's one
-// mutable global, TaggedObject::unique_tag_, is thread-local in Debian's build (readelf: TLS).
+// concurrently: its factor lives in the arrays Ipopt passes and its analysis cache is per thread
+// (sparse_ldl.h), and Ipopt 3.11's one mutable global, TaggedObject::unique_tag_, is thread-local
+// in Debian's build (readelf: TLS).
 // scripts/tsan runs concurrent LDL solves under ThreadSanitizer (README "Concurrency").
 std::mutex& mumps_mutex() {
   static std::mutex m;
