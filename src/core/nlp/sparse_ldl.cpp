@@ -3,11 +3,12 @@
 #include "uav_relay_planner/nlp/sparse_ldl_kernel.h"
 
 #include <HSLLoader.h>
-#include <amd.h>
 extern "C" {
 #include <ldl.h>  // SuiteSparse LDL's header has no extern "C" of its own
 }
 
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -18,9 +19,9 @@ namespace uav_relay_planner {
 namespace nlp {
 namespace ma27 {
 
-// MA27 passes Fortran integers; the kernel header spells them int, and SuiteSparse's ldl_* / amd_*
-// (not ldl_l_* / amd_l_*) take int.
-static_assert(std::is_same<ipfint, int>::value, "Ipopt's Fortran integer must be int for ldl_*/amd_*");
+// MA27 passes Fortran integers; the kernel header spells them int, and SuiteSparse's ldl_* (not
+// ldl_l_*) take int.
+static_assert(std::is_same<ipfint, int>::value, "Ipopt's Fortran integer must be int for ldl_*");
 using Int = int;
 
 namespace {
@@ -34,8 +35,7 @@ struct IwLayout {
   Int li() const { return lp() + n + 1; }            // row indices of L (nnz_l)
   Int cp() const { return li() + nnz_l; }            // permuted upper triangle: column pointers (n + 1)
   Int ci() const { return cp() + n + 1; }            //   row indices (nz)
-  Int cmap() const { return ci() + nz; }             //   position of each entry in A (nz)
-  Int flag() const { return cmap() + nz; }           // ldl_numeric's work (n)
+  Int flag() const { return ci() + nz; }             // ldl_numeric's work (n)
   Int pattern() const { return flag() + n; }         // ldl_numeric's work (n)
   Int lnz() const { return pattern() + n; }          // ldl_numeric's Lnz: entries of L per column (n)
   Int size() const { return lnz() + n; }
@@ -63,8 +63,10 @@ bool valid(Int i, Int n) { return i >= 1 && i <= n; }
 
 // Permuted upper triangle in compressed columns (LDL's input with P = NULL): entry p of the
 // triplets goes to column max(pinv[r], pinv[c]), row min(...); repeats stay separate entries
-// (ldl_symbolic and ldl_numeric sum them). Out-of-range triplets are skipped, as MA27 does.
-void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pinv, Int* cp, Int* ci, Int* cmap) {
+// (ldl_symbolic and ldl_numeric sum them). Out-of-range triplets are skipped, as MA27 does. With
+// values, cx receives them in the same order (one pass: the factorisation rebuilds this each time).
+void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pinv, Int* cp, Int* ci,
+                    const double* values = nullptr, double* cx = nullptr) {
   std::fill(cp, cp + n + 1, 0);
   for (Int p = 0; p < nz; ++p) {
     if (!valid(irn[p], n) || !valid(icn[p], n)) continue;
@@ -78,7 +80,7 @@ void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pi
     const Int col = std::max(a, b);
     const Int q = cp[col]++;
     ci[q] = std::min(a, b);
-    cmap[q] = p;
+    if (values) cx[q] = values[p];
   }
   for (Int k = n; k > 0; --k) cp[k] = cp[k - 1];
   cp[0] = 0;
@@ -96,26 +98,28 @@ Int l_nonzeros(Int n, const Int* counts) {
   return static_cast<Int>(total);
 }
 
-// AMD on the symmetric pattern of the triplets (amd_order forms A + A^T and ignores the diagonal;
-// unsorted or repeated rows only cost it a clean-up pass). Fills pinv; false if AMD refused.
-bool amd_pinv(Int n, Int nz, const Int* irn, const Int* icn, Int* pinv) {
-  std::vector<Int> ap(n + 1, 0), ai;
-  ai.reserve(nz);
-  for (Int p = 0; p < nz; ++p)
-    if (valid(irn[p], n) && valid(icn[p], n) && irn[p] != icn[p]) ++ap[icn[p]];
-  for (Int k = 0; k < n; ++k) ap[k + 1] += ap[k];
-  ai.resize(ap[n]);
-  std::vector<Int> next(ap.begin(), ap.end() - 1);
-  for (Int p = 0; p < nz; ++p)
-    if (valid(irn[p], n) && valid(icn[p], n) && irn[p] != icn[p]) ai[next[icn[p] - 1]++] = irn[p] - 1;
-  std::vector<Int> perm(n);
-  const int status = amd_order(n, ap.data(), ai.data(), perm.data(), nullptr, nullptr);
-  if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) return false;
-  for (Int k = 0; k < n; ++k) pinv[perm[k]] = k;
-  return true;
+// Approximate minimum degree (Eigen's AMDOrdering) on the symmetric pattern of the triplets. Eigen's
+// AMD needs every diagonal entry: without them it returned the identity on an arrow matrix.
+// SuiteSparse's amd_order was measured in its place (README "Benchmark"): less fill, but a
+// different order changes the plans' last digits, and that moved two nonconvex joint-NLP outcomes.
+void amd_pinv(Int n, Int nz, const Int* irn, const Int* icn, Int* pinv) {
+  std::vector<Eigen::Triplet<double, Int>> entries;
+  entries.reserve(2 * static_cast<size_t>(nz) + n);
+  for (Int i = 0; i < n; ++i) entries.emplace_back(i, i, 1.0);
+  for (Int p = 0; p < nz; ++p) {
+    if (!valid(irn[p], n) || !valid(icn[p], n) || irn[p] == icn[p]) continue;
+    entries.emplace_back(irn[p] - 1, icn[p] - 1, 1.0);
+    entries.emplace_back(icn[p] - 1, irn[p] - 1, 1.0);
+  }
+  Eigen::SparseMatrix<double, Eigen::ColMajor, Int> pattern(n, n);
+  pattern.setFromTriplets(entries.begin(), entries.end());
+  Eigen::AMDOrdering<Int> amd;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, Int> perm;
+  amd(pattern, perm);
+  for (Int k = 0; k < n; ++k) pinv[perm.indices()[k]] = k;
 }
 
-// MA27AD without the cache: ordering (AMD) and symbolic analysis (ldl_symbolic). IKEEP receives
+// MA27AD without the cache: ordering (Eigen's AMD) and symbolic analysis (ldl_symbolic). IKEEP receives
 // pinv, the elimination tree and the column counts of L; INFO(5)/INFO(6) the sizes of A and IW.
 void analyse_pattern(Int n, Int nz, const Int* irn, const Int* icn, Int* ikeep, Int* info, double* ops) {
   set_info(info, kFlagOk, 0);
@@ -123,9 +127,9 @@ void analyse_pattern(Int n, Int nz, const Int* irn, const Int* icn, Int* ikeep, 
   if (n < 1) return set_info(info, kFlagBadOrder, n);
   if (nz < 0) return set_info(info, kFlagBadEntryCount, nz);
   const Ikeep keep(ikeep, n);
-  if (!amd_pinv(n, nz, irn, icn, keep.pinv)) return set_info(info, kFlagATooSmall, 0);  // AMD out of memory
-  std::vector<Int> cp(n + 1), ci(std::max<Int>(nz, 1)), cmap(std::max<Int>(nz, 1)), lp(n + 1), flag(n);
-  permuted_upper(n, nz, irn, icn, keep.pinv, cp.data(), ci.data(), cmap.data());
+  amd_pinv(n, nz, irn, icn, keep.pinv);
+  std::vector<Int> cp(n + 1), ci(std::max<Int>(nz, 1)), lp(n + 1), flag(n);
+  permuted_upper(n, nz, irn, icn, keep.pinv, cp.data(), ci.data());
   ldl_symbolic(n, cp.data(), ci.data(), lp.data(), keep.parent, keep.counts, flag.data(), nullptr, nullptr);
   const long long nnz_l = lp[n];
   if (nnz_l + 4LL * nz + 8LL * n > 0x7fffffffLL) return set_info(info, kFlagATooSmall, 0);  // sizes must fit an Int
@@ -242,14 +246,12 @@ void factor(Int* N, Int* NZ, const Int* irn, const Int* icn, double* A, Int* LA,
   Int* lp = IW + iw.lp();
   Int* cp = IW + iw.cp();
   Int* ci = IW + iw.ci();
-  Int* cmap = IW + iw.cmap();
   double* cx = A + al.cx();
   double* d = A + al.d();
   for (Int k = 0; k < n; ++k) order[keep.pinv[k]] = k;
   lp[0] = 0;
   for (Int k = 0; k < n; ++k) lp[k + 1] = lp[k] + keep.counts[k];
-  permuted_upper(n, nz, irn, icn, keep.pinv, cp, ci, cmap);
-  for (Int q = 0; q < cp[n]; ++q) cx[q] = A[cmap[q]];
+  permuted_upper(n, nz, irn, icn, keep.pinv, cp, ci, A, cx);
   const Int factored = ldl_numeric(n, cp, ci, cx, lp, keep.parent, IW + iw.lnz(), IW + iw.li(), A + al.lx(), d,
                                    A + al.y(), IW + iw.pattern(), IW + iw.flag(), nullptr, nullptr);
   const PivotSigns pivots = pivot_signs(factored, d);
