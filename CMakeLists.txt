@@ -27,11 +27,6 @@ find_package(PkgConfig REQUIRED)
 # Ipopt's headers need -DHAVE_CSTDDEF, which its pkg-config CFLAGS carry (IPOPT_CFLAGS_OTHER).
 pkg_check_modules(IPOPT REQUIRED ipopt)
 find_package(ompl REQUIRED)        # /usr/share/ompl/cmake
-# SuiteSparse LDL and AMD (Debian's libsuitesparse-dev): the sparse LDL^T served to Ipopt as MA27
-# (src/core/nlp/sparse_ldl.cpp). Debian ships no CMake config for SuiteSparse 5, so find them.
-find_path(UAV_RELAY_SUITESPARSE_INCLUDE_DIR ldl.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(UAV_RELAY_LDL_LIBRARY ldl REQUIRED)
-find_library(UAV_RELAY_AMD_LIBRARY amd REQUIRED)
 # OMPL lists /usr/include among its include dirs; passing it as an include path to g++ can break
 # #include_next of the C library headers, so drop it (it is searched anyway).
 set(UAV_RELAY_OMPL_INCLUDE_DIRS ${OMPL_INCLUDE_DIRS})
@@ -79,7 +74,6 @@ target_include_directories(uav_relay_planner_core SYSTEM PRIVATE
     ${EIGEN3_INCLUDE_DIRS}
     ${IPOPT_INCLUDE_DIRS}
     ${UAV_RELAY_OMPL_INCLUDE_DIRS}
-    ${UAV_RELAY_SUITESPARSE_INCLUDE_DIR}
 )
 target_compile_options(uav_relay_planner_core PUBLIC ${IPOPT_CFLAGS_OTHER})
 find_package(Threads REQUIRED)  # multi-start runs its starts side by side
@@ -90,9 +84,6 @@ target_link_libraries(uav_relay_planner_core
     ${IPOPT_LINK_LIBRARIES}
     ${OMPL_LIBRARIES}
     Threads::Threads
-  PRIVATE
-    ${UAV_RELAY_LDL_LIBRARY}
-    ${UAV_RELAY_AMD_LIBRARY}
 )
 
 # ---------------------------------------------------------------------------------------------

@@ -20,8 +20,6 @@
   <depend>yaml-cpp</depend>
   <depend>coinor-libipopt-dev</depend>
   <depend>ompl</depend>
-  <!-- SuiteSparse LDL and AMD (libsuitesparse-dev): the sparse LDL^T served to Ipopt as MA27. -->
-  <depend>suitesparse</depend>
 
   <!-- ROS: messages, nodes, launch files. -->
   <build_depend>message_generation</build_depend>

@@ -4,10 +4,15 @@
 // banded KKT systems (measured with callgrind on the paper scenario, N = 100: ~15 M instructions per
 // factorisation and ~6 M per solve of a 1600 x 1600 system with a few thousand nonzeros). Ipopt
 // 3.11 lets a program supply the four MA27 routines at run time (LSL_setMA27 in HSLLoader.h), so
-// sparse_ldl.cpp implements MA27's calling protocol on SuiteSparse (Debian's libsuitesparse-dev):
-//   - AMD (amd_order) orders the pattern once per structure;
-//   - LDL (ldl_symbolic: elimination tree and column counts; ldl_numeric: an up-looking LDL^T
-//     without pivoting; ldl_lsolve / ldl_dsolve / ldl_ltsolve) factors and solves.
+// sparse_ldl.cpp implements MA27's calling protocol on top of
+//   - an approximate minimum degree ordering (Eigen's AMD) computed once per structure, and
+//   - an up-looking LDL^T factorisation without pivoting (the elimination tree and the column
+//     counts come from the analysis; every factorisation is then a fixed amount of work): the
+//     algorithm of SuiteSparse LDL (ldl_symbolic / ldl_numeric / ldl_*solve), transcribed.
+// SuiteSparse itself (libsuitesparse-dev's libldl and libamd) was measured in this place and not
+// taken: with Eigen's order its ldl_numeric gives the same plans bit for bit but is slower; its
+// amd_order gives less fill but changes the plans' last digits, which moved two nonconvex
+// joint-NLP outcomes (README "Benchmark", "The LDL^T on SuiteSparse").
 // Ipopt's KKT matrices here are [W + Sigma_x + d_w I, J^T; J, -d_c I] with every row an inequality
 // (each constraint has a slack with a positive diagonal, which AMD eliminates first), so pivoting
 // is not needed for existence; the inertia is the number of negative pivots (Sylvester), and an

@@ -3,9 +3,6 @@
 #include "uav_relay_planner/nlp/sparse_ldl_kernel.h"
 
 #include <HSLLoader.h>
-extern "C" {
-#include <ldl.h>  // SuiteSparse LDL's header has no extern "C" of its own
-}
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
@@ -19,10 +16,10 @@ namespace uav_relay_planner {
 namespace nlp {
 namespace ma27 {
 
-// MA27 passes Fortran integers; the kernel header spells them int, and SuiteSparse's ldl_* (not
-// ldl_l_*) take int.
-static_assert(std::is_same<ipfint, int>::value, "Ipopt's Fortran integer must be int for ldl_*");
-using Int = int;
+// MA27 passes Fortran integers (ipfint, spelled int in sparse_ldl_kernel.h) and 1-based triplets
+// (IRN[p], ICN[p]) that may repeat (repeats are summed) and may name either triangle.
+static_assert(std::is_same<ipfint, int>::value, "sparse_ldl_kernel.h declares MA27's integers as int");
+using Int = ipfint;
 
 namespace {
 
@@ -30,43 +27,32 @@ namespace {
 struct IwLayout {
   static constexpr Int kHeader = 4;  // n, nz, nnz(L), unused
   Int n, nz, nnz_l;
-  Int order() const { return kHeader; }              // order[k] = original index of pivot k (LDL's P)
+  Int order() const { return kHeader; }              // order[k] = original index of pivot k
   Int lp() const { return order() + n; }             // column pointers of L (n + 1)
   Int li() const { return lp() + n + 1; }            // row indices of L (nnz_l)
   Int cp() const { return li() + nnz_l; }            // permuted upper triangle: column pointers (n + 1)
   Int ci() const { return cp() + n + 1; }            //   row indices (nz)
-  Int flag() const { return ci() + nz; }             // ldl_numeric's work (n)
-  Int pattern() const { return flag() + n; }         // ldl_numeric's work (n)
-  Int lnz() const { return pattern() + n; }          // ldl_numeric's Lnz: entries of L per column (n)
-  Int size() const { return lnz() + n; }
+  Int cmap() const { return ci() + nz; }             //   position of each entry in A (nz)
+  Int flag() const { return cmap() + nz; }           // work (n)
+  Int pattern() const { return flag() + n; }         // work (n)
+  Int count() const { return pattern() + n; }        // work: entries of L written per column (n)
+  Int size() const { return count() + n; }
 };
 
-// Layout of A: Ipopt's values first, then the permuted upper triangle's values, L, D and a work vector.
+// Layout of A: Ipopt's values first, then L, D and a work vector.
 struct ALayout {
   Int n, nz, nnz_l;
-  Int cx() const { return nz; }
-  Int lx() const { return cx() + nz; }
+  Int lx() const { return nz; }
   Int d() const { return lx() + nnz_l; }
   Int y() const { return d() + n; }
   Int size() const { return y() + n; }
 };
 
-// IKEEP (3n) after the analysis: the inverse ordering, the elimination tree and L's column counts.
-struct Ikeep {
-  Int* pinv;    // original index -> pivot position
-  Int* parent;  // elimination tree of the permuted matrix (-1 at roots)
-  Int* counts;  // nonzeros below the diagonal in each column of L
-  Ikeep(Int* ikeep, Int n) : pinv(ikeep), parent(ikeep + n), counts(ikeep + 2 * n) {}
-};
-
 bool valid(Int i, Int n) { return i >= 1 && i <= n; }
 
-// Permuted upper triangle in compressed columns (LDL's input with P = NULL): entry p of the
-// triplets goes to column max(pinv[r], pinv[c]), row min(...); repeats stay separate entries
-// (ldl_symbolic and ldl_numeric sum them). Out-of-range triplets are skipped, as MA27 does. With
-// values, cx receives them in the same order (one pass: the factorisation rebuilds this each time).
-void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pinv, Int* cp, Int* ci,
-                    const double* values = nullptr, double* cx = nullptr) {
+// Permuted upper triangle in compressed columns: entry p of the triplets goes to column
+// max(pinv[r], pinv[c]), row min(...).
+void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pinv, Int* cp, Int* ci, Int* cmap) {
   std::fill(cp, cp + n + 1, 0);
   for (Int p = 0; p < nz; ++p) {
     if (!valid(irn[p], n) || !valid(icn[p], n)) continue;
@@ -80,7 +66,7 @@ void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pi
     const Int col = std::max(a, b);
     const Int q = cp[col]++;
     ci[q] = std::min(a, b);
-    if (values) cx[q] = values[p];
+    cmap[q] = p;
   }
   for (Int k = n; k > 0; --k) cp[k] = cp[k - 1];
   cp[0] = 0;
@@ -92,17 +78,24 @@ void set_info(Int* info, Int flag, Int error) {
   info[kInfoError] = error;
 }
 
-Int l_nonzeros(Int n, const Int* counts) {
+Int l_nonzeros(Int n, const Int* ikeep) {
   long long total = 0;
-  for (Int k = 0; k < n; ++k) total += counts[k];
+  for (Int k = 0; k < n; ++k) total += ikeep[2 * n + k];
   return static_cast<Int>(total);
 }
 
-// Approximate minimum degree (Eigen's AMDOrdering) on the symmetric pattern of the triplets. Eigen's
-// AMD needs every diagonal entry: without them it returned the identity on an arrow matrix.
-// SuiteSparse's amd_order was measured in its place (README "Benchmark"): less fill, but a
-// different order changes the plans' last digits, and that moved two nonconvex joint-NLP outcomes.
-void amd_pinv(Int n, Int nz, const Int* irn, const Int* icn, Int* pinv) {
+// MA27AD: ordering and symbolic analysis. IKEEP (3n) receives pinv (original -> pivot position),
+// the elimination tree and the column counts of L; INFO(5)/INFO(6) the sizes of A and IW.
+void analyse_pattern(const Int* N, const Int* NZ, const Int* irn, const Int* icn, Int* ikeep, Int* nsteps, Int* info,
+                     double* ops) {
+  const Int n = *N, nz = *NZ;
+  set_info(info, 0, 0);
+  *nsteps = 1;
+  *ops = 0.0;
+  if (n < 1) return set_info(info, kFlagBadOrder, n);
+  if (nz < 0) return set_info(info, kFlagBadEntryCount, nz);
+  // Approximate minimum degree on the symmetric pattern (Eigen's AMD needs every diagonal entry:
+  // without them it returned the identity on an arrow matrix).
   std::vector<Eigen::Triplet<double, Int>> entries;
   entries.reserve(2 * static_cast<size_t>(nz) + n);
   for (Int i = 0; i < n; ++i) entries.emplace_back(i, i, 1.0);
@@ -116,29 +109,36 @@ void amd_pinv(Int n, Int nz, const Int* irn, const Int* icn, Int* pinv) {
   Eigen::AMDOrdering<Int> amd;
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, Int> perm;
   amd(pattern, perm);
+  Int* pinv = ikeep;
+  Int* parent = ikeep + n;
+  Int* counts = ikeep + 2 * n;
   for (Int k = 0; k < n; ++k) pinv[perm.indices()[k]] = k;
-}
-
-// MA27AD without the cache: ordering (Eigen's AMD) and symbolic analysis (ldl_symbolic). IKEEP receives
-// pinv, the elimination tree and the column counts of L; INFO(5)/INFO(6) the sizes of A and IW.
-void analyse_pattern(Int n, Int nz, const Int* irn, const Int* icn, Int* ikeep, Int* info, double* ops) {
-  set_info(info, kFlagOk, 0);
-  *ops = 0.0;
-  if (n < 1) return set_info(info, kFlagBadOrder, n);
-  if (nz < 0) return set_info(info, kFlagBadEntryCount, nz);
-  const Ikeep keep(ikeep, n);
-  amd_pinv(n, nz, irn, icn, keep.pinv);
-  std::vector<Int> cp(n + 1), ci(std::max<Int>(nz, 1)), lp(n + 1), flag(n);
-  permuted_upper(n, nz, irn, icn, keep.pinv, cp.data(), ci.data());
-  ldl_symbolic(n, cp.data(), ci.data(), lp.data(), keep.parent, keep.counts, flag.data(), nullptr, nullptr);
-  const long long nnz_l = lp[n];
-  if (nnz_l + 4LL * nz + 8LL * n > 0x7fffffffLL) return set_info(info, kFlagATooSmall, 0);  // sizes must fit an Int
+  // Elimination tree and column counts of L (the up-looking factorisation's row patterns).
+  std::vector<Int> cp(n + 1), ci(nz), cmap(nz), flag(n);
+  permuted_upper(n, nz, irn, icn, pinv, cp.data(), ci.data(), cmap.data());
+  double flops = 0.0;
+  for (Int k = 0; k < n; ++k) {
+    parent[k] = -1;
+    flag[k] = k;
+    counts[k] = 0;
+    for (Int p = cp[k]; p < cp[k + 1]; ++p) {
+      for (Int i = ci[p]; i < k && flag[i] != k; i = parent[i]) {
+        if (parent[i] == -1) parent[i] = k;
+        ++counts[i];
+        flag[i] = k;
+      }
+    }
+  }
+  long long nnz_l = 0;
+  for (Int k = 0; k < n; ++k) {
+    nnz_l += counts[k];
+    flops += static_cast<double>(counts[k]) * counts[k];
+  }
   const IwLayout iw{n, nz, static_cast<Int>(nnz_l)};
   const ALayout a{n, nz, static_cast<Int>(nnz_l)};
+  if (nnz_l + 4LL * nz + 8LL * n > 0x7fffffffLL) return set_info(info, kFlagATooSmall, 0);  // sizes must fit an Int
   info[kInfoRealsNeeded] = a.size();
   info[kInfoIntsNeeded] = iw.size();
-  double flops = 0.0;
-  for (Int k = 0; k < n; ++k) flops += static_cast<double>(keep.counts[k]) * keep.counts[k];
   *ops = flops;
 }
 
@@ -146,7 +146,7 @@ void analyse_pattern(Int n, Int nz, const Int* irn, const Int* icn, Int* ikeep, 
 // of times per run (each solve analyses once): the last kCachedPatterns patterns are kept per
 // thread, keyed by (N, NZ, IRN, ICN) compared entry for entry, and a hit copies the stored IKEEP,
 // so the factorisation is the same bit for bit. A pattern bigger than kMaxCachedIntsPerPattern is
-// not stored, so a huge solve leaves no lasting memory behind.
+// not stored, so a huge solve leaves no lasting memory behind (4 MiB of Int per thread at most).
 struct CachedAnalysis {
   std::vector<Int> irn, icn, ikeep;
   Int reals = 0, ints = 0;
@@ -180,22 +180,6 @@ void remember_analysis(Int n, Int nz, const Int* irn, const Int* icn, const Int*
   if (analysis_cache.size() > kCachedPatterns) analysis_cache.pop_back();
 }
 
-// The pivots' verdict: the first zero or non-finite one among D[0..n) (0-based; n if there is
-// none: ldl_numeric stops at an exactly zero pivot only, a NaN or an infinity would pass) and the
-// number of negative ones before it (the inertia Ipopt reads).
-struct PivotSigns {
-  Int first_bad;
-  Int negative;
-};
-PivotSigns pivot_signs(Int n, const double* d) {
-  Int negative = 0;
-  for (Int k = 0; k < n; ++k) {
-    if (d[k] == 0.0 || !std::isfinite(d[k])) return {k, negative};
-    negative += d[k] < 0.0;
-  }
-  return {n, negative};
-}
-
 }  // namespace
 
 size_t cached_patterns() { return analysis_cache.size(); }
@@ -211,10 +195,10 @@ void init(Int* icntl, double* cntl) {
 void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* /*liw*/, Int* ikeep, Int* /*iw1*/,
              Int* nsteps, Int* /*iflag*/, Int* /*icntl*/, double* /*cntl*/, Int* info, double* ops) {
   const Int n = *N, nz = *NZ;
-  *nsteps = 1;
   if (n >= 1 && nz >= 0) {
     if (const CachedAnalysis* hit = find_analysis(n, nz, irn, icn)) {
       set_info(info, kFlagOk, 0);
+      *nsteps = 1;
       std::copy(hit->ikeep.begin(), hit->ikeep.end(), ikeep);
       info[kInfoRealsNeeded] = hit->reals;
       info[kInfoIntsNeeded] = hit->ints;
@@ -222,46 +206,88 @@ void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* 
       return;
     }
   }
-  analyse_pattern(n, nz, irn, icn, ikeep, info, ops);
+  analyse_pattern(N, NZ, irn, icn, ikeep, nsteps, info, ops);
   if (info[kInfoFlag] == kFlagOk) remember_analysis(n, nz, irn, icn, ikeep, info, *ops);
 }
 
-// MA27BD: numerical factorisation P A P^T = L D L^T by ldl_numeric (up-looking, no pivoting).
+// MA27BD: numerical factorisation P A P^T = L D L^T (up-looking, no pivoting).
 void factor(Int* N, Int* NZ, const Int* irn, const Int* icn, double* A, Int* LA, Int* IW, Int* LIW, Int* ikeep,
             Int* /*nsteps*/, Int* maxfrt, Int* /*iw1*/, Int* /*icntl*/, double* /*cntl*/, Int* info) {
   const Int n = *N, nz = *NZ;
-  const Ikeep keep(ikeep, n);
-  const Int nnz_l = l_nonzeros(n, keep.counts);
+  const Int nnz_l = l_nonzeros(n, ikeep);
   const IwLayout iw{n, nz, nnz_l};
   const ALayout al{n, nz, nnz_l};
   if (*LIW < iw.size()) return set_info(info, kFlagIwTooSmall, iw.size());
   if (*LA < al.size()) return set_info(info, kFlagATooSmall, al.size());
   set_info(info, kFlagOk, 0);
   *maxfrt = std::max<Int>(n, 1);
+  const Int* pinv = ikeep;
+  const Int* parent = ikeep + n;
+  const Int* counts = ikeep + 2 * n;
   IW[0] = n;
   IW[1] = nz;
   IW[2] = nnz_l;
   IW[3] = 0;
   Int* order = IW + iw.order();
   Int* lp = IW + iw.lp();
+  Int* li = IW + iw.li();
   Int* cp = IW + iw.cp();
   Int* ci = IW + iw.ci();
-  double* cx = A + al.cx();
+  Int* cmap = IW + iw.cmap();
+  Int* flag = IW + iw.flag();
+  Int* pattern = IW + iw.pattern();
+  Int* count = IW + iw.count();
+  double* lx = A + al.lx();
   double* d = A + al.d();
-  for (Int k = 0; k < n; ++k) order[keep.pinv[k]] = k;
+  double* y = A + al.y();
+  for (Int k = 0; k < n; ++k) order[pinv[k]] = k;
   lp[0] = 0;
-  for (Int k = 0; k < n; ++k) lp[k + 1] = lp[k] + keep.counts[k];
-  permuted_upper(n, nz, irn, icn, keep.pinv, cp, ci, A, cx);
-  const Int factored = ldl_numeric(n, cp, ci, cx, lp, keep.parent, IW + iw.lnz(), IW + iw.li(), A + al.lx(), d,
-                                   A + al.y(), IW + iw.pattern(), IW + iw.flag(), nullptr, nullptr);
-  const PivotSigns pivots = pivot_signs(factored, d);
-  if (pivots.first_bad < n) {
-    // Zero pivot: MA27's "singular" answer; Ipopt then perturbs the diagonal and refactors.
-    return set_info(info, kFlagSingular, pivots.first_bad + 1);
+  for (Int k = 0; k < n; ++k) lp[k + 1] = lp[k] + counts[k];
+  permuted_upper(n, nz, irn, icn, pinv, cp, ci, cmap);
+  std::fill(y, y + n, 0.0);
+
+  Int negative = 0;
+  for (Int k = 0; k < n; ++k) {
+    // Row k of L: solve L(0:k-1, 0:k-1) D y = A(0:k-1, k) over the pattern reached in the tree.
+    y[k] = 0.0;
+    Int top = n;
+    flag[k] = k;
+    count[k] = 0;
+    for (Int p = cp[k]; p < cp[k + 1]; ++p) {
+      Int i = ci[p];
+      y[i] += A[cmap[p]];
+      Int len = 0;
+      for (; flag[i] != k; i = parent[i]) {
+        pattern[len++] = i;
+        flag[i] = k;
+      }
+      while (len > 0) pattern[--top] = pattern[--len];
+    }
+    double dk = y[k];
+    y[k] = 0.0;
+    for (; top < n; ++top) {
+      const Int i = pattern[top];
+      const double yi = y[i];
+      y[i] = 0.0;
+      const Int end = lp[i] + count[i];
+      for (Int p = lp[i]; p < end; ++p) y[li[p]] -= lx[p] * yi;
+      const double lki = yi / d[i];
+      dk -= lki * yi;
+      li[end] = k;
+      lx[end] = lki;
+      ++count[i];
+    }
+    if (dk == 0.0 || !std::isfinite(dk)) {
+      // Zero pivot: MA27's "singular" answer; Ipopt then perturbs the diagonal and refactors.
+      for (Int j = 0; j < n; ++j) y[j] = 0.0;
+      return set_info(info, kFlagSingular, k + 1);
+    }
+    d[k] = dk;
+    if (dk < 0.0) ++negative;
   }
-  info[8] = nnz_l + n;  // INFO(9): reals in the factor
-  info[9] = iw.size();  // INFO(10): integers
-  info[kInfoNegativePivots] = pivots.negative;
+  info[8] = nnz_l + n;   // INFO(9): reals in the factor
+  info[9] = iw.size();   // INFO(10): integers
+  info[kInfoNegativePivots] = negative;
 }
 
 // MA27CD: solve with the factor, RHS overwritten by the solution.
@@ -270,16 +296,25 @@ void solve(Int* /*N*/, double* A, Int* /*LA*/, Int* IW, Int* /*LIW*/, double* W,
   const IwLayout iw{IW[0], IW[1], IW[2]};
   const ALayout al{IW[0], IW[1], IW[2]};
   const Int n = iw.n;
-  Int* order = IW + iw.order();
-  Int* lp = IW + iw.lp();
-  Int* li = IW + iw.li();
-  double* lx = A + al.lx();
+  const Int* order = IW + iw.order();
+  const Int* lp = IW + iw.lp();
+  const Int* li = IW + iw.li();
+  const double* lx = A + al.lx();
+  const double* d = A + al.d();
   double* y = W;
-  ldl_perm(n, y, rhs, order);  // y = P b
-  ldl_lsolve(n, y, lp, li, lx);
-  ldl_dsolve(n, y, A + al.d());
-  ldl_ltsolve(n, y, lp, li, lx);
-  ldl_permt(n, rhs, y, order);  // x = P^T y
+  for (Int k = 0; k < n; ++k) y[k] = rhs[order[k]];
+  for (Int j = 0; j < n; ++j) {
+    const double yj = y[j];
+    if (yj != 0.0)
+      for (Int p = lp[j]; p < lp[j + 1]; ++p) y[li[p]] -= lx[p] * yj;
+  }
+  for (Int j = 0; j < n; ++j) y[j] /= d[j];
+  for (Int j = n - 1; j >= 0; --j) {
+    double yj = y[j];
+    for (Int p = lp[j]; p < lp[j + 1]; ++p) yj -= lx[p] * y[li[p]];
+    y[j] = yj;
+  }
+  for (Int k = 0; k < n; ++k) rhs[order[k]] = y[k];
 }
 
 }  // namespace ma27
