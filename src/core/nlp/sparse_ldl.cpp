@@ -1,5 +1,7 @@
 #include "uav_relay_planner/nlp/sparse_ldl.h"
 
+#include "uav_relay_planner/nlp/sparse_ldl_kernel.h"
+
 #include <HSLLoader.h>
 
 #include <Eigen/OrderingMethods>
@@ -7,16 +9,19 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <type_traits>
 #include <vector>
 
 namespace uav_relay_planner {
 namespace nlp {
+namespace ma27 {
+
+// MA27 passes Fortran integers (ipfint, spelled int in sparse_ldl_kernel.h) and 1-based triplets
+// (IRN[p], ICN[p]) that may repeat (repeats are summed) and may name either triangle.
+static_assert(std::is_same<ipfint, int>::value, "sparse_ldl_kernel.h declares MA27's integers as int");
+using Int = ipfint;
 
 namespace {
-
-// MA27 passes Fortran integers (ipfint = int here) and 1-based triplets (IRN[p], ICN[p]) that may
-// repeat (repeats are summed) and may name either triangle.
-using Int = ipfint;
 
 // Layout of IW after a factorisation (written by factor(), read by solve()).
 struct IwLayout {
@@ -68,22 +73,15 @@ void permuted_upper(Int n, Int nz, const Int* irn, const Int* icn, const Int* pi
 }
 
 void set_info(Int* info, Int flag, Int error) {
-  std::fill(info, info + 20, 0);
-  info[0] = flag;
-  info[1] = error;
+  std::fill(info, info + kInfoSize, 0);
+  info[kInfoFlag] = flag;
+  info[kInfoError] = error;
 }
 
 Int l_nonzeros(Int n, const Int* ikeep) {
   long long total = 0;
   for (Int k = 0; k < n; ++k) total += ikeep[2 * n + k];
   return static_cast<Int>(total);
-}
-
-// MA27ID: default controls (only their shape matters here).
-void init(Int* icntl, double* cntl) {
-  std::fill(icntl, icntl + 30, 0);
-  std::fill(cntl, cntl + 5, 0.0);
-  cntl[0] = 0.1;
 }
 
 // MA27AD: ordering and symbolic analysis. IKEEP (3n) receives pinv (original -> pivot position),
@@ -94,10 +92,8 @@ void analyse_pattern(const Int* N, const Int* NZ, const Int* irn, const Int* icn
   set_info(info, 0, 0);
   *nsteps = 1;
   *ops = 0.0;
-  if (n < 1) {
-    set_info(info, -1, n);
-    return;
-  }
+  if (n < 1) return set_info(info, kFlagBadOrder, n);
+  if (nz < 0) return set_info(info, kFlagBadEntryCount, nz);
   // Approximate minimum degree on the symmetric pattern (Eigen's AMD needs every diagonal entry:
   // without them it returned the identity on an arrow matrix).
   std::vector<Eigen::Triplet<double, Int>> entries;
@@ -140,26 +136,22 @@ void analyse_pattern(const Int* N, const Int* NZ, const Int* irn, const Int* icn
   }
   const IwLayout iw{n, nz, static_cast<Int>(nnz_l)};
   const ALayout a{n, nz, static_cast<Int>(nnz_l)};
-  if (nnz_l + 4LL * nz + 8LL * n > 0x7fffffffLL) {  // the layouts' sizes must fit an Int
-    set_info(info, -4, 0);
-    return;
-  }
-  info[4] = a.size();   // INFO(5): reals needed
-  info[5] = iw.size();  // INFO(6): integers needed
+  if (nnz_l + 4LL * nz + 8LL * n > 0x7fffffffLL) return set_info(info, kFlagATooSmall, 0);  // sizes must fit an Int
+  info[kInfoRealsNeeded] = a.size();
+  info[kInfoIntsNeeded] = iw.size();
   *ops = flops;
 }
 
 // The analysis depends only on the pattern, and AO hands Ipopt the same subproblem pattern dozens
-// of times per run (each solve analyses once): the last patterns are kept per thread, and a hit
-// copies the stored ordering, so the factorisation is the same bit for bit. Bounded in size so a
-// huge solve leaves no lasting memory behind (kMaxCachedInts over all entries).
+// of times per run (each solve analyses once): the last kCachedPatterns patterns are kept per
+// thread, keyed by (N, NZ, IRN, ICN) compared entry for entry, and a hit copies the stored IKEEP,
+// so the factorisation is the same bit for bit. A pattern bigger than kMaxCachedIntsPerPattern is
+// not stored, so a huge solve leaves no lasting memory behind (4 MiB of Int per thread at most).
 struct CachedAnalysis {
   std::vector<Int> irn, icn, ikeep;
   Int reals = 0, ints = 0;
   double ops = 0.0;
 };
-constexpr size_t kCachedPatterns = 4;
-constexpr size_t kMaxCachedInts = size_t{1} << 20;  // 4 MiB of Int per thread
 
 thread_local std::vector<CachedAnalysis> analysis_cache;  // most recent first
 
@@ -176,34 +168,46 @@ const CachedAnalysis* find_analysis(Int n, Int nz, const Int* irn, const Int* ic
 
 void remember_analysis(Int n, Int nz, const Int* irn, const Int* icn, const Int* ikeep, const Int* info, double ops) {
   const size_t ints = 2 * static_cast<size_t>(nz) + 3 * static_cast<size_t>(n);
-  if (ints > kMaxCachedInts / kCachedPatterns) return;
+  if (ints > kMaxCachedIntsPerPattern) return;
   CachedAnalysis c;
   c.irn.assign(irn, irn + nz);
   c.icn.assign(icn, icn + nz);
   c.ikeep.assign(ikeep, ikeep + 3 * static_cast<size_t>(n));
-  c.reals = info[4];
-  c.ints = info[5];
+  c.reals = info[kInfoRealsNeeded];
+  c.ints = info[kInfoIntsNeeded];
   c.ops = ops;
   analysis_cache.insert(analysis_cache.begin(), std::move(c));
   if (analysis_cache.size() > kCachedPatterns) analysis_cache.pop_back();
 }
 
+}  // namespace
+
+size_t cached_patterns() { return analysis_cache.size(); }
+
+// MA27ID: default controls (only their shape matters here).
+void init(Int* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 0.1;
+}
+
+// MA27AD: the analysis, from the cache when this thread has seen the pattern.
 void analyse(Int* N, Int* NZ, const Int* irn, const Int* icn, Int* /*iw*/, Int* /*liw*/, Int* ikeep, Int* /*iw1*/,
              Int* nsteps, Int* /*iflag*/, Int* /*icntl*/, double* /*cntl*/, Int* info, double* ops) {
   const Int n = *N, nz = *NZ;
   if (n >= 1 && nz >= 0) {
     if (const CachedAnalysis* hit = find_analysis(n, nz, irn, icn)) {
-      set_info(info, 0, 0);
+      set_info(info, kFlagOk, 0);
       *nsteps = 1;
       std::copy(hit->ikeep.begin(), hit->ikeep.end(), ikeep);
-      info[4] = hit->reals;
-      info[5] = hit->ints;
+      info[kInfoRealsNeeded] = hit->reals;
+      info[kInfoIntsNeeded] = hit->ints;
       *ops = hit->ops;
       return;
     }
   }
   analyse_pattern(N, NZ, irn, icn, ikeep, nsteps, info, ops);
-  if (info[0] == 0) remember_analysis(n, nz, irn, icn, ikeep, info, *ops);
+  if (info[kInfoFlag] == kFlagOk) remember_analysis(n, nz, irn, icn, ikeep, info, *ops);
 }
 
 // MA27BD: numerical factorisation P A P^T = L D L^T (up-looking, no pivoting).
@@ -213,9 +217,9 @@ void factor(Int* N, Int* NZ, const Int* irn, const Int* icn, double* A, Int* LA,
   const Int nnz_l = l_nonzeros(n, ikeep);
   const IwLayout iw{n, nz, nnz_l};
   const ALayout al{n, nz, nnz_l};
-  if (*LIW < iw.size()) return set_info(info, -3, iw.size());
-  if (*LA < al.size()) return set_info(info, -4, al.size());
-  set_info(info, 0, 0);
+  if (*LIW < iw.size()) return set_info(info, kFlagIwTooSmall, iw.size());
+  if (*LA < al.size()) return set_info(info, kFlagATooSmall, al.size());
+  set_info(info, kFlagOk, 0);
   *maxfrt = std::max<Int>(n, 1);
   const Int* pinv = ikeep;
   const Int* parent = ikeep + n;
@@ -276,14 +280,14 @@ void factor(Int* N, Int* NZ, const Int* irn, const Int* icn, double* A, Int* LA,
     if (dk == 0.0 || !std::isfinite(dk)) {
       // Zero pivot: MA27's "singular" answer; Ipopt then perturbs the diagonal and refactors.
       for (Int j = 0; j < n; ++j) y[j] = 0.0;
-      return set_info(info, -5, k + 1);
+      return set_info(info, kFlagSingular, k + 1);
     }
     d[k] = dk;
     if (dk < 0.0) ++negative;
   }
   info[8] = nnz_l + n;   // INFO(9): reals in the factor
   info[9] = iw.size();   // INFO(10): integers
-  info[14] = negative;   // INFO(15): negative eigenvalues
+  info[kInfoNegativePivots] = negative;
 }
 
 // MA27CD: solve with the factor, RHS overwritten by the solution.
@@ -313,11 +317,11 @@ void solve(Int* /*N*/, double* A, Int* /*LA*/, Int* IW, Int* /*LIW*/, double* W,
   for (Int k = 0; k < n; ++k) rhs[order[k]] = y[k];
 }
 
-}  // namespace
+}  // namespace ma27
 
 void install_sparse_ldl() {
   static std::once_flag once;
-  std::call_once(once, [] { LSL_setMA27(&analyse, &factor, &solve, &init); });
+  std::call_once(once, [] { LSL_setMA27(&ma27::analyse, &ma27::factor, &ma27::solve, &ma27::init); });
 }
 
 }  // namespace nlp
