@@ -68,14 +68,26 @@ struct Evaluation {
   // secrecy_energy_efficiency maximises; equal to the above when every eve radius is 0.
   double guaranteed_secrecy_bits_per_hz_per_joule = 0.0;
   std::string propulsion_note;             // empty when the energy is defined; else why not
+  // The first non-finite value of the plan, e.g. "plan.relay_power_w[3]" (a failed solve's NaN);
+  // empty when every value is finite. A non-finite plan is infeasible (max_violation infinite)
+  // and nothing else is computed from it: its rates are 0, its energy NaN.
+  std::string non_finite;
+  // Why the plan is infeasible: the non-finite field, else the worst family's name.
+  std::string infeasibility() const;
 };
 
 // The secrecy rate sum of a plan with the eves fixed at `eve_positions` (one per scenario eve):
 // what an eve that stays at one point sees. Used for the fixed-position worst case and Monte Carlo.
 double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::vector<Vec3>& eve_positions);
 
-// Throws InputError if the plan's shape does not match the scenario or holds non-finite values.
+// Throws InputError if the plan's shape does not match the scenario. A non-finite value is no
+// error here (a solver may hand one over): it is reported in Evaluation::non_finite.
 Evaluation evaluate(const Scenario& scenario, const Plan& plan);
+
+// For plans from outside (a user's plan file, a warm start, an old plan to replan): throws
+// InputError naming the field, "plan.x_m: must have N = 3 entries (got 2)" or
+// "plan.relay_power_w[1]: must be finite".
+void validate(const Scenario& scenario, const Plan& plan);
 
 // The path the UAV flies: the fixed start (if any), every slot, the fixed end (if any); N+1 points
 // joined by scenario.moves() straight flights. The no-fly check covers all of them.

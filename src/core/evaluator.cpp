@@ -23,13 +23,43 @@ void check_shape(const Scenario& scenario, const Plan& plan) {
       os << "plan." << name << ": must have N = " << n << " entries (got " << v.size() << ")";
       throw InputError(os.str());
     }
-    for (double value : v)
-      if (!std::isfinite(value)) throw InputError(std::string("plan.") + name + ": must be finite");
   };
   check(plan.x_m, "x_m");
   check(plan.y_m, "y_m");
   check(plan.source_power_w, "source_power_w");
   check(plan.relay_power_w, "relay_power_w");
+}
+
+// The first non-finite value of a plan of the right shape, as "plan.<field>[<slot index>]"; empty
+// when every value is finite.
+std::string first_non_finite(const Plan& plan) {
+  const std::pair<const std::vector<double>*, const char*> fields[] = {
+      {&plan.x_m, "x_m"}, {&plan.y_m, "y_m"}, {&plan.source_power_w, "source_power_w"}, {&plan.relay_power_w, "relay_power_w"}};
+  for (const auto& [values, name] : fields)
+    for (size_t n = 0; n < values->size(); ++n)
+      if (!std::isfinite((*values)[n])) return std::string("plan.") + name + "[" + std::to_string(n) + "]";
+  return "";
+}
+
+// A plan with a non-finite value (a failed solve's NaN) judged without computing anything from
+// it: infeasible, rates 0, and the field named.
+Evaluation non_finite_evaluation(const Scenario& scenario, std::string field) {
+  const size_t slots = static_cast<size_t>(scenario.slots()), eves = scenario.eves.size();
+  Evaluation ev;
+  ev.rate_relay.assign(slots, 0.0);
+  ev.rate_bob.assign(slots, 0.0);
+  ev.rate_eve.assign(slots, 0.0);
+  ev.rate_eve_each.assign(eves, std::vector<double>(slots, 0.0));
+  ev.rate_eve_guaranteed.assign(slots, 0.0);
+  ev.rate_eve_guaranteed_each.assign(eves, std::vector<double>(slots, 0.0));
+  ev.measures.assign(families().size(), 0.0);
+  ev.max_violation = std::numeric_limits<double>::infinity();
+  ev.feasible = false;
+  ev.non_finite = std::move(field);
+  ev.propulsion_energy_j = ev.mean_propulsion_power_w = ev.peak_propulsion_power_w = std::numeric_limits<double>::quiet_NaN();
+  ev.secrecy_bits_per_hz_per_joule = ev.guaranteed_secrecy_bits_per_hz_per_joule = std::numeric_limits<double>::quiet_NaN();
+  ev.propulsion_note = "not computed: " + ev.non_finite + " is not finite";
+  return ev;
 }
 
 }  // namespace
@@ -47,6 +77,17 @@ double Violations::max() const { return scaled_.empty() ? 0.0 : *std::max_elemen
 std::string Violations::worst() const {
   const auto best = std::max_element(scaled_.begin(), scaled_.end());
   return families()[best - scaled_.begin()]->name();
+}
+
+void validate(const Scenario& scenario, const Plan& plan) {
+  check_shape(scenario, plan);
+  const std::string field = first_non_finite(plan);
+  if (!field.empty()) throw InputError(field + ": must be finite");
+}
+
+std::string Evaluation::infeasibility() const {
+  if (!non_finite.empty()) return non_finite + " is not finite";
+  return violations.worst();
 }
 
 std::vector<Vec2> flown_path(const Scenario& scenario, const Plan& plan) {
@@ -75,6 +116,7 @@ double secrecy_rate_at(const Scenario& scenario, const Plan& plan, const std::ve
 
 Evaluation evaluate(const Scenario& scenario, const Plan& plan) {
   check_shape(scenario, plan);
+  if (std::string field = first_non_finite(plan); !field.empty()) return non_finite_evaluation(scenario, std::move(field));
   const int slots = scenario.slots();
   const double g0 = scenario.ref_snr();
   const GroundLink alice(scenario.alice, scenario.altitude_m);

@@ -303,7 +303,8 @@ int run_evaluate(const Args& args) {
   try {
     urp::load_scenario_file(args.config, s, options, args.overrides);
     plan = urp::read_plan_csv_file((std::filesystem::path(args.evaluate) / "plan.csv").string());
-    e = urp::evaluate(s, plan);  // InputError when the plan's N does not match the scenario's
+    urp::validate(s, plan);  // a user's file: its N must match the scenario's, every value finite
+    e = urp::evaluate(s, plan);
   } catch (const urp::InputError& err) {
     std::cerr << "relay_plan: error: " << err.what() << "\n";
     return 2;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "uav_relay_planner/evaluator.h"
 
@@ -117,18 +118,46 @@ TEST(Evaluator, ViolationsAreScaledByTheirConstraint) {
   EXPECT_NEAR(ev.violations.at("end"), 0.5, 1e-12);
 }
 
-TEST(Evaluator, WrongShapeOrNonFiniteIsAnInputError) {
+TEST(Evaluator, WrongShapeIsAnInputError) {
   const Scenario s = three_slot_scenario();
   Plan p = three_slot_plan();
   p.x_m.pop_back();
   EXPECT_THROW(evaluate(s, p), InputError);
+  EXPECT_THROW(validate(s, p), InputError);
+}
+
+// A solver may hand the evaluator a NaN (a failed solve): that is a plan like any other, judged
+// infeasible with the field named, not an exception the search has to catch.
+TEST(Evaluator, ANonFinitePlanIsInfeasibleWithTheFieldNamed) {
+  const Scenario s = three_slot_scenario();
+  Plan p = three_slot_plan();
+  p.relay_power_w[1] = std::nan("");
+  const Evaluation e = evaluate(s, p);
+  EXPECT_FALSE(e.feasible) << "a plan with a NaN power must not be feasible";
+  EXPECT_EQ(e.non_finite, "plan.relay_power_w[1]");
+  EXPECT_NE(e.infeasibility().find("relay_power_w[1]"), std::string::npos) << e.infeasibility();
+  EXPECT_TRUE(std::isinf(e.max_violation)) << "max_violation " << e.max_violation;
+  EXPECT_EQ(e.secrecy_rate_bits_per_hz, 0.0) << "nothing is computed from a non-finite plan";
+  ASSERT_EQ(e.rate_bob.size(), 3u);
+
   p = three_slot_plan();
+  p.x_m[2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(evaluate(s, p).non_finite, "plan.x_m[2]");
+  EXPECT_TRUE(evaluate(s, three_slot_plan()).non_finite.empty()) << "a finite plan names no field";
+}
+
+// At the edges (a user's plan file, a warm start, an old plan to replan) a non-finite value is
+// bad input: validate() says which field and which rule.
+TEST(Evaluator, ValidateRejectsANonFinitePlanNamingTheField) {
+  const Scenario s = three_slot_scenario();
+  EXPECT_NO_THROW(validate(s, three_slot_plan()));
+  Plan p = three_slot_plan();
   p.relay_power_w[1] = std::nan("");
   try {
-    evaluate(s, p);
+    validate(s, p);
     FAIL() << "NaN power accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("relay_power_w"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plan.relay_power_w[1]: must be finite"), std::string::npos) << e.what();
   }
 }
 
