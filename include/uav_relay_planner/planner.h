@@ -7,6 +7,7 @@
 #include "uav_relay_planner/model/planner_options.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/modes/mode_table.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -22,9 +23,14 @@ Scenario scenario_for_mode(const Scenario& scenario, PlanMode mode);
 // as success(): on solver trouble the best feasible iterate is returned with its status.
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress = {});
+// The same as a part of `run`, whose clock (options.time_limit_s from the run's start),
+// cancellation and progress callback it shares: replan() plans several candidates in one run.
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode, const RunContext& run);
 
 // The same from a given starting plan (e.g. a warm start); InputError if its shape is wrong.
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                             const Plan& initial, const ProgressCallback& progress = {});
+SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                            const Plan& initial, const RunContext& run);
 
 }  // namespace uav_relay_planner

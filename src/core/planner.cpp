@@ -6,7 +6,7 @@
 #include "uav_relay_planner/modes/energy_efficiency.h"
 #include "uav_relay_planner/modes/mode_table.h"
 #include "uav_relay_planner/modes/multi_start.h"
-#include "uav_relay_planner/search/run_clock.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/starts/baseline_plans.h"
 
 namespace uav_relay_planner {
@@ -19,9 +19,9 @@ namespace {
 
 // One run of the mode on the scenario as given (its own starting plans).
 SolveResult plan_mode(const Scenario& scenario, const PlannerOptions& options, const ModeInfo& info,
-                      const ProgressCallback& progress, const RunClock& clock) {
-  return info.takes_initial_plan() ? plan_from_starts(scenario, options, info.improve, progress, clock)
-                                   : info.plan(scenario, options, progress);
+                      const RunContext& run) {
+  return info.takes_initial_plan() ? plan_from_starts(scenario, options, info.improve, run)
+                                   : info.plan(scenario, options, run);
 }
 
 // The scenario with every eve exactly at its estimate.
@@ -37,10 +37,10 @@ Scenario nominal_scenario(const Scenario& scenario) {
 // the disks. As in mode best, the better feasible candidate is kept, so the robust plan never
 // guarantees less than the nominal plan.
 SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options, const ModeInfo& info,
-                        const ProgressCallback& progress, const RunClock& clock) {
-  SolveResult robust = plan_mode(scenario, options, info, progress, clock);
-  if (clock.should_stop()) return robust;
-  SolveResult nominal = plan_mode(nominal_scenario(scenario), clock.remaining(options), info, progress, clock);
+                        const RunContext& run) {
+  SolveResult robust = plan_mode(scenario, options, info, run);
+  if (run.should_stop()) return robust;
+  SolveResult nominal = plan_mode(nominal_scenario(scenario), options, info, run);
   if (nominal.plan.slots() == scenario.slots()) nominal.evaluation = evaluate(scenario, nominal.plan);
   const bool nominal_better =
       nominal.success() && (!robust.success() || nominal.evaluation.guaranteed_secrecy_rate_bits_per_hz >
@@ -55,39 +55,40 @@ SolveResult plan_robust(const Scenario& scenario, const PlannerOptions& options,
   return best;
 }
 
+// The run with every iterate reported naming who computed it: the mode, unless a member of
+// best's portfolio named itself.
+RunContext named_by_mode(const RunContext& run, PlanMode mode) {
+  const ProgressCallback& progress = run.progress();
+  if (!progress) return run;
+  return run.with_progress([progress, name = to_string(mode)](const IterateRecord& rec) {
+    if (!rec.member.empty()) return progress(rec);
+    IterateRecord row = rec;
+    row.member = name;
+    return progress(row);
+  });
+}
+
 }  // namespace
 
 SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                        const ProgressCallback& progress) {
+  return plan_relay(scenario, options, mode, RunContext(options, progress));
+}
+
+SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, PlanMode mode, const RunContext& run) {
   // The baselines plan their own route and ignore the start: from a mission under way they would
   // jump away from where the UAV is.
-  if (scenario.initial_state && mode_info(mode).ignores_endpoints)
-    throw InputError("mode: " + to_string(mode) +
-                     " ignores the start, so it cannot plan a mission under way (initial_state); use ao, trajectory, "
-                     "power, joint or best");
+  if (scenario.initial_state) require_plans_from_start(mode, "mode", "plan a mission under way (initial_state)");
   validate(scenario_for_mode(scenario, mode));  // static and ferry ignore the endpoints
   validate(options);
   validate_objective_mode(scenario.objective, mode);
-  const RunClock clock(options);
   const ModeInfo& info = mode_info(mode);
   const bool robust = scenario.has_eve_uncertainty() && !info.ignores_endpoints;  // not static / ferry
-  // Every iterate reported names who computed it (best's members name themselves).
-  ProgressCallback named;
-  if (progress) {
-    named = [&progress, mode](const IterateRecord& rec) {
-      if (!rec.member.empty()) return progress(rec);
-      IterateRecord row = rec;
-      row.member = to_string(mode);
-      return progress(row);
-    };
-  }
-  const ProgressCallback& progress_named = named;
-  SolveResult result = robust ? plan_robust(scenario, options, info, progress_named, clock)
-                              : plan_mode(scenario, options, info, progress_named, clock);
-  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !clock.should_stop())
-    result = plan_energy_efficient(scenario_for_mode(scenario, mode), clock.remaining(options), mode, result,
-                                   progress_named);
-  result.solve_time_s = clock.elapsed_s();  // the whole run, path planning included
+  const RunContext named = named_by_mode(run, mode);
+  SolveResult result = robust ? plan_robust(scenario, options, info, named) : plan_mode(scenario, options, info, named);
+  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !run.should_stop())
+    result = plan_energy_efficient(scenario_for_mode(scenario, mode), options, mode, result, named);
+  result.solve_time_s = run.elapsed_s();  // the whole run, path planning included
   for (IterateRecord& row : result.history)
     if (row.member.empty()) row.member = to_string(mode);
   return result;
@@ -95,16 +96,20 @@ SolveResult plan_relay(const Scenario& scenario, const PlannerOptions& options, 
 
 SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
                             const Plan& initial, const ProgressCallback& progress) {
+  return plan_relay_from(scenario, options, mode, initial, RunContext(options, progress));
+}
+
+SolveResult plan_relay_from(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                            const Plan& initial, const RunContext& run) {
   validate(scenario);
   validate(options);
   const ModeInfo& info = mode_info(mode);
   if (!info.plan_from && !info.takes_initial_plan())
     throw InputError("mode: " + to_string(mode) + " plans its own trajectory and takes no initial plan");
-  const RunClock clock(options);
-  SolveResult result = info.plan_from ? info.plan_from(scenario, options, progress, &initial)
-                                      : improve_plan(scenario, options, info.improve, initial, progress);
-  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !clock.should_stop())
-    result = plan_energy_efficient(scenario, clock.remaining(options), mode, result, progress);
+  SolveResult result = info.plan_from ? info.plan_from(scenario, options, run, &initial)
+                                      : improve_plan(scenario, options, info.improve, initial, run);
+  if (scenario.objective == Objective::kSecrecyEnergyEfficiency && !run.should_stop())
+    result = plan_energy_efficient(scenario, options, mode, result, run);
   return result;
 }
 

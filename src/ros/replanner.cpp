@@ -39,13 +39,13 @@ ReplanSettings load_replan_settings(const ros::NodeHandle& pnh) {
   }
   pnh.param<std::string>("closed_loop_mode", s.closed_loop_mode, s.closed_loop_mode);
   if (!s.closed_loop_mode.empty()) {
+    PlanMode mode;
     try {
-      const PlanMode m = parse_plan_mode(s.closed_loop_mode);
-      if (m == PlanMode::kStatic || m == PlanMode::kFerry)
-        throw InputError(to_string(m) + " ignores the start, so it cannot plan a segment");
+      mode = parse_plan_mode(s.closed_loop_mode);
     } catch (const InputError& e) {
       throw InputError(pnh.resolveName("closed_loop_mode") + ": " + e.what());
     }
+    require_plans_from_start(mode, pnh.resolveName("closed_loop_mode"), "plan a segment");
   }
   pnh.param<std::string>("odom_topic", s.odom_topic, s.odom_topic);
   pnh.param("closed_loop_tracking_error_m", s.closed_loop_error_m, s.closed_loop_error_m);

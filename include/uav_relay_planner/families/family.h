@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "uav_relay_planner/families/subproblem.h"
 #include "uav_relay_planner/model/plan.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/nlp/problem.h"
@@ -36,8 +37,6 @@ struct EvalContext {
   const std::vector<std::vector<double>>& rate_eve_each;  // [k][n], each eve at its disk's worst case
   const std::vector<Vec2>& path;                        // flown_path(): fixed start, slots, fixed end
 };
-
-enum class Subproblem { kTrajectory, kPower, kJoint };
 
 // The variable sets of the subproblem being built; a set is null where it is not optimised.
 struct RowContext {

@@ -5,6 +5,7 @@
 
 #include "uav_relay_planner/model/planner_options.h"
 #include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -13,11 +14,14 @@ namespace uav_relay_planner {
 // "static point (x, y) m". Validates the scenario and options (InputError).
 SolveResult plan_static(const Scenario& scenario, const PlannerOptions& options,
                         const ProgressCallback& progress = {});
+// The same as a part of `run` (a portfolio member, a mode of plan_relay()).
+SolveResult plan_static(const Scenario& scenario, const PlannerOptions& options, const RunContext& run);
 
 // Chooses the split, then runs the DC power stage with the ferry mask. A horizon too short for the
 // trip gives a zero-power plan (rate 0, feasible, status converged) whose message starts with
 // "horizon too short for data ferrying: trip needs X s". Validates the inputs (InputError).
 SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options,
                        const ProgressCallback& progress = {});
+SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, const RunContext& run);
 
 }  // namespace uav_relay_planner

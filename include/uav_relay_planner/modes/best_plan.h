@@ -15,11 +15,15 @@
 // Above kMeshSlots slots the same portfolio runs on a coarse mesh of kCoarseSlots slots, its plan
 // is interpolated onto the fine slots (feasibility restored by scaling the relay power) and
 // polished there by AO; AO from the usual starts and the exact improvements run on the fine mesh.
+// The members are one table (portfolio_members() in best_plan.cpp), run in order, all as parts of
+// the one planning run (search/run_context.h). The result's status is the winner's own, or
+// cancelled / time limit when any member was stopped; a member that reports kInfeasible is never kept.
 #pragma once
 
 #include "uav_relay_planner/model/plan.h"
 #include "uav_relay_planner/model/planner_options.h"
 #include "uav_relay_planner/model/scenario.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -35,6 +39,9 @@ constexpr double kContinuationStepDb = 10.0;
 
 // `initial`, if given, is one more AO starting plan. Validates the inputs (InputError).
 SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress = {},
+                      const Plan* initial = nullptr);
+// The same as a part of `run` (plan_relay(), replan()): every member stops when the run should.
+SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const RunContext& run,
                       const Plan* initial = nullptr);
 
 // The plan with the relay silent in every slot where the strongest eavesdropper's channel gain

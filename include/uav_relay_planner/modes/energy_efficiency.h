@@ -32,6 +32,7 @@
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/modes/mode_table.h"
 #include "uav_relay_planner/modes/strategies.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -55,6 +56,9 @@ struct DinkelbachResult {
 DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const PlannerOptions& options,
                                             SearchRunner runner, const Plan& start,
                                             const ProgressCallback& progress = {});
+// The same as a part of `run` (its clock and cancellation stop the steps).
+DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const PlannerOptions& options,
+                                            SearchRunner runner, const Plan& start, const RunContext& run);
 
 // Throws InputError naming objective when `mode` cannot honour it (ferry, see above).
 void validate_objective_mode(Objective objective, PlanMode mode);
@@ -62,7 +66,8 @@ void validate_objective_mode(Objective objective, PlanMode mode);
 // The secrecy_energy_efficiency result of `mode` given its best-rate result `rate` on `scenario`
 // (the mode's own, scenario_for_mode()): Dinkelbach from it (and the hover plan, see above), the
 // best bits/J kept; the message says what each start gave. Throws InputError for mode ferry.
+// `run` is the planning run that computed `rate`: its clock covers both.
 SolveResult plan_energy_efficient(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                                  const SolveResult& rate, const ProgressCallback& progress = {});
+                                  const SolveResult& rate, const RunContext& run);
 
 }  // namespace uav_relay_planner

@@ -14,6 +14,7 @@
 #include "uav_relay_planner/model/planner_options.h"
 #include "uav_relay_planner/model/scenario.h"
 #include "uav_relay_planner/modes/strategies.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/solve_result.h"
 
 namespace uav_relay_planner {
@@ -28,12 +29,11 @@ enum class PlanMode {
   kBest,         // "best"
 };
 
-// Plans from the scenario alone (its own starting plan); validates its inputs.
-using ScenarioRunner = SolveResult (*)(const Scenario& scenario, const PlannerOptions& options,
-                                       const ProgressCallback& progress);
+// Plans from the scenario alone (its own starting plan), as a part of `run`; validates its inputs.
+using ScenarioRunner = SolveResult (*)(const Scenario& scenario, const PlannerOptions& options, const RunContext& run);
 // Plans from the scenario with one more starting plan of the caller's (may be null).
 using ScenarioFromRunner = SolveResult (*)(const Scenario& scenario, const PlannerOptions& options,
-                                           const ProgressCallback& progress, const Plan* initial);
+                                           const RunContext& run, const Plan* initial);
 
 struct ModeInfo {
   PlanMode mode = PlanMode::kAlternating;
@@ -57,6 +57,10 @@ std::string to_string(PlanMode mode);
 PlanMode parse_plan_mode(const std::string& name);
 // The names joined by `separator`, e.g. mode_names("|") = "ao|trajectory|...".
 std::string mode_names(const std::string& separator);
+// The endpoint rule, asked of the table everywhere: a mode that ignores_endpoints (static, ferry)
+// plans its own route, so it cannot plan from where a UAV already is. Throws InputError
+// "<field>: <mode> ignores the start, so it cannot <purpose>; use <the other modes>".
+void require_plans_from_start(PlanMode mode, const std::string& field, const std::string& purpose);
 // The README's mode table (Markdown), one row per mode.
 std::string mode_table_markdown();
 

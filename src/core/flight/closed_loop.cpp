@@ -21,8 +21,7 @@ void validate(const ClosedLoopOptions& o) {
           std::isfinite(o.shortfall_bits_per_hz) && o.shortfall_bits_per_hz >= 0.0, ">= 0 (0 = off)");
   require("lead_time_s", o.lead_time_s, std::isfinite(o.lead_time_s) && o.lead_time_s >= 0.0, ">= 0");
   require("holdoff_s", o.holdoff_s, std::isfinite(o.holdoff_s) && o.holdoff_s >= 0.0, ">= 0");
-  if (o.mode == PlanMode::kStatic || o.mode == PlanMode::kFerry)
-    throw InputError("closed_loop.mode: " + to_string(o.mode) + " ignores the start, so it cannot plan a segment");
+  require_plans_from_start(o.mode, "closed_loop.mode", "plan a segment");
   validate(o.planner);
 }
 

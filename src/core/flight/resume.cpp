@@ -2,12 +2,12 @@
 #include "uav_relay_planner/flight/resume.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/replan/splice.h"
+#include "uav_relay_planner/search/run_context.h"
 
 namespace uav_relay_planner {
 
@@ -155,23 +155,20 @@ bool better(const SolveResult& a, const SolveResult& b) {
 ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, int kept, const VehicleFix& fix,
                                  const PlannerOptions& options, PlanMode mode, const ProgressCallback& progress) {
   validate(mission);
-  if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
-    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
-  const auto began = std::chrono::steady_clock::now();
+  require_plans_from_start(mode, "mode", "resume a mission");
+  validate(mission, old_plan);
+  // One run: options.time_limit_s covers both candidates, and a cancel stops them both.
+  const RunContext run(options, progress);
   ResumeResult out;
   out.segment = segment_scenario(mission, old_plan, kept, fix);
   out.kept_slots = kept + 1;
   const Plan old_rest = slice(old_plan, kept + 1, out.segment.slots());
 
-  out.plan = plan_relay_from(out.segment, options, mode, old_rest, progress);
+  out.plan = plan_relay_from(out.segment, options, mode, old_rest, run);
   out.chosen = "warm";
   std::string warm_note;
-  PlannerOptions fresh_options = options;
-  const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
-  if (mode != PlanMode::kBest && out.plan.status != SolveStatus::kCancelled && time_left) {
-    if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
-    SolveResult fresh = plan_relay(out.segment, fresh_options, mode, progress);
+  if (mode != PlanMode::kBest && out.plan.status != SolveStatus::kCancelled && !run.should_stop()) {
+    SolveResult fresh = plan_relay(out.segment, options, mode, run);
     warm_note = "; warm from the old slots: " + to_string(out.plan.status) +
                 (out.plan.success() ? ", " + format_number(out.plan.evaluation.secrecy_rate_bits_per_hz * mission.slot_s, 6) + " bits/Hz" : "");
     if (better(fresh, out.plan) || !out.plan.success()) {
@@ -186,7 +183,7 @@ ResumeResult resume_from_vehicle(const Scenario& mission, const Plan& old_plan, 
   if (out.plan.success() && !out.worth_switching())
     out.plan.message += "; keeping the old plan promises " + format_number(out.keep_secrecy_bits_per_hz, 6) +
                         " bits/Hz >= the segment's " + format_number(out.segment_secrecy_bits_per_hz, 6);
-  out.plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  out.plan.solve_time_s = run.elapsed_s();
   return out;
 }
 

@@ -2,7 +2,6 @@
 #include "uav_relay_planner/modes/best_plan.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -18,41 +17,32 @@
 #include "uav_relay_planner/modes/strategies.h"
 #include "uav_relay_planner/search/plan_search.h"
 #include "uav_relay_planner/search/repair.h"
-#include "uav_relay_planner/search/run_clock.h"
+#include "uav_relay_planner/search/run_context.h"
 
 namespace uav_relay_planner {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // Lowest ref_snr_db validate(Scenario) accepts: continuation rungs stop there.
 constexpr double kMinRefSnrDb = 0.0;
 
-// The best feasible plan seen so far and a log of what each candidate gave.
+// The best feasible plan seen so far and a log of what each candidate gave. Every member runs
+// as a part of the one planning run (`run`): its clock and cancellation stop them all.
 class Portfolio {
  public:
-  Portfolio(const Scenario& scenario, const PlannerOptions& options)
-      : scenario_(scenario), options_(options), began_(Clock::now()) {}
+  Portfolio(const Scenario& scenario, const PlannerOptions& options, const RunContext& run)
+      : scenario_(scenario), options_(options), run_(run) {}
 
-  // Options for the next member: the time left of the portfolio's limit.
-  PlannerOptions remaining() const {
-    PlannerOptions o = options_;
-    if (options_.time_limit_s > 0.0) o.time_limit_s = std::max(1e-3, options_.time_limit_s - elapsed_s());
-    return o;
-  }
-  bool stopped() const {
-    return cancelled_ || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
-  }
+  const PlannerOptions& options() const { return options_; }
+  bool stopped() const { return cancelled_ || run_.should_stop(); }
   bool have() const { return best_.success(); }
   const SolveResult& best() const { return best_; }
   double best_rate() const { return best_.evaluation.guaranteed_secrecy_rate_bits_per_hz; }
 
-  // Keeps `r` if it is feasible on the scenario itself and strictly better than the best so far.
+  // Keeps `r` if it succeeded on the scenario itself (feasible there, and not reported infeasible
+  // by its member) and is strictly better than the best so far. Its status stays as it is.
   void offer(const std::string& name, SolveResult r) {
-    ipopt_iterations_ += r.ipopt_iterations;
-    if (r.status == SolveStatus::kCancelled) cancelled_ = true;
-    if (r.status == SolveStatus::kTimeLimit) timed_out_ = true;
+    note(r);
     if (r.plan.slots() != scenario_.slots()) {
       log_ += " " + name + " none;";
       if (!have() && best_.message.empty()) best_ = std::move(r);  // keep the reason for "no plan"
@@ -63,15 +53,15 @@ class Portfolio {
     std::snprintf(line, sizeof line, " %s %.6g%s;", name.c_str(), r.evaluation.avg_guaranteed_secrecy_rate_bps_hz,
                   r.evaluation.feasible ? "" : " (infeasible)");
     log_ += line;
-    if (!r.evaluation.feasible) return;
-    if (r.status == SolveStatus::kInfeasible) r.status = SolveStatus::kConverged;
+    if (!r.success()) return;
     if (!have() || r.evaluation.guaranteed_secrecy_rate_bits_per_hz > best_rate()) {
       record(name, r);
       best_ = std::move(r);
       winner_ = name;
     }
   }
-  // Notes a member's cancellation or time-out without offering its plan (a plan of another scenario).
+  // Notes a member's iterations and its cancellation or time-out (also of a plan not offered:
+  // one of another scenario).
   void note(const SolveResult& r) {
     ipopt_iterations_ += r.ipopt_iterations;
     if (r.status == SolveStatus::kCancelled) cancelled_ = true;
@@ -86,35 +76,32 @@ class Portfolio {
     offer(name, std::move(r));
   }
 
+  // The best plan with the portfolio's history. A run that was cancelled or timed out says so,
+  // whichever member won; else the winner's own status stands.
   SolveResult finish() {
     SolveResult r = best_;
     r.history = history_;
     r.iterate_plans = iterate_plans_;
     r.iterations = history_.empty() ? 0 : history_.back().outer;
     r.ipopt_iterations = ipopt_iterations_;
-    r.solve_time_s = elapsed_s();
+    r.solve_time_s = run_.elapsed_s();
     if (!have()) return r;
     if (cancelled_) r.status = SolveStatus::kCancelled;
     else if (timed_out_) r.status = SolveStatus::kTimeLimit;
-    else if (r.status == SolveStatus::kTimeLimit || r.status == SolveStatus::kCancelled) r.status = SolveStatus::kConverged;
     r.message = "best of the portfolio: " + winner_ + " (" + r.message + ");" + log_;
     if (!r.message.empty() && r.message.back() == ';') r.message.pop_back();
     return r;
   }
 
  private:
-  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
-
   // The history: the first feasible member's own (AO's: from its initial plan), then one row per
   // member that raised the best, numbered as further outer iterations.
   void record(const std::string& name, const SolveResult& r) {
     if (history_.empty() && !r.history.empty()) {
       history_ = r.history;
       iterate_plans_ = r.iterate_plans;
-      for (IterateRecord& row : history_) {
-        row.elapsed_s = std::min(row.elapsed_s, elapsed_s());
+      for (IterateRecord& row : history_)
         if (row.member.empty()) row.member = name;
-      }
       return;
     }
     IterateRecord row;
@@ -126,14 +113,14 @@ class Portfolio {
     row.max_violation = r.evaluation.max_violation;
     row.feasible = r.evaluation.feasible;
     row.ipopt_iterations = r.ipopt_iterations;
-    row.elapsed_s = elapsed_s();
+    row.elapsed_s = run_.elapsed_s();
     history_.push_back(row);
     if (options_.keep_iterate_plans) iterate_plans_.push_back(r.plan);
   }
 
   const Scenario& scenario_;
   PlannerOptions options_;
-  Clock::time_point began_;
+  RunContext run_;
   SolveResult best_;
   std::vector<IterateRecord> history_;
   std::vector<Plan> iterate_plans_;
@@ -179,68 +166,63 @@ Plan raised(Plan plan, double db) {
   return plan;
 }
 
-// Progress rows named by the member that computes them (the action feedback says whose rate it is;
-// a member inside another, e.g. AO on the coarse mesh, is "coarse mesh: ao").
-ProgressCallback as_member(const ProgressCallback& progress, const std::string& member) {
-  if (!progress) return progress;
-  return [progress, member](const IterateRecord& rec) {
-    IterateRecord row = rec;
-    row.member = row.member.empty() ? member : member + ": " + row.member;
-    return progress(row);
-  };
-}
-
-// The exact improvements on the portfolio's best: silence the overheard relay slots, then re-solve
-// the powers at that trajectory with those slots kept silent.
-void improve_exactly(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
-  if (!portfolio.have() || portfolio.stopped()) return;
-  const Plan base = portfolio.best().plan;
-  portfolio.offer_plan("silenced", silence_overheard_relay(scenario, base));
-  PowerMask mask;
-  mask.relay_may_send = overheard_slots(scenario, base);
-  mask.relay_may_send.flip();
-  const PlannerOptions o = portfolio.remaining();
-  PlanSearch search(scenario, o, as_member(progress, "power re-solve"));
-  search.set_power_mask(mask);
-  search.start(portfolio.best().plan);
-  const StepOutcome outcome = search.run_stage(Stage::kPower, 1, o.max_inner_iterations);
-  portfolio.offer("power re-solve", search.finish(outcome, outcome == StepOutcome::kImproved, "masked power re-solve"));
-}
-
-// One joint NLP step from the portfolio's best (PlanSearch keeps the start if it is not better).
-void joint_step(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
-  if (!portfolio.have() || portfolio.stopped()) return;
-  PlanSearch search(scenario, portfolio.remaining(), as_member(progress, "joint"));
-  search.start(portfolio.best().plan);
-  search.step(Stage::kJoint, 1, 1);
-  portfolio.offer("joint", search.finish(SolveStatus::kConverged, "joint NLP from the best plan"));
-}
+// What a portfolio member runs on: the scenario of this mesh, the portfolio so far and the run
+// (its progress rows are named by the member: the action feedback says whose rate it is; a
+// member inside another, e.g. AO on the coarse mesh, is "coarse mesh: ao"); `initial` is the
+// caller's starting plan (may be null).
+struct Mesh {
+  const Scenario& scenario;
+  Portfolio& portfolio;
+  const RunContext& run;
+  const Plan* initial;
+};
 
 // AO at `scenario` from `start`.
-SolveResult polish(const Scenario& scenario, const PlannerOptions& options, const Plan& start,
-                   const ProgressCallback& progress) {
-  return improve_plan(scenario, options, &run_alternating, start, progress);
+SolveResult polish(const Scenario& scenario, const PlannerOptions& options, const Plan& start, const RunContext& run) {
+  return improve_plan(scenario, options, &run_alternating, start, run);
 }
 
 // AO (mode ao) at `scenario` from its usual starting plans, as plan_relay() would run it.
-SolveResult ao_from_starts(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress) {
+SolveResult ao_from_starts(const Scenario& scenario, const PlannerOptions& options, const RunContext& run) {
   validate(scenario);
-  return plan_from_starts(scenario, options, &run_alternating, progress, RunClock(options));
+  return plan_from_starts(scenario, options, &run_alternating, run);
+}
+
+void ao_member(const Mesh& m, const char* name) {
+  m.portfolio.offer(name, ao_from_starts(m.scenario, m.portfolio.options(), m.run.as_member(name)));
+}
+
+void silent_member(const Mesh& m, const char* name) {
+  if (m.portfolio.have()) m.portfolio.offer_plan(name, silent(m.portfolio.best().plan));
+}
+
+void given_plan_member(const Mesh& m, const char* name) {
+  m.portfolio.offer(name, polish(m.scenario, m.portfolio.options(), *m.initial, m.run.as_member(name)));
+}
+
+void static_member(const Mesh& m, const char* name) {
+  m.portfolio.offer(name, plan_static(m.scenario, m.portfolio.options(), m.run.as_member(name)));
+}
+
+void ferry_member(const Mesh& m, const char* name) {
+  m.portfolio.offer(name, plan_ferry(m.scenario, m.portfolio.options(), m.run.as_member(name)));
 }
 
 // Continuation: AO from the usual starts at the lowest rung, then each rung's plan carried up one
 // rung (same rates) and polished by AO there, up to the scenario itself.
-void continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+void continuation_member(const Mesh& m, const char* name) {
+  const Scenario& scenario = m.scenario;
+  Portfolio& portfolio = m.portfolio;
   std::optional<Plan> carried;  // the last rung's plan, as a plan of the current rung
   for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
     if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
-    const ProgressCallback named = as_member(progress, "continuation (" + format_number(rung.ref_snr_db) + " dB)");
-    SolveResult r = carried ? polish(rung, portfolio.remaining(), *carried, named)
-                            : ao_from_starts(rung, portfolio.remaining(), named);
+    const RunContext named = m.run.as_member(std::string(name) + " (" + format_number(rung.ref_snr_db) + " dB)");
+    SolveResult r = carried ? polish(rung, portfolio.options(), *carried, named)
+                            : ao_from_starts(rung, portfolio.options(), named);
     if (k == 0) {
       if (carried) portfolio.offer_plan("carried", *carried);
-      portfolio.offer("continuation", std::move(r));
+      portfolio.offer(name, std::move(r));
       break;
     }
     portfolio.note(r);
@@ -249,11 +231,31 @@ void continuation(const Scenario& scenario, Portfolio& portfolio, const Progress
   }
 }
 
-void baselines(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
-  if (scenario.start || scenario.end || portfolio.stopped()) return;
-  portfolio.offer("static", plan_static(scenario, portfolio.remaining(), as_member(progress, "static")));
-  if (!portfolio.stopped())
-    portfolio.offer("ferry", plan_ferry(scenario, portfolio.remaining(), as_member(progress, "ferry")));
+// One joint NLP step from the portfolio's best (PlanSearch keeps the start if it is not better).
+void joint_member(const Mesh& m, const char* name) {
+  if (!m.portfolio.have()) return;
+  PlanSearch search(m.scenario, m.portfolio.options(), m.run.as_member(name));
+  search.start(m.portfolio.best().plan);
+  search.step(Subproblem::kJoint, 1, 1);
+  m.portfolio.offer(name, search.finish(SolveStatus::kConverged, "joint NLP from the best plan"));
+}
+
+// The exact improvements on the portfolio's best: silence the overheard relay slots, then re-solve
+// the powers at that trajectory with those slots kept silent.
+void exact_improvements_member(const Mesh& m, const char* /*name: each candidate has its own*/) {
+  if (!m.portfolio.have()) return;
+  const Scenario& scenario = m.scenario;
+  const Plan base = m.portfolio.best().plan;
+  m.portfolio.offer_plan("silenced", silence_overheard_relay(scenario, base));
+  PowerMask mask;
+  mask.relay_may_send = overheard_slots(scenario, base);
+  mask.relay_may_send.flip();
+  const PlannerOptions& o = m.portfolio.options();
+  PlanSearch search(scenario, o, m.run.as_member("power re-solve"));
+  search.set_power_mask(mask);
+  search.start(m.portfolio.best().plan);
+  const StepOutcome outcome = search.run_stage(Subproblem::kPower, 1, o.max_inner_iterations);
+  m.portfolio.offer("power re-solve", search.finish(outcome, outcome == StepOutcome::kImproved, "masked power re-solve"));
 }
 
 // The coarse mesh's scenario: kCoarseSlots slots over the same horizon.
@@ -270,41 +272,63 @@ std::optional<Scenario> coarse_scenario(const Scenario& fine) {
   return coarse;
 }
 
-void portfolio_on_mesh(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress,
-                       const Plan* initial);
+void portfolio_on_mesh(const Mesh& mesh);
 
 // Large N: the portfolio on the coarse mesh, interpolated, feasibility restored, polished by AO.
-void mesh_continuation(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress) {
+void mesh_member(const Mesh& m, const char* name) {
+  const Scenario& scenario = m.scenario;
+  Portfolio& portfolio = m.portfolio;
   const std::optional<Scenario> coarse = coarse_scenario(scenario);
-  if (!coarse || portfolio.stopped()) return;
-  Portfolio coarse_portfolio(*coarse, portfolio.remaining());
-  portfolio_on_mesh(*coarse, coarse_portfolio, as_member(progress, "coarse mesh"), nullptr);
+  if (!coarse) return;
+  Portfolio coarse_portfolio(*coarse, portfolio.options(), m.run);
+  portfolio_on_mesh(Mesh{*coarse, coarse_portfolio, m.run.as_member("coarse mesh"), nullptr});
   const SolveResult coarse_best = coarse_portfolio.finish();
   portfolio.note(coarse_best);
   if (!coarse_best.success()) return;
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
   if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);
   portfolio.offer_plan("interpolated", fine);
-  if (!portfolio.stopped())
-    portfolio.offer("mesh", polish(scenario, portfolio.remaining(), fine, as_member(progress, "mesh")));
+  if (!portfolio.stopped()) portfolio.offer(name, polish(scenario, portfolio.options(), fine, m.run.as_member(name)));
 }
 
-// The whole portfolio on `scenario`'s own slots (the coarse mesh first above kMeshSlots).
-void portfolio_on_mesh(const Scenario& scenario, Portfolio& portfolio, const ProgressCallback& progress,
-                       const Plan* initial) {
-  portfolio.offer("ao", ao_from_starts(scenario, portfolio.remaining(), as_member(progress, "ao")));
-  if (portfolio.have()) portfolio.offer_plan("silent", silent(portfolio.best().plan));
-  if (initial && !portfolio.stopped())
-    portfolio.offer("ao from the given plan",
-                    polish(scenario, portfolio.remaining(), *initial, as_member(progress, "ao from the given plan")));
-  baselines(scenario, portfolio, progress);
-  if (scenario.slots() > kMeshSlots) {
-    mesh_continuation(scenario, portfolio, progress);
-  } else {
-    if (!portfolio.stopped()) continuation(scenario, portfolio, progress);
-    joint_step(scenario, portfolio, progress);
+bool always(const Mesh&) { return true; }
+bool given_plan(const Mesh& m) { return m.initial != nullptr; }
+// The baselines plan their own route: only when both endpoints are free is it the scenario's.
+bool endpoints_free(const Mesh& m) { return !m.scenario.start && !m.scenario.end; }
+bool above_mesh_slots(const Mesh& m) { return m.scenario.slots() > kMeshSlots; }
+bool within_mesh_slots(const Mesh& m) { return m.scenario.slots() <= kMeshSlots; }
+
+// One member of the portfolio: a named strategy, when it takes part, and what it runs.
+struct PortfolioMember {
+  const char* name;             // its name in the result's message and in the progress rows
+  bool (*takes_part)(const Mesh&);
+  void (*run)(const Mesh&, const char* name);
+  bool after_stop = false;      // runs even once the run has stopped (costs nothing, or must run)
+};
+
+// Every member, in the order they run (a member may start from the best plan so far).
+const std::vector<PortfolioMember>& portfolio_members() {
+  static const std::vector<PortfolioMember> members = {
+      // The first member runs even on a stopped run: it returns at least its starting plan.
+      {"ao", &always, &ao_member, true},
+      {"silent", &always, &silent_member, true},
+      {"ao from the given plan", &given_plan, &given_plan_member},
+      {"static", &endpoints_free, &static_member},
+      {"ferry", &endpoints_free, &ferry_member},
+      {"mesh", &above_mesh_slots, &mesh_member},
+      {"continuation", &within_mesh_slots, &continuation_member},
+      {"joint", &within_mesh_slots, &joint_member},
+      {"exact improvements", &always, &exact_improvements_member},
+  };
+  return members;
+}
+
+// The whole portfolio on `mesh.scenario`'s own slots (the coarse mesh first above kMeshSlots).
+void portfolio_on_mesh(const Mesh& mesh) {
+  for (const PortfolioMember& member : portfolio_members()) {
+    if (!member.takes_part(mesh) || (mesh.portfolio.stopped() && !member.after_stop)) continue;
+    member.run(mesh, member.name);
   }
-  improve_exactly(scenario, portfolio, progress);
 }
 
 }  // namespace
@@ -392,10 +416,15 @@ Plan interpolate_plan(const Scenario& coarse_scenario, const Plan& coarse, const
 
 SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress,
                       const Plan* initial) {
+  return plan_best(scenario, options, RunContext(options, progress), initial);
+}
+
+SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const RunContext& run,
+                      const Plan* initial) {
   validate(scenario);
   validate(options);
-  Portfolio portfolio(scenario, options);
-  portfolio_on_mesh(scenario, portfolio, progress, initial);
+  Portfolio portfolio(scenario, options, run);
+  portfolio_on_mesh(Mesh{scenario, portfolio, run, initial});
   return portfolio.finish();
 }
 

@@ -19,6 +19,10 @@ Vec2 ground_xy(const Vec3& p) { return Vec2(p.x(), p.y()); }
 }  // namespace
 
 SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress) {
+  return plan_ferry(scenario, options, RunContext(options, progress));
+}
+
+SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, const RunContext& run) {
   // Data ferrying ignores the scenario's start and end points, as in the paper: it always starts
   // above Alice and ends above Bob, and is planned and evaluated on a copy with free endpoints.
   const Scenario free_scenario = free_endpoints(scenario);
@@ -52,7 +56,7 @@ SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, 
                   "zero-power plan",
                   distance / s.max_speed_mps, distance, s.max_speed_mps, t.transit_slots + 2, s.slot_s, s.horizon_s,
                   s.slots());
-    PlanSearch search(free_scenario, options, progress);
+    PlanSearch search(free_scenario, options, run);
     search.start(initial);
     return search.finish(SolveStatus::kConverged, what);
   }
@@ -60,7 +64,7 @@ SolveResult plan_ferry(const Scenario& scenario, const PlannerOptions& options, 
                 "data ferrying: receive %d slots above Alice, fly %d slots, transmit %d slots above Bob, "
                 "closed-form rate %.6g bits/s/Hz",
                 t.receive_slots, t.transit_slots, t.transmit_slots, ferry_secrecy_rate(free_scenario, t));
-  return detail::run_power_stage(free_scenario, options, progress, initial, ferry_power_mask(t), what);
+  return detail::run_power_stage(free_scenario, options, run, initial, ferry_power_mask(t), what);
 }
 
 }  // namespace uav_relay_planner

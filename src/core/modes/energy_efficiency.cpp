@@ -9,7 +9,6 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/modes/baselines.h"
 #include "uav_relay_planner/search/plan_search.h"
-#include "uav_relay_planner/search/run_clock.h"
 
 namespace uav_relay_planner {
 
@@ -46,7 +45,11 @@ SearchRunner runner_for(PlanMode mode) {
 
 DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const PlannerOptions& options,
                                             SearchRunner runner, const Plan& start, const ProgressCallback& progress) {
-  const RunClock clock(options);
+  return maximise_energy_efficiency(scenario, options, runner, start, RunContext(options, progress));
+}
+
+DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const PlannerOptions& options,
+                                            SearchRunner runner, const Plan& start, const RunContext& run) {
   DinkelbachResult out;
   SolveResult& r = out.result;
   r.plan = start;
@@ -59,15 +62,15 @@ DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const Plan
   const double per_sum = scenario.slots() / scenario.horizon_s;
   bool converged = false;
   for (int k = 1; k <= options.max_outer_iterations && !converged; ++k) {
-    if (clock.should_stop()) {
-      r.status = clock.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
+    if (run.should_stop()) {
+      r.status = run.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
       break;
     }
     const double q = std::max(0.0, efficiency(r.evaluation));
-    PlanSearch search(scenario, clock.remaining(options), progress);
+    PlanSearch search(scenario, options, run);
     search.set_energy_price(q * per_sum);
     search.start(r.plan);
-    const SolveResult step = runner(search, clock.remaining(options));
+    const SolveResult step = runner(search, options);
     r.ipopt_iterations += step.ipopt_iterations;
     if (step.status == SolveStatus::kCancelled || step.status == SolveStatus::kTimeLimit) r.status = step.status;
     if (!step.success() || !(efficiency(step.evaluation) >= efficiency(r.evaluation))) break;
@@ -78,7 +81,7 @@ DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const Plan
       r.evaluation = step.evaluation;
       out.steps.push_back(step_row(r.plan, r.evaluation, q, gain));
       const int outer = r.history.empty() ? 1 : r.history.back().outer + 1;
-      r.history.push_back(iterate_record(outer, 0, "dinkelbach", r.evaluation, step.ipopt_iterations, clock.elapsed_s()));
+      r.history.push_back(iterate_record(outer, 0, "dinkelbach", r.evaluation, step.ipopt_iterations, run.elapsed_s()));
     } else {
       converged = true;  // no strict gain: q is a fixed point of the steps
     }
@@ -87,7 +90,7 @@ DinkelbachResult maximise_energy_efficiency(const Scenario& scenario, const Plan
   }
   r.message += steps_note(out);
   r.iterations = static_cast<int>(out.steps.size()) - 1;
-  r.solve_time_s = clock.elapsed_s();
+  r.solve_time_s = run.elapsed_s();
   return out;
 }
 
@@ -98,7 +101,7 @@ void validate_objective_mode(Objective objective, PlanMode mode) {
 }
 
 SolveResult plan_energy_efficient(const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
-                                  const SolveResult& rate, const ProgressCallback& progress) {
+                                  const SolveResult& rate, const RunContext& run) {
   validate_objective_mode(Objective::kSecrecyEnergyEfficiency, mode);
   if (mode == PlanMode::kStatic || !rate.success()) {
     SolveResult r = rate;
@@ -107,15 +110,14 @@ SolveResult plan_energy_efficient(const Scenario& scenario, const PlannerOptions
                    "energy, so its best-rate hover point is the best per joule)";
     return r;
   }
-  const RunClock clock(options);
   const SearchRunner runner = runner_for(mode);
-  DinkelbachResult best = maximise_energy_efficiency(scenario, options, runner, rate.plan, progress);
+  DinkelbachResult best = maximise_energy_efficiency(scenario, options, runner, rate.plan, run);
   std::string log = "from the " + to_string(mode) + " plan" + steps_note(best);
   // Mode best with both endpoints free: the hover plan is a start too.
-  if (mode == PlanMode::kBest && !scenario.start && !scenario.end && !clock.should_stop()) {
-    const SolveResult hover = plan_static(scenario, clock.remaining(options), progress);
+  if (mode == PlanMode::kBest && !scenario.start && !scenario.end && !run.should_stop()) {
+    const SolveResult hover = plan_static(scenario, options, run);
     if (hover.success() && hover.plan.slots() == scenario.slots()) {
-      DinkelbachResult from_hover = maximise_energy_efficiency(scenario, clock.remaining(options), runner, hover.plan, progress);
+      DinkelbachResult from_hover = maximise_energy_efficiency(scenario, options, runner, hover.plan, run);
       log += "; from the static plan" + steps_note(from_hover);
       best.result.ipopt_iterations += from_hover.result.ipopt_iterations + hover.ipopt_iterations;
       if (from_hover.result.success() && efficiency(from_hover.result.evaluation) > efficiency(best.result.evaluation)) {

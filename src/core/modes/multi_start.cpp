@@ -33,35 +33,32 @@ SolveResult no_plan_result(const std::string& reason) {
 // The starts are independent solves: they run side by side, one thread per core at most (LDL^T
 // solves run concurrently, ipopt_solver.cpp; MUMPS ones take turns). The progress callback is
 // never called from two threads at once, and once it (or options.stop_requested) asks to stop,
-// every start stops. Without a time limit the answer is the sequential one: each start's result
-// depends on nothing but its own plan (test_concurrency.cpp, also under ThreadSanitizer).
+// the run is cancelled and every start stops. Without a time limit the answer is the sequential
+// one: each start's result depends on nothing but its own plan (test_concurrency.cpp, also under
+// ThreadSanitizer).
 std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const PlannerOptions& options,
                                               const SearchRunner& improve, const std::vector<Plan>& starts,
-                                              const ProgressCallback& progress);
+                                              const RunContext& run);
 
-SolveResult stopped_before_a_plan(const RunClock& clock, const std::string& reason) {
+SolveResult stopped_before_a_plan(const RunContext& run, const std::string& reason) {
   SolveResult r = no_plan_result(reason);
-  r.status = clock.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
-  r.message = (clock.cancelled() ? "cancelled" : "time limit reached") + std::string(" before a starting plan existed (") +
+  r.status = run.cancelled() ? SolveStatus::kCancelled : SolveStatus::kTimeLimit;
+  r.message = (run.cancelled() ? "cancelled" : "time limit reached") + std::string(" before a starting plan existed (") +
               reason + ")";
   return r;
 }
 
 std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const PlannerOptions& options,
                                               const SearchRunner& improve, const std::vector<Plan>& starts,
-                                              const ProgressCallback& progress) {
+                                              const RunContext& run) {
   std::mutex progress_mutex;
-  std::atomic<bool> stop{false};
-  ProgressCallback serial;
-  if (progress) {
-    serial = [&](const IterateRecord& record) {
+  RunContext serial = run;
+  if (const ProgressCallback& progress = run.progress()) {
+    serial = run.with_progress([&progress_mutex, &progress](const IterateRecord& record) {
       std::lock_guard<std::mutex> lock(progress_mutex);
-      if (!progress(record)) stop = true;
-      return !stop.load();
-    };
+      return progress(record);
+    });
   }
-  PlannerOptions shared = options;
-  shared.stop_requested = [&stop, outer = options.stop_requested] { return stop.load() || (outer && outer()); };
 
   std::vector<SolveResult> results(starts.size());
   std::vector<std::exception_ptr> errors(starts.size());
@@ -69,10 +66,10 @@ std::vector<SolveResult> improve_side_by_side(const Scenario& scenario, const Pl
   auto work = [&] {
     for (size_t i = next++; i < starts.size(); i = next++) {
       try {
-        results[i] = improve_plan(scenario, shared, improve, starts[i], serial);
+        results[i] = improve_plan(scenario, options, improve, starts[i], serial);
       } catch (...) {
         errors[i] = std::current_exception();
-        stop = true;
+        run.cancel();  // the error ends the run: the other starts need not finish
       }
     }
   };
@@ -118,29 +115,28 @@ std::vector<Plan> within_energy_budget(const Scenario& scenario, std::vector<Pla
 }  // namespace
 
 SolveResult improve_plan(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
-                         const Plan& initial, const ProgressCallback& progress) {
-  PlanSearch search(scenario, options, progress);
+                         const Plan& initial, const RunContext& run) {
+  PlanSearch search(scenario, options, run);
   // A fixed wing's start keeps moving where it would hover (starts/keep_moving.h).
-  search.start(initial.slots() == scenario.slots() ? keep_moving(scenario, initial) : initial);  // evaluate() checks the plan's shape
+  search.start(initial.slots() == scenario.slots() ? keep_moving(scenario, initial) : initial);  // start() validates the plan
   return improve(search, options);
 }
 
 SolveResult plan_from_starts(const Scenario& scenario, const PlannerOptions& options, SearchRunner improve,
-                             const ProgressCallback& progress, const RunClock& clock) {
+                             const RunContext& run) {
   // With free endpoints AO depends strongly on where it starts: try several, keep the best.
   const int wanted = options.starts > 0 ? options.starts : (!scenario.start && !scenario.end ? 2 : 1);
   std::string no_start;
-  const StopCondition stop = [&clock] { return clock.should_stop(); };
+  const StopCondition stop = [&run] { return run.should_stop(); };
   const std::vector<Plan> starts = within_energy_budget(
       scenario,
       scenario.has_airspace_limits()
           ? obstacle_free_start_plans(scenario, options.initial_path, wanted, no_start, nullptr, stop)
           : multi_start_plans(scenario, wanted),
       no_start);
-  if (starts.empty()) return clock.should_stop() ? stopped_before_a_plan(clock, no_start) : no_plan_result(no_start);
-  if (starts.size() == 1) return improve_plan(scenario, clock.remaining(options), improve, starts.front(), progress);
-  const std::vector<SolveResult> results =
-      improve_side_by_side(scenario, clock.remaining(options), improve, starts, progress);
+  if (starts.empty()) return run.should_stop() ? stopped_before_a_plan(run, no_start) : no_plan_result(no_start);
+  if (starts.size() == 1) return improve_plan(scenario, options, improve, starts.front(), run);
+  const std::vector<SolveResult> results = improve_side_by_side(scenario, options, improve, starts, run);
   SolveResult best;
   size_t best_index = 0;
   for (size_t i = 0; i < results.size(); ++i) {

@@ -6,12 +6,12 @@ namespace uav_relay_planner {
 namespace detail {
 
 SolveResult run_power_stage(const Scenario& free_scenario, const PlannerOptions& options,
-                            const ProgressCallback& progress, const Plan& initial, const PowerMask& mask,
+                            const RunContext& run, const Plan& initial, const PowerMask& mask,
                             const std::string& what) {
-  PlanSearch search(free_scenario, options, progress);
+  PlanSearch search(free_scenario, options, run);
   search.set_power_mask(mask);
   search.start(initial);
-  const StepOutcome outcome = search.run_stage(Stage::kPower, 1, options.max_inner_iterations);
+  const StepOutcome outcome = search.run_stage(Subproblem::kPower, 1, options.max_inner_iterations);
   return search.finish(outcome, outcome == StepOutcome::kImproved, what);
 }
 

@@ -11,6 +11,10 @@
 namespace uav_relay_planner {
 
 SolveResult plan_static(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress) {
+  return plan_static(scenario, options, RunContext(options, progress));
+}
+
+SolveResult plan_static(const Scenario& scenario, const PlannerOptions& options, const RunContext& run) {
   // The static relay ignores the scenario's start and end points, as in the paper: it is planned
   // and evaluated on a copy with free endpoints.
   const Scenario free_scenario = free_endpoints(scenario);
@@ -21,7 +25,7 @@ SolveResult plan_static(const Scenario& scenario, const PlannerOptions& options,
   std::snprintf(what, sizeof what, "static point (%.2f, %.2f) m, closed-form rate %.6g bits/s/Hz%s",
                 sp.point.x(), sp.point.y(), sp.avg_secrecy_rate_bps_hz,
                 sp.avg_secrecy_rate_bps_hz > 0.0 ? "" : " (no point gives a positive secrecy rate)");
-  return detail::run_power_stage(free_scenario, options, progress, static_initial_plan(free_scenario, sp.point),
+  return detail::run_power_stage(free_scenario, options, run, static_initial_plan(free_scenario, sp.point),
                                  PowerMask{}, what);
 }
 

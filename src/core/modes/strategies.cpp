@@ -8,7 +8,7 @@ namespace uav_relay_planner {
 
 namespace {
 
-SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptions& options) {
+SolveResult run_single_stage(PlanSearch& search, Subproblem stage, const PlannerOptions& options) {
   const StepOutcome outcome = search.run_stage(stage, 1, options.max_inner_iterations);
   return search.finish(outcome, outcome == StepOutcome::kImproved);
 }
@@ -16,11 +16,11 @@ SolveResult run_single_stage(PlanSearch& search, Stage stage, const PlannerOptio
 }  // namespace
 
 SolveResult run_trajectory_only(PlanSearch& search, const PlannerOptions& options) {
-  return run_single_stage(search, Stage::kTrajectory, options);
+  return run_single_stage(search, Subproblem::kTrajectory, options);
 }
 
 SolveResult run_power_only(PlanSearch& search, const PlannerOptions& options) {
-  return run_single_stage(search, Stage::kPower, options);
+  return run_single_stage(search, Subproblem::kPower, options);
 }
 
 // Paper Algorithm 1: power with the trajectory fixed, then trajectory with the power fixed.
@@ -29,9 +29,9 @@ SolveResult run_alternating(PlanSearch& search, const PlannerOptions& options) {
   for (int outer = 1; outer <= options.max_outer_iterations; ++outer) {
     const double before = search.current_value(), scale = search.gain_scale();
     const bool was_feasible = search.current_feasible();
-    outcome = search.run_stage(Stage::kPower, outer, options.inner_iterations_per_outer);
+    outcome = search.run_stage(Subproblem::kPower, outer, options.inner_iterations_per_outer);
     if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
-    outcome = search.run_stage(Stage::kTrajectory, outer, options.inner_iterations_per_outer);
+    outcome = search.run_stage(Subproblem::kTrajectory, outer, options.inner_iterations_per_outer);
     if (outcome == StepOutcome::kStopped || outcome == StepOutcome::kFailed) break;
     const double gain = search.current_value() - before;
     if (was_feasible && search.current_feasible() && gain <= options.relative_tolerance * scale) {
@@ -48,7 +48,7 @@ SolveResult run_joint(PlanSearch& search, const PlannerOptions& options) {
   if (!ao.success() || search.out_of_time()) return ao;
   const double ao_rate = search.current_rate();
   const int outer = ao.iterations + 1;
-  search.step(Stage::kJoint, outer, 1);
+  search.step(Subproblem::kJoint, outer, 1);
   const double gain = search.current_rate() - ao_rate;
   char note[160];
   std::snprintf(note, sizeof note, "; joint NLP %s: %+.4g %% over AO (%.6g -> %.6g bits/Hz)",

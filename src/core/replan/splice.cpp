@@ -1,12 +1,12 @@
 // Replanning at a splice (splice.h).
 #include "uav_relay_planner/replan/splice.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/search/repair.h"
+#include "uav_relay_planner/search/run_context.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 
 namespace uav_relay_planner {
@@ -26,7 +26,8 @@ int kept_slots_at(const Scenario& mission, double at_s, const std::string& field
 }
 
 InitialState state_after(const Scenario& mission, const Plan& plan, int kept) {
-  const Evaluation ev = evaluate(mission, plan);  // checks the shape
+  validate(mission, plan);  // the plan flown so far may be a user's file
+  const Evaluation ev = evaluate(mission, plan);
   if (kept < 1 || kept > plan.slots() - 2)
     throw InputError("kept: must be in [1, N - 2] (got " + std::to_string(kept) + " of N = " + std::to_string(plan.slots()) + ")");
   // A mission that is itself a resumed segment (resume.h) carries its own start state on.
@@ -160,12 +161,13 @@ bool better(const SolveResult& a, const SolveResult& b) {
 ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, const PlannerOptions& options,
                     PlanMode mode, const ProgressCallback& progress, const std::optional<Vec2>& velocity_mps) {
   validate(mission);
-  if (mode == PlanMode::kStatic || mode == PlanMode::kFerry)
-    throw InputError("mode: " + to_string(mode) + " ignores the start, so it cannot resume a mission; use ao, trajectory, power or joint");
-  const auto began = std::chrono::steady_clock::now();
+  require_plans_from_start(mode, "mode", "resume a mission");
+  validate(mission, old_plan);  // a user's plan file
+  // One run: options.time_limit_s covers every candidate, and a cancel stops them all.
+  const RunContext run(options, progress);
   ReplanResult out;
   out.kept_slots = kept;
-  out.old_plan = evaluate(mission, old_plan);  // checks the shape
+  out.old_plan = evaluate(mission, old_plan);
   const Scenario rest = remaining_scenario(mission, old_plan, kept, velocity_mps);
   validate_rest(mission, rest, kept, velocity_mps.has_value());
   const Plan old_rest = slice(old_plan, kept, rest.slots());
@@ -177,20 +179,16 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   Plan warm_start = old_rest;
   if (best.evaluation.violations.at("accel") > 0.0)
     if (std::optional<Plan> braking = braking_start_plan(rest)) warm_start = std::move(*braking);
-  SolveResult warm = plan_relay_from(rest, options, mode, warm_start, progress);
+  SolveResult warm = plan_relay_from(rest, options, mode, warm_start, run);
   const bool warm_cut = warm.status == SolveStatus::kTimeLimit;
   bool fresh_cut = false;
   if (better(warm, best) || !best.success()) {
     best = std::move(warm);
     out.chosen = "warm";
   }
-  PlannerOptions fresh_options = options;
-  const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  const bool time_left = options.time_limit_s <= 0.0 || used_s < options.time_limit_s;
   // best's portfolio from the old plan already holds AO from the usual starts.
-  if (mode != PlanMode::kBest && best.status != SolveStatus::kCancelled && time_left) {
-    if (options.time_limit_s > 0.0) fresh_options.time_limit_s = options.time_limit_s - used_s;
-    SolveResult fresh = plan_relay(rest, fresh_options, mode, progress);
+  if (mode != PlanMode::kBest && best.status != SolveStatus::kCancelled && !run.should_stop()) {
+    SolveResult fresh = plan_relay(rest, options, mode, run);
     fresh_cut = fresh.status == SolveStatus::kTimeLimit;
     if (better(fresh, best)) {
       best = std::move(fresh);
@@ -200,9 +198,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
 
   // A time limit that cut any candidate (or the whole run) is the status, whichever plan won:
   // "converged" for a kept plan after a cut search would claim a search that did not finish.
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  const bool cut = warm_cut || fresh_cut ||
-                   (options.time_limit_s > 0.0 && total_s >= options.time_limit_s);
+  const bool cut = warm_cut || fresh_cut || run.expired();
   SolveResult& whole = out.mission;
   whole = best;
   const bool relabel = cut && whole.status == SolveStatus::kConverged;
@@ -217,7 +213,7 @@ ReplanResult replan(const Scenario& mission, const Plan& old_plan, int kept, con
   whole.message = head + std::string(relabel ? "time limit reached; " : "") + best.message;
   if (!whole.evaluation.feasible && best.success())
     whole.message += "; the slots flown already break " + whole.evaluation.violations.worst() + " in this scenario";
-  whole.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  whole.solve_time_s = run.elapsed_s();
   return out;
 }
 

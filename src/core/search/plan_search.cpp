@@ -17,15 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-const char* stage_name(Stage stage) {
-  switch (stage) {
-    case Stage::kPower: return "power";
-    case Stage::kTrajectory: return "trajectory";
-    case Stage::kJoint: return "joint";
-  }
-  return "unknown";
-}
-
 struct Candidate {
   Plan plan;
   nlp::NlpResult nlp;
@@ -51,10 +42,10 @@ constexpr double kInexactFactor = 20.0;
 constexpr double kRetryFactor = 1.0;
 constexpr double kLooseTolerance = 1e-4;
 
-template <typename Subproblem, typename... Extra>
+template <typename SubproblemNlp, typename... Extra>
 Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::IpoptOptions options,
                            double expected_gain, double factor, nlp::NlpIterate& warm, const Extra&... extra) {
-  const Subproblem sub(scenario, current, extra...);
+  const SubproblemNlp sub(scenario, current, extra...);
   Candidate c;
   if (expected_gain >= 0.0) {
     const double floor = options.tolerance;
@@ -122,24 +113,14 @@ Candidate solve_joint_in_trust_regions(const Scenario& scenario, const Plan& sta
   return out;
 }
 
-int stage_index(Stage stage) { return stage == Stage::kPower ? 0 : stage == Stage::kTrajectory ? 1 : 2; }
-
 }  // namespace
 
-PlanSearch::PlanSearch(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress)
-    : scenario_(scenario), options_(options), progress_(progress), started_(std::chrono::steady_clock::now()) {}
+PlanSearch::PlanSearch(const Scenario& scenario, const PlannerOptions& options, const RunContext& run)
+    : scenario_(scenario), options_(options), run_(run) {}
 
-double PlanSearch::elapsed_s() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-}
+bool PlanSearch::cancelled() const { return run_.cancelled(); }
 
-bool PlanSearch::cancelled() const {
-  return cancelled_ || (options_.stop_requested && options_.stop_requested());
-}
-
-bool PlanSearch::out_of_time() const {
-  return cancelled() || (options_.time_limit_s > 0.0 && elapsed_s() >= options_.time_limit_s);
-}
+bool PlanSearch::out_of_time() const { return run_.should_stop(); }
 
 nlp::IpoptOptions PlanSearch::ipopt_options() const {
   nlp::IpoptOptions o;
@@ -147,32 +128,29 @@ nlp::IpoptOptions PlanSearch::ipopt_options() const {
   o.tolerance = options_.ipopt_tolerance;
   o.print_level = options_.ipopt_print_level;
   o.warm_start = options_.warm_start;
-  if (options_.time_limit_s > 0.0 || options_.stop_requested) {
-    o.should_stop = [this] { return out_of_time(); };
-  }
+  // Polled once per Ipopt iteration: the run may be stopped from elsewhere (its time limit,
+  // stop_requested, a side-by-side start's progress callback).
+  o.should_stop = [this] { return out_of_time(); };
   return o;
 }
 
 void PlanSearch::record(const std::string& stage, int outer, int inner, int ipopt_iterations) {
-  const IterateRecord r = iterate_record(outer, inner, stage, evaluation_, ipopt_iterations, elapsed_s());
+  const IterateRecord r = iterate_record(outer, inner, stage, evaluation_, ipopt_iterations, run_.elapsed_s());
   result_.history.push_back(r);
   if (options_.keep_iterate_plans) result_.iterate_plans.push_back(plan_);
   result_.ipopt_iterations += ipopt_iterations;
-  if (progress_ && !progress_(r)) cancelled_ = true;
+  run_.report(r);  // a false answer cancels the run
 }
 
 void PlanSearch::start(const Plan& initial) {
+  validate(scenario_, initial);  // a starting plan may be a user's (a warm start)
   plan_ = initial;
   evaluation_ = evaluate(scenario_, plan_);
   record("initial", 0, 0, 0);
 }
 
 bool PlanSearch::accept(const Plan& candidate, Evaluation& candidate_eval) const {
-  try {
-    candidate_eval = evaluate(scenario_, candidate);
-  } catch (const InputError&) {  // NaN from a failed solve
-    return false;
-  }
+  candidate_eval = evaluate(scenario_, candidate);  // a failed solve's NaN: infeasible, non_finite named
   if (!candidate_eval.feasible) return false;
   return !evaluation_.feasible || value(candidate_eval) >= value(evaluation_);
 }
@@ -187,10 +165,9 @@ double PlanSearch::gain_scale() const { return std::max(std::abs(current_rate())
 // Ipopt's own tolerance leaves the joint solution's causality violated by ~1e-6 relative:
 // scaling the relay power down by the least factor that restores it loses almost no rate.
 void PlanSearch::make_joint_candidate_feasible(Plan& candidate) const {
-  try {
-    if (!evaluate(scenario_, candidate).feasible) scale_relay_power_to_feasible(scenario_, candidate);
-  } catch (const InputError&) {  // non-finite values: accept() rejects the candidate
-  }
+  const Evaluation e = evaluate(scenario_, candidate);
+  // A non-finite candidate has nothing to scale: accept() rejects it.
+  if (!e.feasible && e.non_finite.empty()) scale_relay_power_to_feasible(scenario_, candidate);
 }
 
 bool PlanSearch::restore_feasibility(int outer) {
@@ -200,24 +177,25 @@ bool PlanSearch::restore_feasibility(int outer) {
   return evaluation_.feasible;
 }
 
-StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
+StepOutcome PlanSearch::step(Subproblem stage, int outer, int inner) {
   if (out_of_time()) return StepOutcome::kStopped;
   // A DC step keeps feasibility only from a feasible point (its tangents are exact there), so
   // the power stage starts by scaling the relay power down; the paper's SCP starts as it is.
-  if (stage == Stage::kPower && !evaluation_.feasible && !restore_feasibility(outer)) return StepOutcome::kFailed;
+  if (stage == Subproblem::kPower && !evaluation_.feasible && !restore_feasibility(outer)) return StepOutcome::kFailed;
   nlp::IpoptOptions options = ipopt_options();
   // With MUMPS (not the default LDL^T), measured at N = 200: PORD factors the power step's KKT
   // systems 4x faster than the automatic choice, which is better for the trajectory step at large N.
-  if (stage == Stage::kPower && options.linear_solver == "mumps") options.mumps_pivot_order = 4;
-  const double expected_gain = last_gain_[stage_index(stage)] * std::abs(evaluation_.avg_guaranteed_secrecy_rate_bps_hz);
+  if (stage == Subproblem::kPower && options.linear_solver == "mumps") options.mumps_pivot_order = 4;
+  const double expected_gain = last_gain_[subproblem_index(stage)] * std::abs(evaluation_.avg_guaranteed_secrecy_rate_bps_hz);
+  nlp::NlpIterate& warm = warm_[subproblem_index(stage)];  // the last solution of this subproblem
   auto solve = [&](double factor, double expected_gain, const char* mu_oracle = "quality-function") {
     switch (stage) {
-      case Stage::kPower:
-        return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm_[0], power_mask_);
-      case Stage::kTrajectory:
-        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm_[1],
+      case Subproblem::kPower:
+        return solve_subproblem<PowerProblem>(scenario_, plan_, options, expected_gain, factor, warm, power_mask_);
+      case Subproblem::kTrajectory:
+        return solve_subproblem<TrajectoryProblem>(scenario_, plan_, options, expected_gain, factor, warm,
                                                    energy_price_);
-      case Stage::kJoint: break;
+      case Subproblem::kJoint: break;
     }
     // Nonconvex: the exact Hessian, inertia corrections allowed, a longer leash, the settings
     // it was tuned with.
@@ -230,19 +208,15 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     if (std::strcmp(mu_oracle, "probing") != 0) {  // the first attempt; the retry below solves it whole
       auto value_of = [this](Plan& candidate) -> std::optional<double> {
         make_joint_candidate_feasible(candidate);
-        try {
-          const Evaluation e = evaluate(scenario_, candidate);
-          if (!e.feasible) return std::nullopt;
-          return value(e);
-        } catch (const InputError&) {
-          return std::nullopt;
-        }
+        const Evaluation e = evaluate(scenario_, candidate);
+        if (!e.feasible) return std::nullopt;
+        return value(e);
       };
-      Candidate joint = solve_joint_in_trust_regions(scenario_, plan_, joint_options, factor, warm_[2],
+      Candidate joint = solve_joint_in_trust_regions(scenario_, plan_, joint_options, factor, warm,
                                                      options_.relative_tolerance * 1e-2, value_of);
       return joint;
     }
-    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, joint_options, -1.0, factor, warm_[2]);
+    Candidate joint = solve_subproblem<JointProblem>(scenario_, plan_, joint_options, -1.0, factor, warm);
     make_joint_candidate_feasible(joint.plan);
     return joint;
   };
@@ -256,7 +230,7 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
     c = std::isfinite(expected_gain) ? solve(kRetryFactor, expected_gain) : solve(kRetryFactor, -1.0);
     accepted = accept(c.plan, candidate_eval);
   }
-  if (!accepted && stage == Stage::kJoint && c.nlp.status != nlp::NlpStatus::kStopped && !out_of_time()) {
+  if (!accepted && stage == Subproblem::kJoint && c.nlp.status != nlp::NlpStatus::kStopped && !out_of_time()) {
     // The nonconvex solve from an AO plan is chaotic over the whole plane (solve_joint_in_trust_regions
     // says why the first attempt uses trust regions). Should those bring no gain, a second attempt
     // solves the whole problem once with the other barrier oracle (Mehrotra probing), which before
@@ -268,9 +242,9 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   if (!accepted) {
     result_.ipopt_iterations += c.nlp.iterations;
     if (c.nlp.status == nlp::NlpStatus::kStopped) return StepOutcome::kStopped;
-    last_failure_ = std::string(stage_name(stage)) + " subproblem at outer iteration " + std::to_string(outer) +
+    last_failure_ = std::string(to_string(stage)) + " subproblem at outer iteration " + std::to_string(outer) +
                     ": Ipopt " + nlp::to_string(c.nlp.status) + " after " + std::to_string(c.nlp.iterations) +
-                    " iterations, candidate " + (candidate_eval.feasible ? "not better" : "infeasible (" + candidate_eval.violations.worst() + ")");
+                    " iterations, candidate " + (candidate_eval.feasible ? "not better" : "infeasible (" + candidate_eval.infeasibility() + ")");
     // From an infeasible start a subproblem may be unsolvable: make the start feasible and go on.
     if (!evaluation_.feasible) return restore_feasibility(outer) ? StepOutcome::kImproved : StepOutcome::kFailed;
     // From a feasible plan a failed subproblem only means this stage cannot improve it further;
@@ -282,15 +256,15 @@ StepOutcome PlanSearch::step(Stage stage, int outer, int inner) {
   const double before = value(evaluation_), scale = gain_scale();
   plan_ = std::move(c.plan);
   evaluation_ = std::move(candidate_eval);
-  record(stage_name(stage), outer, inner, c.nlp.iterations);
+  record(to_string(stage), outer, inner, c.nlp.iterations);
   if (cancelled()) return StepOutcome::kStopped;
   const double gain = value(evaluation_) - before;
-  last_gain_[stage_index(stage)] = was_feasible ? gain / scale : kInf;
+  last_gain_[subproblem_index(stage)] = was_feasible ? gain / scale : kInf;
   if (!was_feasible || gain > options_.relative_tolerance * scale) return StepOutcome::kImproved;
   return StepOutcome::kStalled;
 }
 
-StepOutcome PlanSearch::run_stage(Stage stage, int outer, int max_steps) {
+StepOutcome PlanSearch::run_stage(Subproblem stage, int outer, int max_steps) {
   StepOutcome outcome = StepOutcome::kStalled;
   for (int inner = 1; inner <= max_steps; ++inner) {
     outcome = step(stage, outer, inner);
@@ -324,7 +298,7 @@ SolveResult PlanSearch::finish(SolveStatus status, const std::string& message) {
   result_.message = message;
   if (failed_subproblems_ > 0)
     result_.message += "; " + std::to_string(failed_subproblems_) + " subproblem(s) failed, last: " + last_failure_;
-  result_.solve_time_s = elapsed_s();
+  result_.solve_time_s = run_.elapsed_s();
   result_.iterations = 0;
   for (const IterateRecord& r : result_.history) result_.iterations = std::max(result_.iterations, r.outer);
   return result_;
