@@ -92,6 +92,28 @@ TEST(RunContext, ACancelledBestRunIsReportedCancelled) {
   EXPECT_TRUE(r.evaluation.feasible) << "a cancelled run still returns its best feasible plan";
 }
 
+// A portfolio cut by its time limit says so. Before, members skipped because the time had run out
+// left no trace: config/paper.yaml with time_limit_s 1 reported "converged" after 1.002 s
+// without the joint NLP and the exact improvements. Claim: a best run reports converged only
+// when every member ran (on paper.yaml, N = 200 with fixed endpoints: the joint NLP and the
+// masked power re-solve are in its message); else time_limit, naming what did not run.
+TEST(RunContext, ABestRunCutByItsTimeLimitIsNeverReportedConverged) {
+  PlannerOptions options;
+  const Scenario s = uav_relay_planner_test::config_scenario("paper.yaml");
+  for (double limit_s : {0.3, 1.0}) {
+    options.time_limit_s = limit_s;
+    const SolveResult r = plan_relay(s, options, PlanMode::kBest);
+    const bool every_member_ran =
+        r.message.find(" joint ") != std::string::npos && r.message.find("power re-solve") != std::string::npos;
+    if (r.status == SolveStatus::kConverged)
+      EXPECT_TRUE(every_member_ran) << "limit " << limit_s << " s: converged although cut: " << r.message;
+    else
+      EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << "limit " << limit_s << " s: " << r.message;
+    if (!every_member_ran)
+      EXPECT_NE(r.message.find("not run"), std::string::npos) << "limit " << limit_s << " s: " << r.message;
+  }
+}
+
 TEST(Subproblems, OneEnumInAlgorithmOnesOrderNamesEveryStage) {
   EXPECT_EQ(subproblem_index(Subproblem::kPower), 0);
   EXPECT_EQ(subproblem_index(Subproblem::kTrajectory), 1);

@@ -60,6 +60,14 @@ class Portfolio {
       winner_ = name;
     }
   }
+  // Whether the run has stopped before `name` could run. If so, `name` is skipped and the result
+  // says so: a run that left members out was cut, whichever member won.
+  bool stopped_before(const std::string& name) {
+    if (!stopped()) return false;
+    (cancelled_ || run_.cancelled() ? cancelled_ : timed_out_) = true;
+    log_ += " " + name + " not run;";
+    return true;
+  }
   // Notes a member's iterations and its cancellation or time-out (also of a plan not offered:
   // one of another scenario).
   void note(const SolveResult& r) {
@@ -214,10 +222,12 @@ void continuation_member(const Mesh& m, const char* name) {
   const Scenario& scenario = m.scenario;
   Portfolio& portfolio = m.portfolio;
   std::optional<Plan> carried;  // the last rung's plan, as a plan of the current rung
-  for (int k = kContinuationRungs; k >= 0 && !portfolio.stopped(); --k) {
+  for (int k = kContinuationRungs; k >= 0; --k) {
     if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
-    const RunContext named = m.run.as_member(std::string(name) + " (" + format_number(rung.ref_snr_db) + " dB)");
+    const std::string rung_name = std::string(name) + " (" + format_number(rung.ref_snr_db) + " dB)";
+    if (portfolio.stopped_before(rung_name)) break;
+    const RunContext named = m.run.as_member(rung_name);
     SolveResult r = carried ? polish(rung, portfolio.options(), *carried, named)
                             : ao_from_starts(rung, portfolio.options(), named);
     if (k == 0) {
@@ -288,7 +298,7 @@ void mesh_member(const Mesh& m, const char* name) {
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
   if (evaluate(scenario, fine).violations.max() > 0.0) scale_relay_power_to_feasible(scenario, fine);
   portfolio.offer_plan("interpolated", fine);
-  if (!portfolio.stopped()) portfolio.offer(name, polish(scenario, portfolio.options(), fine, m.run.as_member(name)));
+  if (!portfolio.stopped_before(name)) portfolio.offer(name, polish(scenario, portfolio.options(), fine, m.run.as_member(name)));
 }
 
 bool always(const Mesh&) { return true; }
@@ -326,7 +336,8 @@ const std::vector<PortfolioMember>& portfolio_members() {
 // The whole portfolio on `mesh.scenario`'s own slots (the coarse mesh first above kMeshSlots).
 void portfolio_on_mesh(const Mesh& mesh) {
   for (const PortfolioMember& member : portfolio_members()) {
-    if (!member.takes_part(mesh) || (mesh.portfolio.stopped() && !member.after_stop)) continue;
+    if (!member.takes_part(mesh)) continue;
+    if (!member.after_stop && mesh.portfolio.stopped_before(member.name)) continue;
     member.run(mesh, member.name);
   }
 }
