@@ -90,14 +90,14 @@ std::vector<std::string> overrides_from_request(const std::vector<std::string>& 
     const bool key_ok = !key.empty() && key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.") ==
                                             std::string::npos;
     if (!key_ok) {
-      throw InputError(where + ": expected a `key: value` YAML line, e.g. `slot_s: 4` (got '" + lines[i] + "')");
+      throw InputError(where, "expected a `key: value` YAML line, e.g. `slot_s: 4` (got '" + lines[i] + "')");
     }
     const std::string top = key.substr(0, key.find('.'));
     for (const char* f : kFields) {
-      if (top == f) throw InputError(where + ": " + key + " is a request field; set it there, not in overrides");
+      if (top == f) throw InputError(where, key + " is a request field; set it there, not in overrides");
     }
     const std::string value = trim(lines[i].substr(colon + 1));
-    if (value.empty()) throw InputError(where + ": " + key + " has no value (write `" + key + ": null` for null)");
+    if (value.empty()) throw InputError(where, key + " has no value (write `" + key + ": null` for null)");
     out.push_back(key + "=" + value);
   }
   return out;

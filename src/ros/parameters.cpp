@@ -99,9 +99,8 @@ std::string xmlrpc_to_yaml(XmlRpc::XmlRpcValue& value) {
 
 void load_scenario_xmlrpc(XmlRpc::XmlRpcValue& tree, Scenario& scenario, PlannerOptions& options,
                           const std::string& where) {
-  const std::string prefix = where.empty() ? "" : where + ": ";
   if (tree.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    throw InputError(prefix + "must be a mapping of scenario keys (alice, bob, eves, ..., solver)");
+    throw InputError(where, "must be a mapping of scenario keys (alice, bob, eves, ..., solver)");
   }
   try {
     load_scenario_string(xmlrpc_to_yaml(tree), scenario, options);
