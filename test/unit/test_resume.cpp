@@ -48,6 +48,13 @@ Flown fly_until(const Scenario& s, const Plan& plan, const FlightReference& ref,
   return {sim.state(), links.result()};
 }
 
+// A vehicle exactly on `ref` at t_s, as the predictor sees it: the fix for the segment after
+// the `kept` slots.
+VehicleFix fix_on_reference(const Scenario& s, const Plan& plan, const FlightReference& ref, int kept, double t_s) {
+  return predict_fix(s, plan, ref, kept, t_s, ref.position(t_s).head<2>(), ref.velocity(t_s).head<2>(),
+                     planned_information_at(s, plan, ref, t_s));
+}
+
 // The plan flown to 45 s in a 6 m/s wind from the north, thrown 150 m south at 30 s. Claims: the
 // segment starts where the vehicle is at the splice, covers the rest of the mission's slots, carries the
 // realized information (the plan's, shifted by what the flight gained or lost), and passes the
@@ -143,8 +150,7 @@ TEST(Resume, ReplanningASegmentCountsItsCarriedState) {
   ASSERT_TRUE(old.success()) << old.message;
   const FlightReference ref(s, old.plan);
   const int kept = slots_over_at(s, ref, 30.0);
-  const VehicleFix fix = predict_fix(s, old.plan, ref, kept, 30.0, ref.position(30.0).head<2>(),
-                                     ref.velocity(30.0).head<2>(), planned_information_at(s, old.plan, ref, 30.0));
+  const VehicleFix fix = fix_on_reference(s, old.plan, ref, kept, 30.0);
   const ResumeResult r = resume_from_vehicle(s, old.plan, kept, fix, options, PlanMode::kAlternating);
   ASSERT_TRUE(r.plan.success()) << r.plan.message;
   const InitialState& base = *r.segment.initial_state;
@@ -201,7 +207,6 @@ TEST(Resume, ASplicePastTheLastSegmentSlotsIsRefusedNamingTheField) {
   }
 }
 
-
 // Issue 20 (leftover): an impossible vehicle state is reported as what it is made of (here the
 // vehicle's velocity), with the carried key only in brackets: a closed-loop user never wrote an
 // initial_state.
@@ -212,8 +217,7 @@ TEST(Resume, AnImpossibleVehicleStateIsNamedForTheVehicleNotForAKey) {
   ASSERT_TRUE(old.success()) << old.message;
   const FlightReference ref(s, old.plan);
   const int kept = slots_over_at(s, ref, 30.0);
-  VehicleFix fix = predict_fix(s, old.plan, ref, kept, 30.0, ref.position(30.0).head<2>(), ref.velocity(30.0).head<2>(),
-                               planned_information_at(s, old.plan, ref, 30.0));
+  VehicleFix fix = fix_on_reference(s, old.plan, ref, kept, 30.0);
   fix.velocity_mps = Vec2(4.0 * s.max_speed_mps, 0.0);  // faster than the vehicle can fly
   try {
     segment_scenario(s, old.plan, kept, fix);

@@ -146,16 +146,27 @@ SchemaKey point(const std::string& path, Ref<Eigen::Matrix<double, D, 1>> ref, c
   return k;
 }
 
-SchemaKey endpoint(const std::string& path, Ref<std::optional<Vec2>> ref, const std::string& doc, const std::string& rule) {
+// A point or null (none); `read_point` reads a non-null node, naming the field.
+SchemaKey optional_point(const std::string& path, Ref<std::optional<Vec2>> ref, const std::string& unit,
+                         const std::string& rule, const std::string& doc,
+                         std::function<std::optional<Vec2>(const YAML::Node&, const std::string&)> read_point) {
   SchemaKey k = value(
       path, "`[x, y]` or `null`", rule, doc,
-      [ref, path](const YAML::Node& n, Settings& s) { ref(s) = yaml_values::read_endpoint(n, path); },
+      [ref, path, read_point](const YAML::Node& n, Settings& s) {
+        ref(s) = n.IsNull() ? std::nullopt : read_point(n, path);
+      },
       [ref](const Settings& s) {
         const std::optional<Vec2>& p = get(ref, s);
         return p ? yaml_values::vector(*p) : std::string("null");
       },
       same(ref));
-  k.unit = "m";
+  k.unit = unit;
+  k.default_text = "none";
+  return k;
+}
+
+SchemaKey endpoint(const std::string& path, Ref<std::optional<Vec2>> ref, const std::string& doc, const std::string& rule) {
+  SchemaKey k = optional_point(path, ref, "m", rule, doc, yaml_values::read_endpoint);  // its message says "free"
   k.default_text = "free";
   return k;
 }
@@ -455,25 +466,11 @@ void add_initial_state_keys(std::vector<SchemaKey>& t) {
   t.push_back(number(p + "elapsed_s", state(&InitialState::elapsed_s), "s", at_least(0.0), "mission time already flown"));
   t.push_back(point<2>(p + "velocity_mps", state(&InitialState::velocity_mps), "m/s", "speed <= max_speed_mps",
                        "UAV velocity at the start"));
-  Ref<std::optional<Vec2>> flown = state(&InitialState::flown_velocity_mps);
-  SchemaKey flown_key = value(
-      p + "flown_velocity_mps", "`[x, y]` or `null`", "speed <= max_speed_mps",
-      "with a measured velocity_mps: the kept slots' last move",
-      [flown, p](const YAML::Node& n, Settings& s) {
-        if (n.IsNull()) {
-          flown(s).reset();
-        } else {
-          flown(s) = yaml_values::read_vec<2>(n, p + "flown_velocity_mps");
-        }
-      },
-      [flown](const Settings& s) {
-        const std::optional<Vec2>& v = get(flown, s);
-        return v ? yaml_values::vector(*v) : std::string("null");
-      },
-      same(flown));
-  flown_key.unit = "m/s";
-  flown_key.default_text = "none";
-  t.push_back(flown_key);
+  t.push_back(optional_point(p + "flown_velocity_mps", state(&InitialState::flown_velocity_mps), "m/s",
+                             "speed <= max_speed_mps", "with a measured velocity_mps: the kept slots' last move",
+                             [](const YAML::Node& n, const std::string& field) -> std::optional<Vec2> {
+                               return yaml_values::read_vec<2>(n, field);
+                             }));
   t.push_back(number(p + "relay_received_bits_per_hz", state(&InitialState::relay_received_bits_per_hz), "bits/Hz",
                      at_least(0.0), "everything the relay has received so far (sum of per-slot rates)"));
   t.push_back(number(p + "relay_buffer_bits_per_hz", state(&InitialState::relay_buffer_bits_per_hz), "bits/Hz",
