@@ -136,7 +136,7 @@ class Runners(unittest.TestCase):
             self.assertEqual(r["feasible"], "1")
             self.assertEqual(r["status"], "converged")
             self.assertGreaterEqual(float(r["avg_secrecy_rate_bps_hz"]), 0)
-            # the kept files only (history.csv and reference.csv are not in the spec's keep)
+            # the kept files only (history.csv, reference.csv and scenario.yaml are not in the spec's keep)
             out = os.path.join(self.local, "jobs", r["job"], "out")
             self.assertEqual(sorted(os.listdir(out)), ["plan.csv", "summary.json"])
         rate = {(r["mode"], r["horizon_s"]): float(r["avg_secrecy_rate_bps_hz"]) for r in rows}
