@@ -36,6 +36,10 @@ constexpr int kCoarseSlots = 200;
 // Continuation rungs below the scenario's own SNR, and their spacing.
 constexpr int kContinuationRungs = 2;
 constexpr double kContinuationStepDb = 10.0;
+// AO's relative tolerance at the rungs below the scenario (at least the caller's). At 1e-4 the
+// 60 dB rung of config/paper.yaml ran 24 outer iterations, the last ten gaining 1.0 % in all;
+// at 1e-2 best's Ipopt iterations fell from 1438 to 941 at the same rate (README, Benchmark).
+constexpr double kRungRelativeTolerance = 1e-2;
 
 // `initial`, if given, is one more AO starting plan. Validates the inputs (InputError).
 SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress = {},

@@ -216,6 +216,15 @@ void ferry_member(const Mesh& m, const char* name) {
   m.portfolio.offer(name, plan_ferry(m.scenario, m.portfolio.options(), m.run.as_member(name)));
 }
 
+// AO's options at a rung `rungs_below` the scenario: below it AO stops at a looser relative gain
+// (kRungRelativeTolerance), since only the shape of a lower rung's plan is carried up and the rungs
+// above polish it; the scenario's own rung keeps the caller's tolerance.
+PlannerOptions rung_options(const PlannerOptions& options, int rungs_below) {
+  PlannerOptions o = options;
+  if (rungs_below > 0) o.relative_tolerance = std::max(o.relative_tolerance, kRungRelativeTolerance);
+  return o;
+}
+
 // Continuation: AO from the usual starts at the lowest rung, then each rung's plan carried up one
 // rung (same rates) and polished by AO there, up to the scenario itself.
 void continuation_member(const Mesh& m, const char* name) {
@@ -228,8 +237,8 @@ void continuation_member(const Mesh& m, const char* name) {
     const std::string rung_name = std::string(name) + " (" + format_number(rung.ref_snr_db) + " dB)";
     if (portfolio.stopped_before(rung_name)) break;
     const RunContext named = m.run.as_member(rung_name);
-    SolveResult r = carried ? polish(rung, portfolio.options(), *carried, named)
-                            : ao_from_starts(rung, portfolio.options(), named);
+    const PlannerOptions options = rung_options(portfolio.options(), k);
+    SolveResult r = carried ? polish(rung, options, *carried, named) : ao_from_starts(rung, options, named);
     if (k == 0) {
       if (carried) portfolio.offer_plan("carried", *carried);
       portfolio.offer(name, std::move(r));
