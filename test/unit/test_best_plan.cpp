@@ -3,6 +3,7 @@
 // relations on seeded random scenarios (fast subset; scripts/campaign runs the long one).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -11,6 +12,8 @@
 #include "uav_relay_planner/evaluator.h"
 #include "uav_relay_planner/starts/initial_plan.h"
 #include "uav_relay_planner/campaign/metamorphic.h"
+#include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/model/format.h"
 #include "uav_relay_planner/planner.h"
 #include "uav_relay_planner/search/repair.h"
 #include "../support/scenarios.h"
@@ -52,6 +55,39 @@ TEST(BestPlan, PowerSweepFrom10To60DbmIsNonDecreasing) {
 
 // Issue 11, bug 2: an Eve 50 m above the ground under Bob out-hears Bob everywhere near him; AO
 // returned -0.0095 bits/s/Hz as a success. A silent relay (rate 0) is always feasible and better.
+// Issue 21 item 3: only the shape of a lower rung's plan is carried up, so AO at a continuation
+// rung below the scenario stops at a relative gain of kRungRelativeTolerance (or the caller's, if
+// looser): on config/paper.yaml the lowest rung is exactly mode ao at that SNR with that
+// tolerance, and ran 24 outer iterations at the default 1e-4 before.
+TEST(BestPlan, ContinuationRungsBelowTheScenarioStopAtTheLooserRungTolerance) {
+  urp::Scenario s;
+  urp::PlannerOptions o;
+  urp::load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/paper.yaml", s, o);
+  urp::Scenario lowest = s;
+  lowest.ref_snr_db -= urp::kContinuationRungs * urp::kContinuationStepDb;
+  const std::string rung = "continuation (" + urp::format_number(lowest.ref_snr_db) + " dB)";
+  for (double caller_tolerance : {o.relative_tolerance, 1e-1}) {
+    urp::PlannerOptions caller = o;
+    caller.relative_tolerance = caller_tolerance;
+    int rung_outer = -1;
+    const urp::SolveResult best = urp::plan_best(s, caller, [&](const urp::IterateRecord& row) {
+      if (row.member == rung) rung_outer = std::max(rung_outer, row.outer);
+      return true;
+    });
+    ASSERT_TRUE(best.success()) << best.message;
+    urp::PlannerOptions at_rung = caller, tight = caller;
+    at_rung.relative_tolerance = std::max(caller_tolerance, urp::kRungRelativeTolerance);
+    const urp::SolveResult ao_at_rung = urp::plan_relay(lowest, at_rung, PlanMode::kAlternating);
+    EXPECT_EQ(rung_outer, ao_at_rung.iterations)
+        << rung << " with the caller's tolerance " << caller_tolerance << ": not AO at relative tolerance "
+        << at_rung.relative_tolerance;
+    if (caller_tolerance < urp::kRungRelativeTolerance) {
+      const urp::SolveResult ao_tight = urp::plan_relay(lowest, tight, PlanMode::kAlternating);
+      EXPECT_LT(rung_outer, ao_tight.iterations) << rung << ": no cheaper than AO at the caller's " << caller_tolerance;
+    }
+  }
+}
+
 TEST(BestPlan, NeverReturnsANegativeSecrecyRate) {
   urp::Scenario s;
   s.eves = {urp::Vec3(2000.0, 0.0, 50.0)};
