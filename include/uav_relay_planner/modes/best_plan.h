@@ -37,9 +37,10 @@ constexpr int kCoarseSlots = 200;
 constexpr int kContinuationRungs = 2;
 constexpr double kContinuationStepDb = 10.0;
 // AO's relative tolerance at the rungs below the scenario (at least the caller's). At 1e-4 the
-// 60 dB rung of config/paper.yaml ran 24 outer iterations, the last ten gaining 1.0 % in all;
-// at 1e-2 best's Ipopt iterations fell from 1438 to 941 at the same rate (README, Benchmark).
-constexpr double kRungRelativeTolerance = 1e-2;
+// 60 dB rung of config/paper.yaml ran 24 outer iterations, the last ten gaining 1.0 % in all.
+// best's Ipopt iterations on paper.yaml: 1438 at 1e-4, 941 at 1e-2, 833 at 2e-2, all at the same
+// rate; 5e-2 cost paper_obstacles.yaml 0.50 % of its rate, 2e-2 0.059 % (README, Benchmark).
+constexpr double kRungRelativeTolerance = 2e-2;
 
 // `initial`, if given, is one more AO starting plan. Validates the inputs (InputError).
 SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, const ProgressCallback& progress = {},
