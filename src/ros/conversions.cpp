@@ -156,21 +156,9 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
 std::string override_line(const std::string& key, double value) { return key + ": " + yaml_double(value); }
 
 std::string zones_override(const std::vector<NoFlyZone>& zones) {
-  std::string out = "no_fly_zones: [";
-  for (std::size_t i = 0; i < zones.size(); ++i) {
-    const NoFlyZone& z = zones[i];
-    out += i ? ", " : "";
-    if (z.shape == NoFlyZone::Shape::kCylinder) {
-      out += "{center: " + yaml_xy(z.center.x(), z.center.y()) + ", radius_m: " + yaml_double(z.radius_m) + "}";
-    } else {
-      out += "{vertices: [";
-      for (std::size_t k = 0; k < z.vertices.size(); ++k) {
-        out += (k ? ", " : "") + yaml_xy(z.vertices[k].x(), z.vertices[k].y());
-      }
-      out += "]}";
-    }
-  }
-  return out + "]";
+  Settings s;  // the settings table's own writer: one way to write zones as YAML
+  s.scenario.no_fly_zones = zones;
+  return "no_fly_zones: " + find_schema_key("no_fly_zones")->write(s);
 }
 
 std::vector<KeepOutZone> zones_to_msg(const std::vector<NoFlyZone>& zones) {
