@@ -4,10 +4,13 @@
 // - the silent relay (its own trajectory with zero power: rate 0, always feasible);
 // - the static relay and the data ferry, when both endpoints are free (else their plans do not
 //   start/end where the scenario says);
-// - AO (mode "ao", the paper's Algorithm 1) from the usual starting plans;
-// - continuation: AO at a lower effective SNR (every budget and ref_snr_db lowered by the same
-//   dB, which is the same problem in budget units), its plan carried upward with the powers scaled
-//   so every rate stays equal (feasible, same secrecy), then AO again at the next rung;
+// - continuation: AO (mode "ao", the paper's Algorithm 1) from the usual starting plans at a lower
+//   effective SNR (every budget and ref_snr_db lowered by the same dB, which is the same problem in
+//   budget units), its plan carried upward with the powers scaled so every rate stays equal
+//   (feasible, same secrecy), then AO again at the next rung, up to the scenario's own SNR;
+// - AO from the usual starting plans at the scenario's own SNR only on the fine mesh (above
+//   kMeshSlots) or when the run stopped before any plan was made: at N <= 400 it never won on the
+//   paper configs and cost a quarter of the time (issue 21);
 // - the joint NLP (Ipopt on the full nonconvex problem) from the best plan so far (N <= 400);
 // - the exact improvements on the final plan: the relay silenced wherever the strongest eve hears
 //   it at least as well as Bob (the slot's secrecy term becomes 0 and both causality chains only

@@ -235,13 +235,17 @@ void continuation_member(const Mesh& m, const char* name) {
     if (scenario.ref_snr_db - k * kContinuationStepDb < kMinRefSnrDb) continue;  // below the valid range
     const Scenario rung = lowered(scenario, k * kContinuationStepDb);
     const std::string rung_name = std::string(name) + " (" + format_number(rung.ref_snr_db) + " dB)";
-    if (portfolio.stopped_before(rung_name)) break;
+    if (portfolio.stopped_before(rung_name)) {
+      // A stopped run still gets the highest rung's plan, carried up to the scenario.
+      if (carried) portfolio.offer_plan("carried", raised(*carried, k * kContinuationStepDb));
+      break;
+    }
     const RunContext named = m.run.as_member(rung_name);
     const PlannerOptions options = rung_options(portfolio.options(), k);
     SolveResult r = carried ? polish(rung, options, *carried, named) : ao_from_starts(rung, options, named);
     if (k == 0) {
+      portfolio.offer(name, std::move(r));  // first: the result's history is this AO's own
       if (carried) portfolio.offer_plan("carried", *carried);
-      portfolio.offer(name, std::move(r));
       break;
     }
     portfolio.note(r);
@@ -316,6 +320,7 @@ bool given_plan(const Mesh& m) { return m.initial != nullptr; }
 bool endpoints_free(const Mesh& m) { return !m.scenario.start && !m.scenario.end; }
 bool above_mesh_slots(const Mesh& m) { return m.scenario.slots() > kMeshSlots; }
 bool within_mesh_slots(const Mesh& m) { return m.scenario.slots() <= kMeshSlots; }
+bool ao_takes_part(const Mesh& m) { return above_mesh_slots(m) || !m.portfolio.have(); }
 
 // One member of the portfolio: a named strategy, when it takes part, and what it runs.
 struct PortfolioMember {
@@ -328,14 +333,18 @@ struct PortfolioMember {
 // Every member, in the order they run (a member may start from the best plan so far).
 const std::vector<PortfolioMember>& portfolio_members() {
   static const std::vector<PortfolioMember> members = {
-      // The first member runs even on a stopped run: it returns at least its starting plan.
-      {"ao", &always, &ao_member, true},
+      // The continuation's lowest rung is AO from the usual starts (at a lower SNR, where AO's
+      // local optima are better placed); AO from the same starts at the scenario's own SNR never
+      // won on the paper configs and cost a quarter of the time (issue 21).
+      {"continuation", &within_mesh_slots, &continuation_member},
+      // AO runs on the fine mesh above kMeshSlots, and on a run stopped before any plan was made
+      // (even then it returns at least its starting plan).
+      {"ao", &ao_takes_part, &ao_member, true},
       {"silent", &always, &silent_member, true},
       {"ao from the given plan", &given_plan, &given_plan_member},
       {"static", &endpoints_free, &static_member},
       {"ferry", &endpoints_free, &ferry_member},
       {"mesh", &above_mesh_slots, &mesh_member},
-      {"continuation", &within_mesh_slots, &continuation_member},
       {"joint", &within_mesh_slots, &joint_member},
       {"exact improvements", &always, &exact_improvements_member},
   };
