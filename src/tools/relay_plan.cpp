@@ -379,9 +379,10 @@ int run(int argc, char** argv) {
   options.stop_requested = [] { return g_interrupted != 0; };
   urp::ProgressCallback progress = [&](const urp::IterateRecord& rec) {
     if (!args.quiet) {
-      std::fprintf(stderr, "[outer %3d inner %3d] %-10s avg %.6f bps/Hz  feasible %-3s  viol %.2e  %.3f s\n",
+      // The member last: in mode best the rows of every portfolio member (and ladder rung) interleave.
+      std::fprintf(stderr, "[outer %3d inner %3d] %-10s avg %.6f bps/Hz  feasible %-3s  viol %.2e  %.3f s  %s\n",
                    rec.outer, rec.inner, rec.stage.c_str(), rec.avg_secrecy_rate_bps_hz, yes_no(rec.feasible),
-                   rec.max_violation, rec.elapsed_s);
+                   rec.max_violation, rec.elapsed_s, rec.member.c_str());
     }
     return g_interrupted == 0;
   };
