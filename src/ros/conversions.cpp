@@ -8,6 +8,7 @@
 #include "uav_relay_planner/flight/reference.h"
 #include "uav_relay_planner/io/scenario_io.h"
 #include "uav_relay_planner/io/scenario_schema.h"
+#include "uav_relay_planner/io/yaml_values.h"
 #include "uav_relay_planner/model/format.h"
 
 namespace uav_relay_planner {
@@ -44,10 +45,10 @@ std::vector<NoFlyZone> zones_from_msg(const std::vector<KeepOutZone>& msgs, cons
 namespace {
 
 std::string yaml_point(const geometry_msgs::Point& p) {
-  return "[" + yaml_double(p.x) + ", " + yaml_double(p.y) + ", " + yaml_double(p.z) + "]";
+  return "[" + yaml_values::number(p.x) + ", " + yaml_values::number(p.y) + ", " + yaml_values::number(p.z) + "]";
 }
 
-std::string yaml_xy(double x, double y) { return "[" + yaml_double(x) + ", " + yaml_double(y) + "]"; }
+std::string yaml_xy(double x, double y) { return "[" + yaml_values::number(x) + ", " + yaml_values::number(y) + "]"; }
 
 std::string trim(const std::string& t) {
   const auto b = t.find_first_not_of(" \t");
@@ -138,7 +139,7 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
     if (r.eve_uncertainty_radius_m.empty()) {
       eves += yaml_point(r.eves[k]);
     } else {  // the scenario's uncertain-eve form; the loader validates the radius, naming eves[k]
-      eves += "{position: " + yaml_point(r.eves[k]) + ", uncertainty_radius_m: " + yaml_double(r.eve_uncertainty_radius_m[k]) + "}";
+      eves += "{position: " + yaml_point(r.eves[k]) + ", uncertainty_radius_m: " + yaml_values::number(r.eve_uncertainty_radius_m[k]) + "}";
     }
   }
   field(eves + "]");
@@ -153,7 +154,7 @@ PlanInput plan_input_from_request(const PlanRequest& r, const NodeDefaults& d, c
   return in;
 }
 
-std::string override_line(const std::string& key, double value) { return key + ": " + yaml_double(value); }
+std::string override_line(const std::string& key, double value) { return key + ": " + yaml_values::number(value); }
 
 std::string zones_override(const std::vector<NoFlyZone>& zones) {
   Settings s;  // the settings table's own writer: one way to write zones as YAML

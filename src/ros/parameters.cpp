@@ -8,16 +8,10 @@
 #include <sstream>
 
 #include "uav_relay_planner/io/scenario_io.h"
+#include "uav_relay_planner/io/yaml_values.h"
 
 namespace uav_relay_planner {
 namespace ros_bridge {
-std::string yaml_double(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 
 namespace {
 
@@ -48,7 +42,7 @@ void emit(XmlRpc::XmlRpcValue& v, std::ostringstream& out) {
       out << static_cast<int>(v);
       return;
     case XmlRpc::XmlRpcValue::TypeDouble:
-      out << yaml_double(static_cast<double>(v));
+      out << yaml_values::number(static_cast<double>(v));
       return;
     case XmlRpc::XmlRpcValue::TypeString: {
       const std::string s = static_cast<std::string>(v);

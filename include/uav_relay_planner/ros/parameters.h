@@ -35,9 +35,6 @@ struct NodeDefaults {
   std::string world_frame = "map";  // REP-105 name of the frame every point is in
 };
 
-// The YAML text of a double as the core's loader reads it back exactly (%.17g, .nan, .inf).
-std::string yaml_double(double v);
-
 // NodeDefaults from a scenario mapping (the XmlRpc form of config/paper.yaml): scenario_yaml,
 // scenario and options set, validated. Throws InputError prefixed with `where`.
 NodeDefaults node_defaults_from_xmlrpc(XmlRpc::XmlRpcValue& tree, const std::string& where = "");
