@@ -1,6 +1,8 @@
 // Metamorphic campaign over seeded random scenarios (metamorphic.h): for each relation, how many
 // scenarios checked it and how many broke it.
-//   relay_campaign N [--mode best] [--seed S] [--max-slots M]
+//   relay_campaign N [--mode best] [--seed S] [--max-slots M] [--no-sweeps]
+// With the sweeps (the default) each scenario is also planned at ref_snr_db 80..200 dB and at both
+// budgets -20..60 dBm (steps of 10; issue 20): 22 more plans per scenario.
 // Prints one line per broken scenario on stderr and a Markdown table on stdout. Exit status 0
 // when no relation broke, 1 otherwise, 2 on bad arguments.
 #include <chrono>
@@ -16,18 +18,20 @@ using namespace uav_relay_planner;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: relay_campaign N [--mode best|ao|...] [--seed S] [--max-slots M]\n");
+    std::fprintf(stderr, "usage: relay_campaign N [--mode best|ao|...] [--seed S] [--max-slots M] [--no-sweeps]\n");
     return 2;
   }
   const int count = std::atoi(argv[1]);
   std::string mode_name = "best";
   unsigned first_seed = 1;
   RandomScenarioOptions random;
+  bool sweeps = true;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mode" && i + 1 < argc) mode_name = argv[++i];
     else if (arg == "--seed" && i + 1 < argc) first_seed = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (arg == "--max-slots" && i + 1 < argc) random.max_slots = std::atoi(argv[++i]);
+    else if (arg == "--no-sweeps") sweeps = false;
     else {
       std::fprintf(stderr, "relay_campaign: unknown argument %s\n", arg.c_str());
       return 2;
@@ -45,7 +49,10 @@ int main(int argc, char** argv) {
     const auto began = std::chrono::steady_clock::now();
     for (int i = 0; i < count; ++i) {
       const unsigned seed = first_seed + static_cast<unsigned>(i);
-      const RelationReport report = check_relations(random_scenario(seed, random), PlannerOptions{}, mode);
+      const Scenario scenario = random_scenario(seed, random);
+      RelationReport report = check_relations(scenario, PlannerOptions{}, mode);
+      if (sweeps)
+        for (Relation& r : check_sweep_relations(scenario, PlannerOptions{}, mode)) report.relations.push_back(std::move(r));
       for (const Relation& r : report.relations) {
         if (!tally.count(r.name)) order.push_back(r.name);
         ++tally[r.name].first;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -239,5 +240,50 @@ TEST(Metamorphic, DefaultModeKeepsEveryRelationOnSeededScenarios) {
     const urp::RelationReport report = urp::check_relations(s, urp::PlannerOptions{}, urp::default_plan_mode());
     EXPECT_EQ(report.failures(), "") << "seed " << seed << " (N = " << s.slots() << ", "
                                      << (s.start ? "fixed" : "free") << " endpoints)";
+  }
+}
+
+// Issue 20, monotone at any SNR: on the paper scenario with 2 s slots the default mode gave 4.628718
+// bps/Hz at ref_snr_db 130 and 4.546310 at 140 (-1.8 %): the SNR continuation carried only AO's
+// plan up from two rungs below, not the best plan of 130 dB, although that plan with every power
+// scaled by 0.1 has the very same rates at 140 dB. Claim: over ref_snr_db 80..200 dB and both
+// budgets -20..60 dBm (steps of 10) the rate never falls, and the result at each SNR is never below
+// the default's own result at any whole number of 10 dB steps lower (the ladder, best_plan.h).
+TEST(BestPlan, MonotoneAtAnySnrAndBudgetOnThePaperScenario) {
+  urp::Scenario s;
+  s.slot_s = 2.0;
+  for (const urp::Relation& r : urp::check_sweep_relations(s, urp::PlannerOptions{}, urp::default_plan_mode()))
+    EXPECT_TRUE(r.holds) << r.name << ": a step gave " << r.result << " after " << r.bound;
+}
+
+// The ladder's construction, checked directly: at 150 dB the rung at 140 dB is exactly the default
+// mode's own plan at 140 dB (the same winner and rate in the message), carried up, so 150 dB is at
+// least 140 dB up to the rounding of the power scaling.
+TEST(BestPlan, ALadderRungIsTheDefaultModesOwnPlanAtThatSnr) {
+  urp::Scenario s;
+  s.slot_s = 2.0;
+  s.ref_snr_db = 140.0;
+  const urp::SolveResult at_140 = urp::plan_best(s, urp::PlannerOptions{});
+  s.ref_snr_db = 150.0;
+  const urp::SolveResult at_150 = urp::plan_best(s, urp::PlannerOptions{});
+  ASSERT_TRUE(at_140.success() && at_150.success()) << at_140.message << " / " << at_150.message;
+  const std::string winner = at_140.message.substr(0, at_140.message.find(" (")).substr(std::string("best of the portfolio: ").size());
+  char rung[160];
+  std::snprintf(rung, sizeof rung, "rung 140 dB: %s %.6g;", winner.c_str(), at_140.evaluation.avg_guaranteed_secrecy_rate_bps_hz);
+  EXPECT_NE(at_150.message.find(rung), std::string::npos) << "expected \"" << rung << "\" in: " << at_150.message;
+  EXPECT_GE(at_150.evaluation.avg_secrecy_rate_bps_hz, at_140.evaluation.avg_secrecy_rate_bps_hz * (1.0 - 1e-12))
+      << at_150.message;
+}
+
+// Seeded random scenes (short: 20-30 slots) over the same sweeps; scripts/campaign runs them on
+// every scene of the long form.
+TEST(Metamorphic, DefaultModeIsMonotoneInSnrAndBudgetsOnSeededScenarios) {
+  urp::RandomScenarioOptions short_scenes;
+  short_scenes.min_slots = 20;
+  short_scenes.max_slots = 30;
+  for (unsigned seed : {3u, 5u}) {
+    const urp::Scenario s = urp::random_scenario(seed, short_scenes);
+    for (const urp::Relation& r : urp::check_sweep_relations(s, urp::PlannerOptions{}, urp::default_plan_mode()))
+      EXPECT_TRUE(r.holds) << "seed " << seed << ", " << r.name << ": a step gave " << r.result << " after " << r.bound;
   }
 }

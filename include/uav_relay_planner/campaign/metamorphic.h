@@ -49,4 +49,9 @@ constexpr double kRelationRelTolerance = 1e-3;
 // silenced where an eve out-hears Bob.
 RelationReport check_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode);
 
+// Issue 20, monotone at any SNR: `scenario` planned at ref_snr_db 80, 90, ..., 200 dB and at both
+// budgets -20, -10, ..., 60 dBm; each sweep is one relation, holding when no step's rate is below
+// the step before it (result and bound: the worst step's). Points outside validate() are skipped.
+std::vector<Relation> check_sweep_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode);
+
 }  // namespace uav_relay_planner

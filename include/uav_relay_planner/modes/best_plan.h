@@ -11,10 +11,18 @@
 // - AO from the usual starting plans at the scenario's own SNR only on the fine mesh (above
 //   kMeshSlots) or when the run stopped before any plan was made: at N <= 400 it never won on the
 //   paper configs and cost a quarter of the time (issue 21);
-// - the joint NLP (Ipopt on the full nonconvex problem) from the best plan so far (N <= 400);
+// - the joint NLP (Ipopt on the full nonconvex problem) from the best plan so far (N <= 400;
+//   not on a flat ladder rung, below);
 // - the exact improvements on the final plan: the relay silenced wherever the strongest eve hears
 //   it at least as well as Bob (the slot's secrecy term becomes 0 and both causality chains only
 //   loosen), then a DC power re-solve at that trajectory with those slots kept silent.
+// The ladder (issue 20): where the strongest link's peak SNR is kLadderFloorPeakSnrDb or more,
+// the whole portfolio first runs at each whole kLadderStepDb below the scenario's ref_snr_db down
+// to that floor, lowest first, and every rung above the lowest is also offered the rung below's
+// best, carried up (and its AO polish, from the plan as carried and with the powers it had there);
+// such a rung runs no continuation of its own. A rung computes exactly what plan_best() returns at
+// its SNR, so the result never falls below the default's own at a whole number of steps lower in
+// ref_snr_db, or in both budgets (the same problem in budget units, up to rounding).
 // Above kMeshSlots slots the same portfolio runs on a coarse mesh of kCoarseSlots slots, its plan
 // is interpolated onto the fine slots (feasibility restored by scaling the relay power) and
 // polished there by AO; AO from the usual starts and the exact improvements run on the fine mesh.
@@ -36,6 +44,17 @@ namespace uav_relay_planner {
 constexpr int kMeshSlots = 400;
 // Slots of the coarse mesh (the joint NLP converges there in about a second).
 constexpr int kCoarseSlots = 200;
+// The ladder (issue 20): at a peak link SNR (the strongest link at the UAV's closest approach, the
+// larger budget) of kLadderFloorPeakSnrDb or more, the whole portfolio runs at every kLadderStepDb
+// of ref_snr_db from that floor up, each rung starting also from the rung below's best: the result
+// is never below plan_best() at a whole number of steps lower in ref_snr_db (or in both budgets,
+// the same problem in budget units). Below the floor one rung: there the rate rises steeply with
+// the SNR (config/paper.yaml, 2 s slots, peak 20 dB: +36 % for +10 dB), above it it flattens
+// (+0.6 % from 50 to 60 dB) and plans of a lower SNR could win.
+constexpr double kLadderStepDb = 10.0;
+constexpr double kLadderFloorPeakSnrDb = 30.0;
+// A ladder rung whose best gains less than this over the rung below's is flat: no joint step there.
+constexpr double kLadderFlatRelativeGain = 1e-4;
 // Continuation rungs below the scenario's own SNR, and their spacing.
 constexpr int kContinuationRungs = 2;
 constexpr double kContinuationStepDb = 10.0;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 
 #include "uav_relay_planner/modes/best_plan.h"
@@ -52,12 +53,61 @@ std::string RelationReport::failures() const {
   return out;
 }
 
+namespace {
+
+double relation_tolerance(double bound) { return kRelationAbsTolerance + kRelationRelTolerance * std::abs(bound); }
+
+// One sweep as one relation: `set(s, value)` applied for each value in turn; the worst step named.
+template <typename Set>
+Relation sweep_relation(const std::string& name, const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
+                        const std::vector<double>& values, const Set& set) {
+  Relation worst{name, 0.0, 0.0, true};
+  double worst_margin = INFINITY;
+  std::optional<double> previous;
+  for (double value : values) {
+    Scenario s = scenario;
+    set(s, value);
+    try {
+      validate(s);
+    } catch (const InputError&) {
+      continue;
+    }
+    const SolveResult r = plan_relay(s, options, mode);
+    const double rate = r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY;
+    if (previous) {
+      const double margin = rate - (*previous - relation_tolerance(*previous));
+      if (margin < worst_margin) {
+        worst_margin = margin;
+        worst.result = rate;
+        worst.bound = *previous;
+      }
+    }
+    previous = rate;
+  }
+  worst.holds = !(worst_margin < 0.0);
+  return worst;
+}
+
+std::vector<double> steps(double from, double to, double step) {
+  std::vector<double> out;
+  for (double v = from; v <= to + 1e-9; v += step) out.push_back(v);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Relation> check_sweep_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode) {
+  return {sweep_relation("ref_snr_db 80..200 dB non-decreasing", scenario, options, mode, steps(80.0, 200.0, 10.0),
+                         [](Scenario& s, double db) { s.ref_snr_db = db; }),
+          sweep_relation("both budgets -20..60 dBm non-decreasing", scenario, options, mode, steps(-20.0, 60.0, 10.0),
+                         [](Scenario& s, double dbm) { s.source_power_dbm = s.relay_power_dbm = dbm; })};
+}
+
 RelationReport check_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode) {
   RelationReport report;
   auto rate = [](const SolveResult& r) { return r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY; };
   auto add = [&report](const std::string& name, double result, double bound) {
-    const double tolerance = kRelationAbsTolerance + kRelationRelTolerance * std::abs(bound);
-    report.relations.push_back({name, result, bound, !(result < bound - tolerance)});
+    report.relations.push_back({name, result, bound, !(result < bound - relation_tolerance(bound))});
   };
   const SolveResult base = plan_relay(scenario, options, mode);
   report.base_feasible = base.success();

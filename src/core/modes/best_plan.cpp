@@ -68,6 +68,16 @@ class Portfolio {
     log_ += " " + name + " not run;";
     return true;
   }
+  const std::string& winner() const { return winner_; }
+  void note_skipped(const std::string& name, const std::string& why) { log_ += " " + name + " skipped (" + why + ");"; }
+  // Notes a rung of the ladder below: its work and status, and what it gave, in the log.
+  void note_rung(const std::string& name, const SolveResult& rung, const std::string& rung_winner) {
+    note(rung);
+    char line[128];
+    std::snprintf(line, sizeof line, " %s: %s %.6g;", name.c_str(), rung.success() ? rung_winner.c_str() : "no plan",
+                  rung.success() ? rung.evaluation.avg_guaranteed_secrecy_rate_bps_hz : 0.0);
+    log_ += line;
+  }
   // Notes a member's iterations and its cancellation or time-out (also of a plan not offered:
   // one of another scenario).
   void note(const SolveResult& r) {
@@ -183,6 +193,8 @@ struct Mesh {
   Portfolio& portfolio;
   const RunContext& run;
   const Plan* initial;
+  const Plan* rung_below = nullptr;  // the ladder's rung below: its best, carried up (null: none)
+  const Plan* rung_below_as_planned = nullptr;  // the same with the powers it had there
 };
 
 // AO at `scenario` from `start`.
@@ -254,9 +266,44 @@ void continuation_member(const Mesh& m, const char* name) {
   }
 }
 
+// The ladder's rung below (plan_on_ladder): its best as it is (same rates), then polished by AO.
+// Carried up, its powers are a step smaller and its rates the same; with the powers it had there
+// every rate is higher (causality restored by scaling the relay down). In the flat high-SNR regime
+// AO leaves the smaller powers as they are (the rate barely depends on them), so without the second
+// start the relay's power shrank tenfold per rung, and the joint NLP crawled at 1e-6 of the budget.
+void rung_below_member(const Mesh& m, const char* name) {
+  Portfolio& portfolio = m.portfolio;
+  portfolio.offer_plan(name, *m.rung_below);
+  Plan as_planned = *m.rung_below_as_planned;
+  scale_relay_power_to_feasible(m.scenario, as_planned);
+  const std::string full = std::string(name) + " at its powers";
+  portfolio.offer_plan(full, as_planned);
+  const bool full_is_better = evaluate(m.scenario, as_planned).secrecy_rate_bits_per_hz >
+                              evaluate(m.scenario, *m.rung_below).secrecy_rate_bits_per_hz;
+  const std::string polished = std::string(name) + ", polished";
+  if (!portfolio.stopped_before(polished))
+    portfolio.offer(polished, polish(m.scenario, portfolio.options(), full_is_better ? as_planned : *m.rung_below,
+                                     m.run.as_member(polished)));
+}
+
 // One joint NLP step from the portfolio's best (PlanSearch keeps the start if it is not better).
+// On a ladder rung where the rate has gone flat (the rung's best gains less than
+// kLadderFlatRelativeGain over the rung below's, carried up), the joint step is left out: there its
+// trust regions met no gain and spent their whole 1500-iteration cap at each rung (config/paper.yaml,
+// 2 s slots, 140 dB and up: 1.4-1.8 s a rung, the rate unchanged to 1e-6). At 130 dB (a gain of
+// 2.8e-4 over 120 dB) it still runs: 0.04 s for +1.5e-5.
+bool flat_rung(const Mesh& m) {
+  if (!m.rung_below) return false;
+  const double below = evaluate(m.scenario, *m.rung_below).guaranteed_secrecy_rate_bits_per_hz;
+  return m.portfolio.best_rate() <= below + kLadderFlatRelativeGain * std::abs(below);
+}
+
 void joint_member(const Mesh& m, const char* name) {
   if (!m.portfolio.have()) return;
+  if (flat_rung(m)) {
+    m.portfolio.note_skipped(name, "flat");
+    return;
+  }
   PlanSearch search(m.scenario, m.portfolio.options(), m.run.as_member(name));
   search.start(m.portfolio.best().plan);
   search.step(Subproblem::kJoint, 1, 1);
@@ -295,7 +342,8 @@ std::optional<Scenario> coarse_scenario(const Scenario& fine) {
   return coarse;
 }
 
-void portfolio_on_mesh(const Mesh& mesh);
+SolveResult plan_on_ladder(const Scenario& scenario, const PlannerOptions& options, const RunContext& run,
+                           const Plan* initial);
 
 // Large N: the portfolio on the coarse mesh, interpolated, feasibility restored, polished by AO.
 void mesh_member(const Mesh& m, const char* name) {
@@ -303,9 +351,7 @@ void mesh_member(const Mesh& m, const char* name) {
   Portfolio& portfolio = m.portfolio;
   const std::optional<Scenario> coarse = coarse_scenario(scenario);
   if (!coarse) return;
-  Portfolio coarse_portfolio(*coarse, portfolio.options(), m.run);
-  portfolio_on_mesh(Mesh{*coarse, coarse_portfolio, m.run.as_member("coarse mesh"), nullptr});
-  const SolveResult coarse_best = coarse_portfolio.finish();
+  const SolveResult coarse_best = plan_on_ladder(*coarse, portfolio.options(), m.run.as_member("coarse mesh"), nullptr);
   portfolio.note(coarse_best);
   if (!coarse_best.success()) return;
   Plan fine = interpolate_plan(*coarse, coarse_best.plan, scenario);
@@ -321,6 +367,10 @@ bool endpoints_free(const Mesh& m) { return !m.scenario.start && !m.scenario.end
 bool above_mesh_slots(const Mesh& m) { return m.scenario.slots() > kMeshSlots; }
 bool within_mesh_slots(const Mesh& m) { return m.scenario.slots() <= kMeshSlots; }
 bool ao_takes_part(const Mesh& m) { return above_mesh_slots(m) || !m.portfolio.have(); }
+bool has_rung_below(const Mesh& m) { return m.rung_below != nullptr; }
+// On the ladder only the lowest rung runs a continuation of its own: each rung above starts from
+// the rung below's best, which is the continuation carried one step further.
+bool continuation_takes_part(const Mesh& m) { return within_mesh_slots(m) && !has_rung_below(m); }
 
 // One member of the portfolio: a named strategy, when it takes part, and what it runs.
 struct PortfolioMember {
@@ -333,10 +383,12 @@ struct PortfolioMember {
 // Every member, in the order they run (a member may start from the best plan so far).
 const std::vector<PortfolioMember>& portfolio_members() {
   static const std::vector<PortfolioMember> members = {
+      // On the ladder's rungs above the lowest: the rung below's best (and its AO polish) first.
+      {"rung below", &has_rung_below, &rung_below_member, true},
       // The continuation's lowest rung is AO from the usual starts (at a lower SNR, where AO's
       // local optima are better placed); AO from the same starts at the scenario's own SNR never
       // won on the paper configs and cost a quarter of the time (issue 21).
-      {"continuation", &within_mesh_slots, &continuation_member},
+      {"continuation", &continuation_takes_part, &continuation_member},
       // AO runs on the fine mesh above kMeshSlots, and on a run stopped before any plan was made
       // (even then it returns at least its starting plan).
       {"ao", &ao_takes_part, &ao_member, true},
@@ -358,6 +410,53 @@ void portfolio_on_mesh(const Mesh& mesh) {
     if (!member.after_stop && mesh.portfolio.stopped_before(member.name)) continue;
     member.run(mesh, member.name);
   }
+}
+
+// The strongest link's SNR at the UAV's closest approach, with the larger budget sent at once. It
+// moves dB for dB with ref_snr_db and with both budgets; the scene's geometry fixes the rest.
+double peak_link_snr_db(const Scenario& s) {
+  const double gap_m = std::max(1.0, s.altitude_m - std::max(s.alice.z(), s.bob.z()));
+  return s.ref_snr_db + std::max(s.source_power_dbm, s.relay_power_dbm) - 30.0 - 20.0 * std::log10(gap_m);
+}
+
+// Rungs of the ladder below the scenario: every whole kLadderStepDb down to the floor
+// (kLadderFloorPeakSnrDb; validate()'s lowest ref_snr_db too). Raising ref_snr_db or both budgets by
+// whole steps only adds rungs at the top: the lower scenario's ladder is a part of the higher one's.
+int ladder_rungs_below(const Scenario& s) {
+  const double peak_db = peak_link_snr_db(s);
+  int k = 0;
+  while (s.ref_snr_db - (k + 1) * kLadderStepDb >= kMinRefSnrDb && peak_db - (k + 1) * kLadderStepDb >= kLadderFloorPeakSnrDb)
+    ++k;
+  return k;
+}
+
+// The ladder (issue 20, monotone at any SNR): the whole portfolio at each rung from the floor up,
+// each rung also offered the rung below's best, carried up (every power scaled down by the step:
+// the same rates, feasible). A rung computes exactly what plan_best() returns for that rung's
+// scenario, so the result is never below plan_best() at any whole number of steps lower (down to
+// the floor). Above kMeshSlots the ladder runs on the coarse mesh (mesh_member).
+SolveResult plan_on_ladder(const Scenario& scenario, const PlannerOptions& options, const RunContext& run,
+                           const Plan* initial) {
+  Portfolio top(scenario, options, run);
+  const int below = scenario.slots() <= kMeshSlots ? ladder_rungs_below(scenario) : 0;
+  std::optional<Plan> below_best;  // the best of the rung below (its powers as planned there)
+  std::optional<Plan> carried;     // the same as a plan of the rung at hand
+  int k = below;
+  for (; k > 0 && !run.should_stop(); --k) {
+    const Scenario rung = lowered(scenario, k * kLadderStepDb);
+    const std::string name = "rung " + format_number(rung.ref_snr_db) + " dB";
+    Portfolio portfolio(rung, options, run);
+    portfolio_on_mesh(Mesh{rung, portfolio, run.as_member(name), nullptr, carried ? &*carried : nullptr,
+                           below_best ? &*below_best : nullptr});
+    const SolveResult r = portfolio.finish();
+    top.note_rung(name, r, portfolio.winner());
+    if (r.success()) below_best = r.plan;
+    else if (carried) below_best = *carried;
+    if (below_best) carried = raised(*below_best, kLadderStepDb);
+  }
+  if (k > 0 && carried) carried = raised(*carried, k * kLadderStepDb);  // stopped below: carried to the top
+  portfolio_on_mesh(Mesh{scenario, top, run, initial, carried ? &*carried : nullptr, below_best ? &*below_best : nullptr});
+  return top.finish();
 }
 
 }  // namespace
@@ -452,9 +551,7 @@ SolveResult plan_best(const Scenario& scenario, const PlannerOptions& options, c
                       const Plan* initial) {
   validate(scenario);
   validate(options);
-  Portfolio portfolio(scenario, options, run);
-  portfolio_on_mesh(Mesh{scenario, portfolio, run, initial});
-  return portfolio.finish();
+  return plan_on_ladder(scenario, options, run, initial);
 }
 
 }  // namespace uav_relay_planner
