@@ -107,8 +107,8 @@ TEST(PlannerAction, FeedbackForEveryIterate) {
 }
 
 // Issue 20: in best mode the feedback mixes the portfolio's members (2.1587, 0.4359, 2.2, ...), so
-// each feedback names its member and stage: the ones that ran (ao, the continuation's rungs, joint,
-// the exact improvements) appear by name, and a mode's own goal names the mode.
+// each feedback names its member and stage: the ones that ran (the continuation's rungs, joint,
+// the exact improvements' power re-solve) appear by name, and a mode's own goal names the mode.
 TEST(PlannerAction, BestModeFeedbackNamesItsMemberAndStage) {
   Client client(kAction, true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
@@ -126,7 +126,7 @@ TEST(PlannerAction, BestModeFeedbackNamesItsMemberAndStage) {
   }
   std::string seen;
   for (const auto& m : members) seen += m + "; ";
-  for (const char* expected : {"ao", "joint"})
+  for (const char* expected : {"joint", "power re-solve"})
     EXPECT_EQ(members.count(expected), 1u) << "no feedback named " << expected << " (seen: " << seen << ")";
   EXPECT_TRUE(std::any_of(members.begin(), members.end(), [](const std::string& m) { return m.rfind("continuation (", 0) == 0; }))
       << "no continuation rung named (seen: " << seen << ")";
