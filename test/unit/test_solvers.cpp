@@ -181,12 +181,13 @@ TEST(JointNlp, OnThePapersScenarioGainsOverTheAoPlanItStartsFrom) {
 // unperturbed rate and the joint step's Ipopt iterations within 2x their median. Over the whole
 // plane Ipopt's path was chaotic: on paper.yaml (1e-9 relative) the iterations went 700 to 3200
 // and one in six ended at the AO plan's rate (2.1616 for 2.2146); in trust regions
-// (plan_search.cpp) it converges the same way each time. Not yet on paper_free.yaml: built with
-// gcc it held there too (391..1005 iterations), but the clang sanitizer build's last bits still
-// send 2 of 10 seeds short (2.2642 and 2.2426 for 2.2669; a doubled budget fixed one of them), so
-// that config is left out here and listed as open in the README.
+// (plan_search.cpp) it converges the same way each time. paper_free.yaml, whose free endpoints let
+// the whole path slide, held only with smaller boxes there (12.5 m first, at most 50 m) and a box
+// stopped at its cap no longer taken for a converged one: before, the clang sanitizer build sent
+// 2 of 10 seeds short (2.2642 at the 1500-iteration cap, 2.2426 from a capped box that ended the
+// loop); now 2.266931 every seed, 670..1064 iterations with gcc, 697..1030 with clang.
 TEST(JointNlp, TinyInputPerturbationsChangeNeitherTheRateNorTheWork) {
-  for (const char* config : {"paper", "paper_obstacles"}) {
+  for (const char* config : {"paper", "paper_obstacles", "paper_free"}) {
     Scenario base;
     PlannerOptions o;
     load_scenario_file(std::string(UAV_RELAY_PLANNER_SOURCE_DIR) + "/config/" + config + ".yaml", base, o);
@@ -200,6 +201,7 @@ TEST(JointNlp, TinyInputPerturbationsChangeNeitherTheRateNorTheWork) {
     ASSERT_TRUE(reference.success()) << config << ": " << reference.message;
     const double rate = reference.evaluation.avg_secrecy_rate_bps_hz;
     std::vector<int> iterations;
+    std::string per_seed;  // "seed: rate/iterations", for the failure messages
     std::mt19937 rng(2112);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int seed = 0; seed < 10; ++seed) {
@@ -210,15 +212,19 @@ TEST(JointNlp, TinyInputPerturbationsChangeNeitherTheRateNorTheWork) {
       ASSERT_TRUE(r.success()) << config << " seed " << seed << ": " << r.message;
       EXPECT_NEAR(r.evaluation.avg_secrecy_rate_bps_hz, rate, 1e-6) << config << " seed " << seed << ": " << r.message;
       iterations.push_back(joint_iterations(r));
+      char row[64];
+      std::snprintf(row, sizeof row, " %d: %.6f/%d", seed, r.evaluation.avg_secrecy_rate_bps_hz, iterations.back());
+      per_seed += row;
     }
     std::vector<int> sorted = iterations;
     std::sort(sorted.begin(), sorted.end());
     const double median = 0.5 * (sorted[4] + sorted[5]);
     for (size_t k = 0; k < iterations.size(); ++k)
       EXPECT_LE(iterations[k], 2.0 * median) << config << " seed " << k << ": the joint step took " << iterations[k]
-                                             << " Ipopt iterations, median " << median;
-    std::printf("[ joint ] %s: rate %.6f, joint-step Ipopt iterations %d..%d (median %.0f)\n", config, rate, sorted.front(),
-                sorted.back(), median);
+                                             << " Ipopt iterations, median " << median
+                                             << "; per seed (rate/iterations):" << per_seed;
+    std::printf("[ joint ] %s: rate %.6f, joint-step Ipopt iterations %d..%d (median %.0f); per seed:%s\n", config, rate,
+                sorted.front(), sorted.back(), median, per_seed.c_str());
   }
 }
 

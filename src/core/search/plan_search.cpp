@@ -66,22 +66,46 @@ Candidate solve_subproblem(const Scenario& scenario, const Plan& current, nlp::I
 // the nonconvex problem is chaotic: on config/paper.yaml inputs perturbed by 1e-12 took 700 to
 // 3200 Ipopt iterations and some wandered to the iteration cap, ending at the AO plan's rate.
 // Each solve here keeps every position within `radius` of the plan it starts from, so Ipopt meets
-// a small, nearly convex piece of the problem and converges in a few hundred iterations every
-// time; the radius doubles (up to 200 m) while the solution ends on the box (the optimum lies
-// farther) and is quartered when a solve brings no gain or stops at its 300-iteration cap. A solution inside its box is a local optimum of the whole
-// problem: the box constrains nothing there. `value_of` makes a candidate feasible and rates it
-// (nullopt: infeasible).
-constexpr double kJointTrustRadius_m = 50.0;
-constexpr double kJointMaxTrustRadius_m = 800.0;
+// a small, nearly convex piece of the problem; the radius doubles while the solution ends on the
+// box (the optimum lies farther) and is quartered when a solve brings no gain or stops at its cap.
+// A converged solution inside its box is a local optimum of the whole problem: the box constrains
+// nothing there. `value_of` makes a candidate feasible and rates it (nullopt: infeasible).
 constexpr double kJointMinTrustRadius_m = 1.0;
 constexpr int kJointTrustSolves = 16;
 constexpr int kJointBoxIterations = 400;  // one box solve's cap: a box that wanders is shrunk
+
+// First and largest box radius. With both endpoints fixed the path is pinned at its ends, and
+// 50 m -> 100 m -> 200 m boxes converge in the same iterations every time (paper.yaml,
+// paper_obstacles.yaml; issue 21 item 4's test). With a free endpoint the whole path may slide
+// and a box holds more of the nonconvexity: measured on paper_free.yaml (10 seeds of 1e-12
+// perturbations, Release and clang sanitizer builds), a first box of 50 m from the AO plan took
+// 160..399 Ipopt iterations or its whole 400-iteration cap (Ipopt creeping under a large inertia
+// correction; for how long, the last bits decide), one of 25 m 99..382, one of 12.5 m 109 in every
+// run. So free endpoints start at 12.5 m and grow to at most 50 m (the 50 m boxes still hit their
+// cap in 1 of 11 runs with gcc and 4 of 11 with clang; the loop below recovers from those in
+// about 270 iterations). At most 25 m held too, but cost more and fell short at T = 160 s.
+struct TrustRadii {
+  double first_m, max_m;
+};
+TrustRadii joint_trust_radii(const Scenario& scenario) {
+  const bool endpoints_fixed = scenario.start.has_value() && scenario.end.has_value();
+  return endpoints_fixed ? TrustRadii{50.0, 800.0} : TrustRadii{12.5, 50.0};
+}
+
+// The largest per-axis move of any slot's position from `from` to `to`, in m.
+double max_position_change_m(const Plan& from, const Plan& to) {
+  double moved_m = 0.0;
+  for (int n = 0; n < from.slots(); ++n)
+    moved_m = std::max(moved_m, (to.position(n) - from.position(n)).lpNorm<Eigen::Infinity>());
+  return moved_m;
+}
 
 template <typename ValueOf>
 Candidate solve_joint_in_trust_regions(const Scenario& scenario, const Plan& start, const nlp::IpoptOptions& options,
                                        double factor, nlp::NlpIterate& warm, double gain_tolerance,
                                        const ValueOf& value_of) {
-  double radius = kJointTrustRadius_m;
+  const TrustRadii radii = joint_trust_radii(scenario);
+  double radius = radii.first_m;
   Plan at = start;
   std::optional<double> at_value = value_of(at);
   std::optional<Candidate> best;
@@ -96,17 +120,23 @@ Candidate solve_joint_in_trust_regions(const Scenario& scenario, const Plan& sta
     if (last.nlp.status == nlp::NlpStatus::kStopped) break;
     const std::optional<double> v = value_of(last.plan);
     const double needed = at_value ? *at_value + gain_tolerance * std::max(std::abs(*at_value), 1e-9) : -kInf;
-    if (!v || !(*v > needed)) {
+    const bool gained = v && *v > needed;
+    const double moved_m = max_position_change_m(at, last.plan);
+    if (gained) {
+      at = last.plan;
+      at_value = v;
+      best = last;
+    }
+    // A solve stopped at its cap (or failed) is no optimum, better or not: where it ended says
+    // nothing about the box binding, so it neither ends the loop nor earns a larger box (taken as
+    // converged, such a stop inside its box once ended paper_free.yaml at 2.2426 for 2.2669).
+    const bool converged = last.nlp.usable();
+    if (!gained || !converged) {
       radius /= 4.0;
       continue;
     }
-    double moved = 0.0;
-    for (int n = 0; n < at.slots(); ++n) moved = std::max(moved, (last.plan.position(n) - at.position(n)).lpNorm<Eigen::Infinity>());
-    at = last.plan;
-    at_value = v;
-    best = last;
-    if (moved < 0.999 * radius) break;  // inside its box: the box was not binding
-    radius = std::min(2.0 * radius, kJointMaxTrustRadius_m);
+    if (moved_m < 0.999 * radius) break;  // inside its box: the box was not binding
+    radius = std::min(2.0 * radius, radii.max_m);
   }
   Candidate out = best ? *best : last;
   out.nlp.iterations = iterations;
