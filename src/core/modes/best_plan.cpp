@@ -366,7 +366,12 @@ bool given_plan(const Mesh& m) { return m.initial != nullptr; }
 bool endpoints_free(const Mesh& m) { return !m.scenario.start && !m.scenario.end; }
 bool above_mesh_slots(const Mesh& m) { return m.scenario.slots() > kMeshSlots; }
 bool within_mesh_slots(const Mesh& m) { return m.scenario.slots() <= kMeshSlots; }
-bool ao_takes_part(const Mesh& m) { return above_mesh_slots(m) || !m.portfolio.have(); }
+// Also when the members before it found nothing above the silent relay: a continuation whose lowest
+// rung ended silent carries a silent plan up, and AO cannot leave zero power (paper_free, T = 20 s,
+// a far zone, so one OMPL start: -3.9e-8 bps/Hz, where AO at the scenario's SNR finds 0.527).
+bool ao_takes_part(const Mesh& m) {
+  return above_mesh_slots(m) || !m.portfolio.have() || m.portfolio.best_rate() <= 0.0;
+}
 bool has_rung_below(const Mesh& m) { return m.rung_below != nullptr; }
 // On the ladder only the lowest rung runs a continuation of its own: each rung above starts from
 // the rung below's best, which is the continuation carried one step further.
@@ -389,8 +394,8 @@ const std::vector<PortfolioMember>& portfolio_members() {
       // local optima are better placed); AO from the same starts at the scenario's own SNR never
       // won on the paper configs and cost a quarter of the time (issue 21).
       {"continuation", &continuation_takes_part, &continuation_member},
-      // AO runs on the fine mesh above kMeshSlots, and on a run stopped before any plan was made
-      // (even then it returns at least its starting plan).
+      // AO runs on the fine mesh above kMeshSlots, on a run stopped before any plan was made (even
+      // then it returns at least its starting plan), and after a continuation that ended silent.
       {"ao", &ao_takes_part, &ao_member, true},
       {"silent", &always, &silent_member, true},
       {"ao from the given plan", &given_plan, &given_plan_member},
