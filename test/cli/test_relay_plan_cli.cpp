@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +52,10 @@ CliRun run_binary(const char* binary, const std::vector<std::string>& args, doub
     std::FILE* out = std::freopen("/dev/null", "w", stdout);
     if (!err || !out) ::_exit(127);
     if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
+    // The SIGINT sent below stands for a Ctrl-C at a terminal. A suite started in the background by
+    // a non-interactive shell inherits SIGINT ignored, and relay_plan rightly keeps an ignored
+    // SIGINT ignored: the child starts as a foreground command would.
+    std::signal(SIGINT, SIG_DFL);
     std::vector<char*> argv{const_cast<char*>(binary)};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
