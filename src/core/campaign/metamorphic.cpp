@@ -57,6 +57,20 @@ namespace {
 
 double relation_tolerance(double bound) { return kRelationAbsTolerance + kRelationRelTolerance * std::abs(bound); }
 
+// A plan's average secrecy rate, -inf when it failed (so any relation on it breaks).
+double rate_of(const SolveResult& r) { return r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY; }
+
+// The rate `mode` gives on `s`, or nothing when `s` lies outside the valid input range (validate):
+// a variant that is not a valid scenario is not checked.
+std::optional<double> variant_rate(const Scenario& s, const PlannerOptions& options, PlanMode mode) {
+  try {
+    validate(s);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  return rate_of(plan_relay(s, options, mode));
+}
+
 // One sweep as one relation: `set(s, value)` applied for each value in turn; the worst step named.
 template <typename Set>
 Relation sweep_relation(const std::string& name, const Scenario& scenario, const PlannerOptions& options, PlanMode mode,
@@ -67,13 +81,9 @@ Relation sweep_relation(const std::string& name, const Scenario& scenario, const
   for (double value : values) {
     Scenario s = scenario;
     set(s, value);
-    try {
-      validate(s);
-    } catch (const InputError&) {
-      continue;
-    }
-    const SolveResult r = plan_relay(s, options, mode);
-    const double rate = r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY;
+    const std::optional<double> planned = variant_rate(s, options, mode);
+    if (!planned) continue;
+    const double rate = *planned;
     if (previous) {
       const double margin = rate - (*previous - relation_tolerance(*previous));
       if (margin < worst_margin) {
@@ -105,27 +115,20 @@ std::vector<Relation> check_sweep_relations(const Scenario& scenario, const Plan
 
 RelationReport check_relations(const Scenario& scenario, const PlannerOptions& options, PlanMode mode) {
   RelationReport report;
-  auto rate = [](const SolveResult& r) { return r.success() ? r.evaluation.avg_secrecy_rate_bps_hz : -INFINITY; };
   auto add = [&report](const std::string& name, double result, double bound) {
     report.relations.push_back({name, result, bound, !(result < bound - relation_tolerance(bound))});
   };
   const SolveResult base = plan_relay(scenario, options, mode);
   report.base_feasible = base.success();
-  report.base_rate_bps_hz = rate(base);
+  report.base_rate_bps_hz = rate_of(base);
   const double r0 = report.base_rate_bps_hz;
   report.relations.push_back({"base feasible", r0, 0.0, base.success()});
   add("base >= 0 (silent relay)", r0, 0.0);
   if (base.success())
     add("base >= relay silenced where overheard", r0,
         evaluate(scenario, silence_overheard_relay(scenario, base.plan)).avg_secrecy_rate_bps_hz);
-  // A variant outside the valid input range (validate) is not checked.
   auto variant = [&](const std::string& name, const Scenario& s) {
-    try {
-      validate(s);
-    } catch (const InputError&) {
-      return;
-    }
-    add(name, rate(plan_relay(s, options, mode)), r0);
+    if (const std::optional<double> r = variant_rate(s, options, mode)) add(name, *r, r0);
   };
   Scenario more_budget = scenario;
   more_budget.source_power_dbm += 10.0;
@@ -138,8 +141,8 @@ RelationReport check_relations(const Scenario& scenario, const PlannerOptions& o
   more_snr.ref_snr_db += 20.0;
   variant("ref_snr+20dB >= base", more_snr);
   if (!scenario.start && !scenario.end) {
-    add("base >= static", r0, rate(plan_relay(scenario, options, PlanMode::kStatic)));
-    add("base >= ferry", r0, rate(plan_relay(scenario, options, PlanMode::kFerry)));
+    add("base >= static", r0, rate_of(plan_relay(scenario, options, PlanMode::kStatic)));
+    add("base >= ferry", r0, rate_of(plan_relay(scenario, options, PlanMode::kFerry)));
   }
   return report;
 }
